@@ -1,0 +1,52 @@
+// An immutable tree of YAML values with their source locations; it is what a
+// plugin sees through tx_params_api (a ParamNode* is a tx_param_node*).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texplore/abi.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace texplore {
+
+class ParamNode {
+ public:
+  tx_node_type type = TX_NODE_NULL;
+  std::string scalar;    // for scalars
+  std::string location;  // "file:line:col"
+  std::string path;      // dotted path from the document root
+  std::vector<std::string> keys;                        // maps, in order
+  std::vector<std::shared_ptr<const ParamNode>> items;  // list items / map values
+
+  const ParamNode* get(const std::string& key) const;
+  const tx_param_node* c() const { return reinterpret_cast<const tx_param_node*>(this); }
+  static const ParamNode* from(const tx_param_node* n) {
+    return reinterpret_cast<const ParamNode*>(n);
+  }
+};
+
+// Converts a yaml-cpp node (keeping 1-based line:col locations).
+std::shared_ptr<const ParamNode> param_tree_from_yaml(const YAML::Node& node,
+                                                      const std::string& file,
+                                                      const std::string& path);
+// Parses YAML text; throws tx::Error "origin:line:col: cause" when malformed.
+std::shared_ptr<const ParamNode> parse_param_text(const std::string& text,
+                                                  const std::string& origin);
+// A copy of `base` (a map or null) with "key=value" overrides applied; the
+// value is parsed as YAML. Throws tx::ParameterError on a malformed override.
+std::shared_ptr<const ParamNode> apply_overrides(const std::shared_ptr<const ParamNode>& base,
+                                                 const std::vector<std::string>& overrides,
+                                                 const std::string& origin);
+// Renders a tree back to YAML flow text (resolved configurations).
+std::string to_yaml_text(const ParamNode& node);
+
+// The tx_params_api the host hands to plugins.
+const tx_params_api* params_api();
+
+}  // namespace texplore

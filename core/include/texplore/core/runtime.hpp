@@ -1,0 +1,102 @@
+// The host side of the ABI: finds plugin libraries, checks their ABI version,
+// keeps a registry of every plugin found, implements the host services, and
+// creates objects with validated parameters. Tests and the conformance suites
+// use it exactly as the `texplore` executable does.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texplore/abi.h"
+#include "texplore/core/param_tree.hpp"
+#include "texplore/sdk/handles.hpp"
+#include "texplore/sdk/params.hpp"
+#include "texplore/sdk/spec.hpp"
+
+namespace texplore {
+
+class Library;
+
+struct PluginInfo {
+  tx_kind kind{};
+  std::string name;
+  std::string version;
+  std::string description;
+  std::string file;     // the .so it came from
+  std::string library;  // the library's own name
+  std::vector<tx::ParamDef> params;
+};
+
+const char* kind_name(tx_kind kind);  // "env", "learner", ...
+
+// What to create. Parameters come either as a parsed tree (from a YAML
+// experiment file, with its locations) or as YAML text (tests, tools).
+struct CreateRequest {
+  std::shared_ptr<const ParamNode> params;  // wins over params_yaml
+  std::string params_yaml;                  // "" means {}
+  uint64_t seed = 0;
+  std::string instance_name;
+  const tx_env_spec* env = nullptr;  // models, planners, explorers
+  uint32_t history_length = 0;
+  std::vector<tx::Feature> inputs;  // learners
+};
+
+enum class LogLevel { debug = 0, info = 1, warning = 2, error = 3 };
+using LogSink = std::function<void(LogLevel, const std::string& source, const std::string& message)>;
+
+class Runtime {
+ public:
+  struct Options {
+    // The built-in folder (next to the executable: ../lib/texplore/plugins)
+    // and the folders in TEXPLORE_PLUGIN_PATH (colon-separated).
+    bool use_default_paths = true;
+    std::vector<std::string> extra_paths;   // scanned after the defaults
+    std::vector<std::string> plugin_files;  // loaded explicitly; errors throw
+    LogSink log;                            // default: warnings+ to stderr
+    LogLevel log_level = LogLevel::warning;
+  };
+
+  Runtime();
+  explicit Runtime(Options options);
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // Scans a folder for plugin libraries (*.so). Files that are not texplore
+  // plugins are skipped and recorded in problems().
+  void add_search_path(const std::string& dir);
+  // Loads one library; any problem (missing file, dlopen failure, no entry
+  // symbol, ABI mismatch, duplicate name) throws tx::Error naming the file.
+  void load_file(const std::string& file);
+
+  std::vector<PluginInfo> plugins() const;
+  const PluginInfo* find(const std::string& name) const;
+  // "file: reason" for every library skipped during scans.
+  std::vector<std::string> problems() const;
+  std::vector<std::string> search_paths() const;
+
+  // Creates an object of `kind` named `name`. Throws tx::Error with a
+  // one-line message: unknown plugin (with the known names of that kind),
+  // wrong kind, parameters refused by the schema or by the plugin.
+  tx::Object create(tx_kind kind, const std::string& name, const CreateRequest& request);
+
+  // The host services handed to plugins.
+  const tx_host* host() const;
+
+  // Deterministic mode: now_ns() returns a virtual clock the runner advances.
+  void use_virtual_clock(bool on);
+  void advance_virtual_clock(uint64_t ns);
+  uint64_t now_ns() const;
+
+  // The built-in plugin folder for this executable.
+  static std::string builtin_plugin_dir();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace texplore

@@ -1,0 +1,4 @@
+add_subdirectory(envs)
+add_subdirectory(models)
+add_subdirectory(planners)
+add_subdirectory(explorers)

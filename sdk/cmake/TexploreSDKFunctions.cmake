@@ -1,0 +1,37 @@
+# texplore_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir])
+#
+# Builds a texplore plugin library `tx_<NAME>.so`:
+#  - linked with -Wl,-z,defs, so an unresolved symbol fails the build, not
+#    the load;
+#  - exporting only texplore_plugin_entry (a version script), with hidden
+#    visibility for everything else;
+#  - against the SDK headers only.
+set(_TEXPLORE_SDK_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
+
+function(texplore_add_plugin NAME)
+  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "texplore_add_plugin(${NAME}): no SOURCES given")
+  endif()
+  add_library(${NAME} MODULE ${ARG_SOURCES})
+  target_link_libraries(${NAME} PRIVATE TexploreSDK::sdk ${ARG_LIBRARIES})
+  if(TARGET texplore_warnings)
+    target_link_libraries(${NAME} PRIVATE texplore_warnings)
+  endif()
+  set_target_properties(${NAME} PROPERTIES
+    PREFIX "" OUTPUT_NAME "tx_${NAME}" SUFFIX ".so"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(${NAME} PRIVATE "LINKER:-z,defs"
+    "LINKER:--version-script=${_TEXPLORE_SDK_CMAKE_DIR}/texplore_plugin.map")
+  if(ARG_OUTPUT_DIRECTORY)
+    set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
+  elseif(DEFINED TEXPLORE_PLUGIN_OUTPUT_DIR)
+    set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TEXPLORE_PLUGIN_OUTPUT_DIR})
+  endif()
+  # In the texplore source tree: part of the built-in plugin set.
+  if(TARGET texplore_all_plugins)
+    add_dependencies(texplore_all_plugins ${NAME})
+    install(TARGETS ${NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texplore/plugins)
+  endif()
+endfunction()
+

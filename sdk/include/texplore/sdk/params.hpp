@@ -1,0 +1,346 @@
+// Parameter schemas (what `texplore describe` prints and what the host
+// validates before create) and a typed reader over the host's read-only YAML
+// view. Defaults live only in the schema, so the documentation, the resolved
+// configuration and the plugin's behaviour cannot drift apart.
+#pragma once
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "texplore/abi.h"
+#include "texplore/sdk/error.hpp"
+
+namespace tx {
+
+// One documented parameter. Build with the helpers below, e.g.
+//   tx::param::real("lambda", "0.05", "λ of the λ-returns (Alg. A.2)").range(0, 1)
+struct ParamDef {
+  std::string name;
+  tx_param_type type = TX_PARAM_STRING;
+  bool required = false;
+  std::string default_value;  // YAML text; ignored when required
+  std::string description;
+  bool has_min = false, has_max = false;
+  double min = 0, max = 0;
+  std::string choices;  // "a|b|c" for strings
+
+  ParamDef& range(double lo, double hi) {
+    has_min = has_max = true;
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  ParamDef& at_least(double lo) {
+    has_min = true;
+    min = lo;
+    return *this;
+  }
+  ParamDef& at_most(double hi) {
+    has_max = true;
+    max = hi;
+    return *this;
+  }
+  ParamDef& one_of(const std::string& options) {
+    choices = options;
+    return *this;
+  }
+};
+
+namespace param {
+inline ParamDef make(tx_param_type t, const char* name, const char* def,
+                     const char* desc) {
+  ParamDef p;
+  p.name = name;
+  p.type = t;
+  p.required = def == nullptr;
+  p.default_value = def ? def : "";
+  p.description = desc;
+  return p;
+}
+inline ParamDef integer(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_INT, n, d, desc);
+}
+inline ParamDef real(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_REAL, n, d, desc);
+}
+inline ParamDef boolean(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_BOOL, n, d, desc);
+}
+inline ParamDef string(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_STRING, n, d, desc);
+}
+inline ParamDef int_list(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_INT_LIST, n, d, desc);
+}
+inline ParamDef real_list(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_REAL_LIST, n, d, desc);
+}
+inline ParamDef string_list(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_STRING_LIST, n, d, desc);
+}
+// Any YAML subtree (e.g. a nested plugin choice); the plugin checks it.
+inline ParamDef node(const char* n, const char* d, const char* desc) {
+  return make(TX_PARAM_NODE, n, d, desc);
+}
+}  // namespace param
+
+inline const char* param_type_name(tx_param_type t) {
+  switch (t) {
+    case TX_PARAM_INT: return "int";
+    case TX_PARAM_REAL: return "real";
+    case TX_PARAM_BOOL: return "bool";
+    case TX_PARAM_STRING: return "string";
+    case TX_PARAM_INT_LIST: return "list of int";
+    case TX_PARAM_REAL_LIST: return "list of real";
+    case TX_PARAM_STRING_LIST: return "list of string";
+    case TX_PARAM_NODE: return "yaml";
+  }
+  return "?";
+}
+
+// Scalar parsing shared by the SDK and the host, so both accept the same text.
+namespace parse {
+inline bool integer(const std::string& text, long long& out) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && end && *end == '\0';
+}
+inline bool real(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  if (text == ".inf" || text == "inf") { out = HUGE_VAL; return true; }
+  if (text == "-.inf" || text == "-inf") { out = -HUGE_VAL; return true; }
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return errno == 0 && end && *end == '\0' && std::isfinite(out);
+}
+inline bool boolean(const std::string& text, bool& out) {
+  if (text == "true" || text == "True" || text == "yes" || text == "on") {
+    out = true;
+    return true;
+  }
+  if (text == "false" || text == "False" || text == "no" || text == "off") {
+    out = false;
+    return true;
+  }
+  return false;
+}
+// Items of a flow list written as a default, e.g. "[1, 2, 3]" or "[]".
+inline std::vector<std::string> flow_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::string body = text;
+  if (!body.empty() && body.front() == '[') body.erase(0, 1);
+  if (!body.empty() && body.back() == ']') body.pop_back();
+  std::stringstream ss(body);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto b = item.find_first_not_of(" \t");
+    const auto e = item.find_last_not_of(" \t");
+    if (b == std::string::npos) continue;
+    items.push_back(item.substr(b, e - b + 1));
+  }
+  return items;
+}
+}  // namespace parse
+
+// Typed, schema-aware reader over a tx_param_node map.
+class Params {
+ public:
+  Params() = default;
+  Params(const tx_params_api* api, const tx_param_node* node,
+         const std::vector<ParamDef>* schema)
+      : api_(api), node_(node), schema_(schema) {}
+
+  // True when the YAML gave the key explicitly.
+  bool has(const std::string& key) const { return raw(key) != nullptr; }
+
+  long long get_int(const std::string& key) const {
+    long long v = 0;
+    const std::string text = scalar_text(key);
+    if (!parse::integer(text, v)) fail(key, "expected an integer, got '" + text + "'");
+    check_range(key, static_cast<double>(v));
+    return v;
+  }
+  double get_real(const std::string& key) const {
+    double v = 0;
+    const std::string text = scalar_text(key);
+    if (!parse::real(text, v)) fail(key, "expected a number, got '" + text + "'");
+    check_range(key, v);
+    return v;
+  }
+  bool get_bool(const std::string& key) const {
+    bool v = false;
+    const std::string text = scalar_text(key);
+    if (!parse::boolean(text, v)) fail(key, "expected true or false, got '" + text + "'");
+    return v;
+  }
+  std::string get_string(const std::string& key) const {
+    const std::string text = scalar_text(key);
+    const ParamDef* def = find(key);
+    if (def && !def->choices.empty() && !in_choices(def->choices, text))
+      fail(key, "expected one of " + def->choices + ", got '" + text + "'");
+    return text;
+  }
+  std::vector<long long> get_int_list(const std::string& key) const {
+    std::vector<long long> out;
+    for (const auto& item : list_text(key)) {
+      long long v = 0;
+      if (!parse::integer(item, v)) fail(key, "expected a list of integers, got item '" + item + "'");
+      check_range(key, static_cast<double>(v));
+      out.push_back(v);
+    }
+    return out;
+  }
+  std::vector<double> get_real_list(const std::string& key) const {
+    std::vector<double> out;
+    for (const auto& item : list_text(key)) {
+      double v = 0;
+      if (!parse::real(item, v)) fail(key, "expected a list of numbers, got item '" + item + "'");
+      check_range(key, v);
+      out.push_back(v);
+    }
+    return out;
+  }
+  std::vector<std::string> get_string_list(const std::string& key) const {
+    return list_text(key);
+  }
+  // The raw subtree (NULL when absent); for TX_PARAM_NODE parameters.
+  const tx_param_node* node(const std::string& key) const { return raw(key); }
+  const tx_param_node* root() const { return node_; }
+  const tx_params_api* api() const { return api_; }
+
+  // "file:line:col: path.key" for messages about `key`.
+  std::string where(const std::string& key) const {
+    const tx_param_node* n = raw(key);
+    std::string loc, path;
+    if (api_ && n) {
+      loc = api_->location(n);
+      path = api_->path(n);
+    } else if (api_ && node_) {
+      loc = api_->location(node_);
+      path = api_->path(node_);
+      path = path.empty() ? key : path + "." + key;
+    } else {
+      path = key;
+    }
+    return loc.empty() ? path : loc + ": " + path;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+    throw ParameterError(where(key) + ": " + why);
+  }
+
+ private:
+  const tx_param_node* raw(const std::string& key) const {
+    if (!api_ || !node_) return nullptr;
+    return api_->get(node_, key.c_str());
+  }
+  const ParamDef* find(const std::string& key) const {
+    if (!schema_) return nullptr;
+    for (const auto& d : *schema_)
+      if (d.name == key) return &d;
+    return nullptr;
+  }
+  const ParamDef& def_or_throw(const std::string& key) const {
+    const ParamDef* d = find(key);
+    if (!d) throw Error(TX_ERR_INTERNAL, "plugin bug: parameter '" + key + "' is read but not in its schema");
+    return *d;
+  }
+  std::string scalar_text(const std::string& key) const {
+    const tx_param_node* n = raw(key);
+    if (n) {
+      if (api_->type(n) != TX_NODE_SCALAR) fail(key, "expected a scalar value");
+      return api_->scalar(n);
+    }
+    const ParamDef& d = def_or_throw(key);
+    if (d.required) fail(key, "missing required parameter");
+    return d.default_value;
+  }
+  std::vector<std::string> list_text(const std::string& key) const {
+    const tx_param_node* n = raw(key);
+    std::vector<std::string> out;
+    if (n) {
+      if (api_->type(n) == TX_NODE_SCALAR) {  // a single value is a list of one
+        out.emplace_back(api_->scalar(n));
+        return out;
+      }
+      if (api_->type(n) != TX_NODE_LIST) fail(key, "expected a list");
+      for (size_t i = 0; i < api_->size(n); ++i) {
+        const tx_param_node* item = api_->at(n, i);
+        if (api_->type(item) != TX_NODE_SCALAR) fail(key, "expected a list of scalars");
+        out.emplace_back(api_->scalar(item));
+      }
+      return out;
+    }
+    const ParamDef& d = def_or_throw(key);
+    if (d.required) fail(key, "missing required parameter");
+    return parse::flow_list(d.default_value);
+  }
+  void check_range(const std::string& key, double v) const {
+    const ParamDef* d = find(key);
+    if (!d) return;
+    std::ostringstream why;
+    if (d->has_min && v < d->min) why << "value " << v << " is below the minimum " << d->min;
+    else if (d->has_max && v > d->max) why << "value " << v << " is above the maximum " << d->max;
+    else return;
+    fail(key, why.str());
+  }
+  static bool in_choices(const std::string& choices, const std::string& v) {
+    std::stringstream ss(choices);
+    std::string c;
+    while (std::getline(ss, c, '|'))
+      if (c == v) return true;
+    return false;
+  }
+
+  const tx_params_api* api_ = nullptr;
+  const tx_param_node* node_ = nullptr;
+  const std::vector<ParamDef>* schema_ = nullptr;
+};
+
+// Validates a parameter map against a schema: unknown keys, types, ranges,
+// choices, required keys. The host calls this before create(); plugins get the
+// same checks again through Params. Throws ParameterError naming the key.
+inline void validate_params(const tx_params_api* api, const tx_param_node* map,
+                            const std::vector<ParamDef>& schema,
+                            const std::string& plugin_name) {
+  Params reader(api, map, &schema);
+  if (api && map) {
+    const tx_node_type t = api->type(map);
+    if (t != TX_NODE_MAP && t != TX_NODE_NULL)
+      throw ParameterError(std::string(api->location(map)) + ": " + api->path(map) +
+                           ": parameters of '" + plugin_name + "' must be a map");
+    for (size_t i = 0; t == TX_NODE_MAP && i < api->size(map); ++i) {
+      const std::string key = api->key_at(map, i);
+      bool known = false;
+      for (const auto& d : schema) known = known || d.name == key;
+      if (!known) {
+        std::string names;
+        for (const auto& d : schema) names += (names.empty() ? "" : ", ") + d.name;
+        reader.fail(key, "unknown parameter of '" + plugin_name + "' (known: " +
+                             (names.empty() ? "none" : names) + ")");
+      }
+    }
+  }
+  for (const auto& d : schema) {
+    if (d.required && !reader.has(d.name)) reader.fail(d.name, "missing required parameter of '" + plugin_name + "'");
+    switch (d.type) {
+      case TX_PARAM_INT: reader.get_int(d.name); break;
+      case TX_PARAM_REAL: reader.get_real(d.name); break;
+      case TX_PARAM_BOOL: reader.get_bool(d.name); break;
+      case TX_PARAM_STRING: reader.get_string(d.name); break;
+      case TX_PARAM_INT_LIST: reader.get_int_list(d.name); break;
+      case TX_PARAM_REAL_LIST: reader.get_real_list(d.name); break;
+      case TX_PARAM_STRING_LIST: reader.get_string_list(d.name); break;
+      case TX_PARAM_NODE: break;
+    }
+  }
+}
+
+}  // namespace tx
