@@ -1,6 +1,12 @@
 add_library(texplore_core STATIC
   src/param_tree.cpp
   src/runtime.cpp
+  src/config.cpp
+  src/compose.cpp
+  src/runner.cpp
+  src/sequential_architecture.cpp
+  src/rtmba_architecture.cpp
+  src/results.cpp
 )
 add_library(TexploreSDK::core ALIAS texplore_core)
 target_include_directories(texplore_core PUBLIC

@@ -1,1 +1,3 @@
 # One line per plugin folder.
+add_subdirectory(greedy)
+add_subdirectory(epsilon_greedy)

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "texplore/abi.h"
+#include "texplore/sdk/discretize.hpp"
 #include "texplore/sdk/error.hpp"
 #include "texplore/sdk/handles.hpp"
 #include "texplore/sdk/params.hpp"

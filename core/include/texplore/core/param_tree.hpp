@@ -15,7 +15,9 @@ class Node;
 
 namespace texplore {
 
-class ParamNode {
+// Always held by shared_ptr (make_shared), so a raw tx_param_node* handed back
+// by a plugin can be turned into an owning reference again.
+class ParamNode : public std::enable_shared_from_this<ParamNode> {
  public:
   tx_node_type type = TX_NODE_NULL;
   std::string scalar;    // for scalars

@@ -1,0 +1,70 @@
+// YAML composition: one file names the environment, the agent's model,
+// planner and explorer with their parameters, the architecture and the
+// experiment. Every error names the file, the line and what was expected.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texplore/core/param_tree.hpp"
+
+namespace texplore {
+
+struct PluginChoice {
+  std::string name;
+  std::string file;                          // explicit .so path, or ""
+  std::shared_ptr<const ParamNode> params;   // the `params:` map (maybe null node)
+  std::string location;                      // where it was chosen
+  std::string path;                          // e.g. "agent.model"
+};
+
+enum class ArchitectureType { sequential, rtmba };
+
+struct ArchitectureConfig {
+  ArchitectureType type = ArchitectureType::sequential;
+  // Deterministic: a fixed planning budget per step and a virtual clock, so a
+  // run repeats bit for bit for its seed. Otherwise planning is timed.
+  bool deterministic = true;
+  uint64_t rollouts_per_step = 1000;  // planning budget per step (deterministic)
+  double planning_time = 0.1;         // seconds per step (sequential, timed)
+  double action_rate_hz = 0;          // rtmba; 0 = the env's natural rate (or 10)
+  uint32_t planning_threads = 1;      // rtmba: threads on the planning arena
+  double planning_slice = 0.002;      // rtmba: seconds per planning task
+};
+
+struct ExperimentConfig {
+  uint32_t trials = 1;
+  uint32_t episodes = 10;
+  uint32_t max_steps = 0;  // 0 = the env's own cap, else 1000
+  uint64_t seed = 1;
+  std::string output;      // folder; default results/<name>
+  bool seed_experiences = true;
+};
+
+struct Config {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::vector<std::string> plugin_paths;  // resolved relative to the file
+  std::vector<std::string> plugin_files;
+  PluginChoice env, model, planner, explorer;
+  uint32_t history = 0;  // k, the number of past actions the agent keeps
+  ArchitectureConfig architecture;
+  ExperimentConfig experiment;
+  std::shared_ptr<const ParamNode> root;
+};
+
+// Reads and validates the structure of an experiment file (plugin parameters
+// are validated later, against each plugin's schema, by `check`/`run`).
+// Throws tx::Error: "FILE:LINE:COL: path: cause".
+Config load_config(const std::string& file);
+Config parse_config(const std::string& text, const std::string& origin);
+
+class Runtime;
+// The configuration as YAML with every default filled in (plugin parameter
+// defaults too, when `runtime` knows the plugins).
+std::string resolved_config_yaml(const Config& config, const Runtime* runtime);
+
+}  // namespace texplore

@@ -1,0 +1,71 @@
+// Runs an agent composed from a Config: the sequential architecture (book
+// Algorithm 3.1) and RTMBA (Algorithm A.1) on TBB, per trial, recording the
+// per-episode figures the outputs report.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "texplore/core/config.hpp"
+#include "texplore/core/runtime.hpp"
+#include "texplore/sdk/handles.hpp"
+#include "texplore/sdk/spec.hpp"
+
+namespace texplore {
+
+struct EpisodeRecord {
+  uint32_t trial = 0;
+  uint32_t episode = 0;
+  double episode_return = 0;
+  uint32_t steps = 0;
+  bool terminated = false;
+  double wall_time_s = 0;
+  double latency_median_us = 0, latency_p99_us = 0, latency_max_us = 0;
+  uint64_t rollouts = 0;
+  uint64_t model_updates = 0;
+  uint64_t deadline_misses = 0;
+};
+
+struct TrialResult {
+  uint32_t trial = 0;
+  uint64_t seed = 0;
+  bool failed = false;
+  std::string error;
+  std::vector<EpisodeRecord> episodes;
+};
+
+// Everything one trial creates, through the real ABI.
+struct Agent {
+  tx::Object env, model, planner, explorer;
+  tx::EnvSpec spec;
+  tx::EnvSpecMirror spec_c;
+};
+
+// Creates env, model, planner and explorer for one trial. Throws tx::Error
+// with the file/line of the offending part of the configuration.
+Agent compose(Runtime& runtime, const Config& config, uint64_t trial_seed);
+
+// Loads the plugin folders and files the configuration names.
+void load_config_plugins(Runtime& runtime, const Config& config);
+
+// The seed of trial `trial` of an experiment.
+uint64_t trial_seed(const Config& config, uint32_t trial);
+
+using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
+
+// Runs one trial. Plugin failures during the run are caught and reported in
+// TrialResult::failed/error (the episodes finished so far are kept).
+// `stop` (may be null) ends the trial early between steps.
+TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
+                      const EpisodeCallback& on_episode, const std::atomic<bool>* stop);
+
+// Latency summary helpers.
+struct LatencySummary {
+  double median_us = 0, p99_us = 0, max_us = 0;
+};
+LatencySummary summarize_latencies(std::vector<double>& latencies_us);
+
+}  // namespace texplore

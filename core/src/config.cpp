@@ -1,0 +1,265 @@
+#include "texplore/core/config.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "texplore/sdk/error.hpp"
+#include "texplore/core/runtime.hpp"
+#include "texplore/sdk/params.hpp"
+
+namespace fs = std::filesystem;
+
+namespace texplore {
+namespace {
+
+[[noreturn]] void fail(const ParamNode& n, const std::string& why) {
+  throw tx::ParameterError(n.location + ": " + (n.path.empty() ? "document" : n.path) + ": " + why);
+}
+
+void allow_keys(const ParamNode& map, const std::vector<std::string>& allowed) {
+  if (map.type == TX_NODE_NULL) return;
+  if (map.type != TX_NODE_MAP) fail(map, "expected a map");
+  for (size_t i = 0; i < map.keys.size(); ++i) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == map.keys[i];
+    if (!ok) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(*map.items[i], "unknown key '" + map.keys[i] + "' (expected one of: " + list + ")");
+    }
+  }
+}
+
+const ParamNode* child(const ParamNode& map, const std::string& key) {
+  return map.type == TX_NODE_MAP ? map.get(key) : nullptr;
+}
+
+const ParamNode& require(const ParamNode& map, const std::string& key) {
+  const ParamNode* c = child(map, key);
+  if (!c || c->type == TX_NODE_NULL) {
+    ParamNode where = map;
+    where.path = map.path.empty() ? key : map.path + "." + key;
+    fail(where, "missing required key '" + key + "'");
+  }
+  return *c;
+}
+
+std::string scalar(const ParamNode& n, const std::string& what) {
+  if (n.type != TX_NODE_SCALAR) fail(n, "expected " + what);
+  return n.scalar;
+}
+
+template <class T>
+T get_uint(const ParamNode& map, const std::string& key, T def, long long min, long long max) {
+  const ParamNode* c = child(map, key);
+  if (!c) return def;
+  long long v = 0;
+  if (!tx::parse::integer(scalar(*c, "an integer"), v)) fail(*c, "expected an integer, got '" + c->scalar + "'");
+  if (v < min || v > max)
+    fail(*c, "value " + std::to_string(v) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return static_cast<T>(v);
+}
+
+double get_real(const ParamNode& map, const std::string& key, double def, double min, double max) {
+  const ParamNode* c = child(map, key);
+  if (!c) return def;
+  double v = 0;
+  if (!tx::parse::real(scalar(*c, "a number"), v)) fail(*c, "expected a number, got '" + c->scalar + "'");
+  if (v < min || v > max) {
+    std::ostringstream os;
+    os << "value " << v << " is outside [" << min << ", " << max << "]";
+    fail(*c, os.str());
+  }
+  return v;
+}
+
+bool get_bool(const ParamNode& map, const std::string& key, bool def) {
+  const ParamNode* c = child(map, key);
+  if (!c) return def;
+  bool v = false;
+  if (!tx::parse::boolean(scalar(*c, "true or false"), v)) fail(*c, "expected true or false, got '" + c->scalar + "'");
+  return v;
+}
+
+std::string get_string(const ParamNode& map, const std::string& key, const std::string& def) {
+  const ParamNode* c = child(map, key);
+  if (!c) return def;
+  return scalar(*c, "a string");
+}
+
+std::string resolve_path(const std::string& p, const std::string& config_file) {
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  return (fs::path(config_file).parent_path() / p).lexically_normal().string();
+}
+
+PluginChoice plugin_choice(const ParamNode& node, const std::string& config_file) {
+  PluginChoice c;
+  c.location = node.location;
+  c.path = node.path;
+  if (node.type == TX_NODE_SCALAR) {
+    c.name = node.scalar;
+    auto empty = std::make_shared<ParamNode>();
+    empty->type = TX_NODE_MAP;
+    empty->location = node.location;
+    empty->path = node.path + ".params";
+    c.params = empty;
+    return c;
+  }
+  if (node.type != TX_NODE_MAP) fail(node, "expected a plugin name or a map with name and params");
+  allow_keys(node, {"name", "params", "file"});
+  c.name = scalar(require(node, "name"), "a plugin name");
+  if (const ParamNode* f = child(node, "file")) c.file = resolve_path(scalar(*f, "a file path"), config_file);
+  if (const ParamNode* p = child(node, "params")) {
+    if (p->type != TX_NODE_MAP && p->type != TX_NODE_NULL) fail(*p, "expected a map of parameters");
+    c.params = p->shared_from_this();
+  } else {
+    auto empty = std::make_shared<ParamNode>();
+    empty->type = TX_NODE_MAP;
+    empty->location = node.location;
+    empty->path = node.path + ".params";
+    c.params = empty;
+  }
+  return c;
+}
+
+std::vector<std::string> string_list(const ParamNode& map, const std::string& key) {
+  std::vector<std::string> out;
+  const ParamNode* c = child(map, key);
+  if (!c) return out;
+  if (c->type == TX_NODE_SCALAR) return {c->scalar};
+  if (c->type != TX_NODE_LIST) fail(*c, "expected a list of strings");
+  for (const auto& item : c->items) out.push_back(scalar(*item, "a string"));
+  return out;
+}
+
+Config build(std::shared_ptr<const ParamNode> root, const std::string& file) {
+  Config cfg;
+  cfg.file = file;
+  cfg.root = root;
+  const ParamNode& r = *root;
+  if (r.type != TX_NODE_MAP) fail(r, "an experiment file must be a map (env, agent, architecture, experiment)");
+  allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment"});
+  cfg.name = get_string(r, "name", fs::path(file).stem().string());
+  cfg.description = get_string(r, "description", "");
+
+  if (const ParamNode* p = child(r, "plugins")) {
+    allow_keys(*p, {"paths", "files"});
+    for (const auto& s : string_list(*p, "paths")) cfg.plugin_paths.push_back(resolve_path(s, file));
+    for (const auto& s : string_list(*p, "files")) cfg.plugin_files.push_back(resolve_path(s, file));
+  }
+
+  cfg.env = plugin_choice(require(r, "env"), file);
+  const ParamNode& agent = require(r, "agent");
+  allow_keys(agent, {"history", "model", "planner", "explorer"});
+  cfg.history = get_uint<uint32_t>(agent, "history", 0, 0, 16);
+  cfg.model = plugin_choice(require(agent, "model"), file);
+  cfg.planner = plugin_choice(require(agent, "planner"), file);
+  if (const ParamNode* e = child(agent, "explorer")) cfg.explorer = plugin_choice(*e, file);
+  else {
+    cfg.explorer.name = "greedy";
+    auto empty = std::make_shared<ParamNode>();
+    empty->type = TX_NODE_MAP;
+    empty->location = agent.location;
+    empty->path = "agent.explorer.params";
+    cfg.explorer.params = empty;
+    cfg.explorer.location = agent.location;
+    cfg.explorer.path = "agent.explorer";
+  }
+
+  ArchitectureConfig& a = cfg.architecture;
+  if (const ParamNode* arch = child(r, "architecture")) {
+    allow_keys(*arch, {"type", "deterministic", "rollouts_per_step", "planning_time", "action_rate_hz",
+                       "planning_threads", "planning_slice"});
+    const std::string type = get_string(*arch, "type", "sequential");
+    if (type == "sequential") a.type = ArchitectureType::sequential;
+    else if (type == "rtmba") a.type = ArchitectureType::rtmba;
+    else fail(*child(*arch, "type"), "expected sequential or rtmba, got '" + type + "'");
+    a.deterministic = get_bool(*arch, "deterministic", a.deterministic);
+    a.rollouts_per_step = get_uint<uint64_t>(*arch, "rollouts_per_step", a.rollouts_per_step, 1, 100000000);
+    a.planning_time = get_real(*arch, "planning_time", a.planning_time, 1e-6, 3600);
+    a.action_rate_hz = get_real(*arch, "action_rate_hz", a.action_rate_hz, 0, 10000);
+    a.planning_threads = get_uint<uint32_t>(*arch, "planning_threads", a.planning_threads, 1, 256);
+    a.planning_slice = get_real(*arch, "planning_slice", a.planning_slice, 1e-5, 1.0);
+  }
+
+  ExperimentConfig& x = cfg.experiment;
+  if (const ParamNode* ex = child(r, "experiment")) {
+    allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences"});
+    x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, 100000);
+    x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, 100000000);
+    x.max_steps = get_uint<uint32_t>(*ex, "max_steps", x.max_steps, 0, 100000000);
+    x.seed = get_uint<uint64_t>(*ex, "seed", x.seed, 0, (1LL << 62));
+    x.output = get_string(*ex, "output", "");
+    x.seed_experiences = get_bool(*ex, "seed_experiences", x.seed_experiences);
+  }
+  if (x.output.empty()) x.output = "results/" + cfg.name;
+  return cfg;
+}
+
+}  // namespace
+
+Config parse_config(const std::string& text, const std::string& origin) {
+  return build(parse_param_text(text, origin), origin);
+}
+
+Config load_config(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot open experiment file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (ss.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw tx::ParameterError(file + ": the experiment file is empty");
+  return parse_config(ss.str(), file);
+}
+
+std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
+  std::ostringstream os;
+  // Explicit values first, then every schema default the file left out.
+  auto params = [&](const PluginChoice& p) {
+    ParamNode m;
+    m.type = TX_NODE_MAP;
+    if (p.params && p.params->type == TX_NODE_MAP) m = *p.params;
+    const PluginInfo* info = runtime ? runtime->find(p.name) : nullptr;
+    if (info) {
+      for (const auto& d : info->params) {
+        if (m.get(d.name) || d.required) continue;
+        auto v = parse_param_text(d.default_value.empty() ? "\"\"" : d.default_value, "default");
+        m.keys.push_back(d.name);
+        m.items.push_back(v);
+      }
+    }
+    return to_yaml_text(m);
+  };
+  auto plugin = [&](const char* key, const PluginChoice& p, const char* indent) {
+    os << indent << key << ":\n" << indent << "  name: " << p.name << "\n";
+    if (!p.file.empty()) os << indent << "  file: " << p.file << "\n";
+    os << indent << "  params: " << params(p) << "\n";
+  };
+  os << "name: " << c.name << "\n";
+  if (!c.description.empty()) {
+    ParamNode d;
+    d.type = TX_NODE_SCALAR;
+    d.scalar = c.description;
+    os << "description: " << to_yaml_text(d) << "\n";
+  }
+  plugin("env", c.env, "");
+  os << "agent:\n  history: " << c.history << "\n";
+  plugin("model", c.model, "  ");
+  plugin("planner", c.planner, "  ");
+  plugin("explorer", c.explorer, "  ");
+  const auto& a = c.architecture;
+  os << "architecture:\n  type: " << (a.type == ArchitectureType::rtmba ? "rtmba" : "sequential")
+     << "\n  deterministic: " << (a.deterministic ? "true" : "false")
+     << "\n  rollouts_per_step: " << a.rollouts_per_step << "\n  planning_time: " << a.planning_time
+     << "\n  action_rate_hz: " << a.action_rate_hz << "\n  planning_threads: " << a.planning_threads
+     << "\n  planning_slice: " << a.planning_slice << "\n";
+  const auto& x = c.experiment;
+  os << "experiment:\n  trials: " << x.trials << "\n  episodes: " << x.episodes
+     << "\n  max_steps: " << x.max_steps << "\n  seed: " << x.seed << "\n  output: " << x.output
+     << "\n  seed_experiences: " << (x.seed_experiences ? "true" : "false") << "\n";
+  return os.str();
+}
+
+}  // namespace texplore

@@ -1,0 +1,304 @@
+// RTMBA, the book's Algorithm A.1: acting, model learning and planning in
+// parallel. The act loop runs on its own thread at the action rate and never
+// waits for a model update or a rollout: it reads the planner's current
+// values and returns. Model learning updates a copy of the model and swaps it
+// in (line 15-19); planning runs short slices of rollouts from the agent's
+// latest state on a TBB task arena (line 22-25).
+//
+// oneTBB 2021.8 does not preempt running tasks, so the act loop is a plain
+// thread, TBB's parallelism is capped to the planning threads, and planning
+// is cut into slices of `planning_slice` seconds that check the stop flag.
+//
+// Deterministic mode keeps the same three activities but runs them in a
+// fixed order on one thread (update the copy and swap, a fixed number of
+// rollouts, act), with the virtual clock: it repeats bit for bit for a seed.
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
+
+#include <algorithm>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "trial_context.hpp"
+
+namespace texplore::detail {
+namespace {
+
+class SharedModel {
+ public:
+  explicit SharedModel(tx::Object model) : current_(std::make_shared<tx::Object>(std::move(model))) {}
+  std::shared_ptr<const tx::Object> get() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return current_;
+  }
+  void set(std::shared_ptr<const tx::Object> m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    current_ = std::move(m);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::shared_ptr<const tx::Object> current_;
+};
+
+// agentState of Table 3.1: where planning rollouts start from.
+class AgentState {
+ public:
+  void set(const std::vector<double>& s, const std::vector<uint32_t>& h) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s_ = s;
+    h_ = h;
+  }
+  void get(std::vector<double>& s, std::vector<uint32_t>& h) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s = s_;
+    h = h_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<double> s_;
+  std::vector<uint32_t> h_;
+};
+
+// updateList of Table 3.1.
+class UpdateList {
+ public:
+  void push(tx::Experience e) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      list_.push_back(std::move(e));
+    }
+    cv_.notify_one();
+  }
+  // Waits for experiences (or stop); returns them all.
+  std::vector<tx::Experience> take(const std::atomic<bool>& stop) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [&] { return !list_.empty() || stop.load(); });
+    std::vector<tx::Experience> out;
+    out.swap(list_);
+    return out;
+  }
+  void wake() { cv_.notify_all(); }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<tx::Experience> list_;
+};
+
+struct Background {
+  SharedModel model;
+  AgentState state;
+  UpdateList updates;
+  std::atomic<bool> stop{false};
+  std::atomic<uint64_t> rollouts{0};
+  std::atomic<uint64_t> model_updates{0};
+  std::mutex error_mutex;
+  std::string error;
+
+  explicit Background(tx::Object m) : model(std::move(m)) {}
+  void fail(const std::string& what) {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (error.empty()) error = what;
+    stop.store(true);
+    updates.wake();
+  }
+};
+
+}  // namespace
+
+void run_rtmba(TrialContext& ctx, TrialResult& result) {
+  const auto& arch = ctx.config.architecture;
+  const uint32_t n = ctx.agent.spec.num_features();
+  const uint64_t period_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
+  const tx_object* explorer_obj = ctx.agent.explorer.c();
+  Background bg(std::move(ctx.agent.model));
+
+  // Alg. A.1 lines 15-19, one batch of experiences.
+  auto learn = [&](const std::vector<tx::Experience>& batch) {
+    auto copy = std::make_shared<tx::Object>(*bg.model.get());  // line 15: tmpModel <- M.COPY
+    tx::ModelRef(*copy).update(batch);                           // line 16
+    ctx.planner.model_changed();                                 // line 18: UCT-RESET
+    bg.model.set(std::move(copy));                               // line 19: swap
+    bg.model_updates.fetch_add(1);
+  };
+
+  const auto seeds = ctx.seed_experiences();
+  if (!seeds.empty()) learn(seeds);
+
+  std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
+  std::vector<uint32_t> h;
+  std::vector<double> latencies;
+
+  if (arch.deterministic) {
+    for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped(); ++ep) {
+      EpisodeRecord rec;
+      rec.trial = ctx.trial;
+      rec.episode = ep;
+      const auto t0 = std::chrono::steady_clock::now();
+      const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
+      ctx.env.reset(ctx.episode_seed(ep), s.data());
+      h.clear();
+      latencies.clear();
+      for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped(); ++step) {
+        auto m = bg.model.get();
+        bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, s.data(), h.data(),
+                                        static_cast<uint32_t>(h.size()), arch.rollouts_per_step, 0, ctx.rng);
+        const auto a0 = std::chrono::steady_clock::now();
+        const uint32_t a = ctx.choose(s, h, q);
+        latencies.push_back(seconds_since(a0) * 1e6);
+        const tx::StepResult r = ctx.env.step(a, s_next.data());
+        rec.episode_return += r.reward;
+        ++rec.steps;
+        learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}});
+        ctx.push_history(h, a);
+        s.swap(s_next);
+        ctx.runtime.advance_virtual_clock(period_ns);
+        if (r.terminated || r.truncated) {
+          rec.terminated = r.terminated;
+          break;
+        }
+      }
+      ctx.explorer.episode_end(rec.episode_return);
+      const LatencySummary lat = summarize_latencies(latencies);
+      rec.latency_median_us = lat.median_us;
+      rec.latency_p99_us = lat.p99_us;
+      rec.latency_max_us = lat.max_us;
+      rec.rollouts = bg.rollouts.load() - rollouts0;
+      rec.model_updates = bg.model_updates.load() - updates0;
+      rec.wall_time_s = seconds_since(t0);
+      result.episodes.push_back(rec);
+      if (ctx.on_episode) ctx.on_episode(rec);
+    }
+    return;
+  }
+
+  // ---- real time -----------------------------------------------------------
+  ctx.env.reset(ctx.episode_seed(0), s.data());
+  bg.state.set(s, h);
+
+  // Model learning thread (Alg. A.1 lines 10-21).
+  std::thread model_thread([&] {
+    try {
+      while (!bg.stop.load()) {
+        auto batch = bg.updates.take(bg.stop);
+        if (batch.empty()) continue;
+        learn(batch);
+      }
+    } catch (const std::exception& e) {
+      bg.fail(std::string("model learning: ") + e.what());
+    }
+  });
+
+  // Planning slices on their own arena (lines 22-26). Each slice re-enqueues
+  // itself until stop; nothing ever blocks the act thread.
+  const int threads = static_cast<int>(arch.planning_threads);
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(threads) + 1);
+  // One slot is reserved for this thread, which only joins to start and stop
+  // the slices; `threads` workers run them.
+  tbb::task_arena arena(threads + 1, 1);
+  tbb::task_group slices;
+  const uint64_t slice_ns = static_cast<uint64_t>(arch.planning_slice * 1e9);
+  std::function<void(uint64_t)> slice = [&](uint64_t stream) {
+    if (bg.stop.load()) return;
+    try {
+      thread_local std::vector<double> ps;
+      thread_local std::vector<uint32_t> ph;
+      bg.state.get(ps, ph);
+      auto m = bg.model.get();
+      tx::Rng rng(ctx.seed, 100 + stream);
+      bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, ps.data(), ph.data(),
+                                      static_cast<uint32_t>(ph.size()), 0,
+                                      ctx.runtime.now_ns() + slice_ns, rng);
+    } catch (const std::exception& e) {
+      bg.fail(std::string("planning: ") + e.what());
+      return;
+    }
+    slices.run([&slice, stream] { slice(stream + 1000003); });
+  };
+  arena.execute([&] {
+    for (int i = 0; i < threads; ++i) slices.run([&slice, i] { slice(static_cast<uint64_t>(i)); });
+  });
+
+  // The act thread (lines 27-41) is this one.
+  const bool realtime_env = ctx.env.has_realtime();
+  uint64_t tick = 0;
+  uint32_t applied = 0;
+  try {
+    for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped() && !bg.stop.load(); ++ep) {
+      EpisodeRecord rec;
+      rec.trial = ctx.trial;
+      rec.episode = ep;
+      const auto t0 = std::chrono::steady_clock::now();
+      const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
+      if (ep > 0) ctx.env.reset(ctx.episode_seed(ep), s.data());
+      h.clear();
+      bg.state.set(s, h);
+      latencies.clear();
+      if (realtime_env) ctx.env.realtime_start();
+      auto next = std::chrono::steady_clock::now();
+      for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped() && !bg.stop.load(); ++step) {
+        const auto a0 = std::chrono::steady_clock::now();
+        const uint32_t a = ctx.choose(s, h, q);  // line 29-30
+        const double latency_us = seconds_since(a0) * 1e6;
+        latencies.push_back(latency_us);
+        if (latency_us * 1e3 > static_cast<double>(period_ns)) ++rec.deadline_misses;
+        tx::StepResult r;
+        uint32_t taken = a;
+        if (realtime_env) {
+          // The world advances on its own clock; our action applies at its next tick.
+          ctx.env.realtime_submit(a);
+          const uint64_t before = tick;
+          bool ticked = false;
+          while (!ticked && !bg.stop.load())
+            ticked = ctx.env.realtime_wait(10 * period_ns, tick, s_next.data(), r, applied);
+          if (!ticked) break;
+          if (tick > before + 1) rec.deadline_misses += tick - before - 1;
+          taken = applied;
+        } else {
+          r = ctx.env.step(a, s_next.data());  // line 31
+        }
+        rec.episode_return += r.reward;
+        ++rec.steps;
+        bg.updates.push(tx::Experience{s, h, taken, s_next, r.reward, r.terminated});  // line 33
+        ctx.push_history(h, taken);                                                       // lines 34-37
+        s.swap(s_next);                                                                   // line 38
+        bg.state.set(s, h);                                                               // line 39
+        if (r.terminated || r.truncated) {
+          rec.terminated = r.terminated;
+          break;
+        }
+        if (!realtime_env) {
+          next += std::chrono::nanoseconds(period_ns);
+          std::this_thread::sleep_until(next);
+        }
+      }
+      if (realtime_env) ctx.env.realtime_stop();
+      ctx.explorer.episode_end(rec.episode_return);
+      const LatencySummary lat = summarize_latencies(latencies);
+      rec.latency_median_us = lat.median_us;
+      rec.latency_p99_us = lat.p99_us;
+      rec.latency_max_us = lat.max_us;
+      rec.rollouts = bg.rollouts.load() - rollouts0;
+      rec.model_updates = bg.model_updates.load() - updates0;
+      rec.wall_time_s = seconds_since(t0);
+      result.episodes.push_back(rec);
+      if (ctx.on_episode) ctx.on_episode(rec);
+    }
+  } catch (const std::exception& e) {
+    bg.fail(e.what());
+  }
+
+  bg.stop.store(true);
+  bg.updates.wake();
+  model_thread.join();
+  arena.execute([&] { slices.wait(); });
+  if (!bg.error.empty()) throw tx::Error(TX_ERR_INTERNAL, bg.error);
+}
+
+}  // namespace texplore::detail

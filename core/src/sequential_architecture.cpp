@@ -1,0 +1,80 @@
+// The sequential model-based architecture of the book's Algorithm 3.1:
+// act, update the model with the experience, plan on the updated model.
+// In deterministic mode the planning budget is a fixed number of rollouts
+// and the host clock is virtual, so a run repeats bit for bit for its seed.
+#include <chrono>
+
+#include "trial_context.hpp"
+
+namespace texplore::detail {
+
+void run_sequential(TrialContext& ctx, TrialResult& result) {
+  const auto& arch = ctx.config.architecture;
+  const uint32_t n = ctx.agent.spec.num_features();
+  tx::ModelRef model(ctx.agent.model);
+  const tx_object* model_obj = ctx.agent.model.c();
+  const tx_object* explorer_obj = ctx.agent.explorer.c();
+  const uint64_t step_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
+
+  auto plan_from = [&](const std::vector<double>& s, const std::vector<uint32_t>& h) -> uint64_t {
+    uint64_t max_rollouts = 0, deadline = 0;
+    if (arch.deterministic) max_rollouts = arch.rollouts_per_step;
+    else deadline = ctx.runtime.now_ns() + static_cast<uint64_t>(arch.planning_time * 1e9);
+    return ctx.planner.plan(model_obj, explorer_obj, s.data(), h.data(), static_cast<uint32_t>(h.size()),
+                            max_rollouts, deadline, ctx.rng);
+  };
+
+  uint64_t updates = 0;
+  const auto seeds = ctx.seed_experiences();
+  if (!seeds.empty()) {
+    model.update(seeds);  // Sec. 4.2: seed transitions initialise the model
+    ctx.planner.model_changed();
+    ++updates;
+  }
+
+  std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
+  std::vector<uint32_t> h;
+  std::vector<double> latencies;
+  for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped(); ++ep) {
+    EpisodeRecord rec;
+    rec.trial = ctx.trial;
+    rec.episode = ep;
+    const auto t0 = std::chrono::steady_clock::now();
+    ctx.env.reset(ctx.episode_seed(ep), s.data());
+    h.clear();
+    latencies.clear();
+    rec.model_updates = updates;
+    updates = 0;
+    rec.rollouts += plan_from(s, h);
+    for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped(); ++step) {
+      const auto a0 = std::chrono::steady_clock::now();
+      const uint32_t a = ctx.choose(s, h, q);  // Alg. 3.1 line 6
+      latencies.push_back(seconds_since(a0) * 1e6);
+      const tx::StepResult r = ctx.env.step(a, s_next.data());  // line 7
+      rec.episode_return += r.reward;
+      ++rec.steps;
+      tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
+      model.update({e});  // line 8
+      ctx.planner.model_changed();
+      ++rec.model_updates;
+      ctx.push_history(h, a);
+      s.swap(s_next);  // line 10
+      if (arch.deterministic) ctx.runtime.advance_virtual_clock(step_ns);
+      if (r.terminated || r.truncated) {
+        rec.terminated = r.terminated;
+        break;
+      }
+      rec.rollouts += plan_from(s, h);  // line 9
+    }
+    ctx.explorer.episode_end(rec.episode_return);
+    const LatencySummary lat = summarize_latencies(latencies);
+    rec.latency_median_us = lat.median_us;
+    rec.latency_p99_us = lat.p99_us;
+    rec.latency_max_us = lat.max_us;
+    rec.wall_time_s = seconds_since(t0);
+    result.episodes.push_back(rec);
+    if (ctx.on_episode) ctx.on_episode(rec);
+  }
+}
+
+}  // namespace texplore::detail

@@ -1,0 +1,79 @@
+// Internal: what both architectures share while running one trial.
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "texplore/core/runner.hpp"
+#include "texplore/sdk/rng.hpp"
+
+namespace texplore::detail {
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct TrialContext {
+  Runtime& runtime;
+  const Config& config;
+  uint32_t trial;
+  uint64_t seed;
+  Agent agent;
+  tx::EnvRef env;
+  tx::ExplorerRef explorer;
+  tx::PlannerRef planner;
+  tx::Rng rng;  // the agent's own stream: action choice and planning
+  uint32_t max_steps;
+  double action_rate_hz;
+  const EpisodeCallback& on_episode;
+  const std::atomic<bool>* stop;
+
+  TrialContext(Runtime& rt, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
+               const std::atomic<bool>* stop_flag)
+      : runtime(rt), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(rt, cfg, seed)),
+        env(agent.env), explorer(agent.explorer), planner(agent.planner), rng(seed, 5),
+        on_episode(cb), stop(stop_flag) {
+    max_steps = cfg.experiment.max_steps ? cfg.experiment.max_steps
+                                         : (agent.spec.max_steps ? agent.spec.max_steps : 1000);
+    action_rate_hz = cfg.architecture.action_rate_hz > 0 ? cfg.architecture.action_rate_hz
+                     : agent.spec.action_rate_hz > 0     ? agent.spec.action_rate_hz
+                                                         : 10.0;
+  }
+
+  bool stopped() const { return stop && stop->load(std::memory_order_relaxed); }
+  uint64_t episode_seed(uint32_t episode) const { return tx::derive_seed(seed, 1000 + episode); }
+
+  std::vector<tx::Experience> seed_experiences() const {
+    if (!config.experiment.seed_experiences) return {};
+    return env.seed_experiences(agent.spec.num_features());
+  }
+
+  // Explorer's choice from the planner's values, range-checked: a bad index is
+  // the explorer's bug and must not reach the environment.
+  uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, std::vector<double>& q) {
+    planner.action_values(s.data(), h.data(), static_cast<uint32_t>(h.size()), q.data());
+    const uint32_t a = explorer.choose(s.data(), q.data(), agent.spec.num_actions(), rng);
+    if (a >= agent.spec.num_actions())
+      throw tx::Error(TX_ERR_INVALID_ARGUMENT,
+                      config.explorer.location + ": " + config.explorer.path + ": explorer '" +
+                          config.explorer.name + "' returned action " + std::to_string(a) + ", but env '" +
+                          agent.spec.name + "' has " + std::to_string(agent.spec.num_actions()) +
+                          " actions (0.." + std::to_string(agent.spec.num_actions() - 1) + ")");
+    return a;
+  }
+
+  void push_history(std::vector<uint32_t>& h, uint32_t a) const {
+    if (config.history == 0) return;
+    h.insert(h.begin(), a);
+    if (h.size() > config.history) h.pop_back();
+  }
+};
+
+// Runs `episodes` with the sequential architecture (Alg. 3.1).
+void run_sequential(TrialContext& ctx, TrialResult& result);
+// Runs them with RTMBA (Alg. A.1).
+void run_rtmba(TrialContext& ctx, TrialResult& result);
+
+}  // namespace texplore::detail

@@ -1,0 +1,1 @@
+texplore_add_plugin(epsilon_greedy SOURCES epsilon_greedy.cpp)

@@ -1,0 +1,1 @@
+texplore_add_plugin(greedy SOURCES greedy.cpp)

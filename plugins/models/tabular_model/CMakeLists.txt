@@ -1,0 +1,1 @@
+texplore_add_plugin(tabular_model SOURCES tabular_model.cpp)

@@ -1,0 +1,1 @@
+texplore_add_plugin(value_iteration SOURCES value_iteration.cpp)

@@ -1,0 +1,197 @@
+// Exact planning by value iteration (Sutton and Barto 1998), the PLAN-POLICY
+// of the sequential architecture (book Algorithm 3.1, line 9) for R-MAX-like
+// agents. Plans over every discretized state and k-action history, using the
+// model's exact outcome distribution when it offers one, else `samples`
+// draws per state-action.
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include "texplore/sdk.hpp"
+
+namespace {
+
+class ValueIteration final : public tx::Planner {
+ public:
+  explicit ValueIteration(const tx::Context& ctx)
+      : spec_(ctx.env()), host_(ctx.host()), k_(ctx.history_length()) {
+    const auto& p = ctx.params();
+    const double g = p.get_real("gamma");
+    gamma_ = g > 0 ? g : spec_.discount;
+    epsilon_ = p.get_real("epsilon");
+    max_sweeps_ = static_cast<uint32_t>(p.get_int("max_sweeps"));
+    samples_ = static_cast<uint32_t>(p.get_int("samples"));
+    try {
+      disc_ = tx::Discretizer(spec_.features, p.get_int_list("nbins"));
+    } catch (const tx::InvalidArgument& e) {
+      p.fail("nbins", e.what());
+    }
+    const uint64_t na = spec_.actions.size();
+    histories_ = 1;
+    for (uint32_t i = 0; i < k_; ++i) histories_ *= (na + 1);
+    const uint64_t limit = static_cast<uint64_t>(p.get_int("max_states"));
+    const uint64_t cells = disc_.size();
+    if (cells == UINT64_MAX || cells > limit / histories_)
+      p.fail("max_states", "the discretized state-history space has more than " + std::to_string(limit) +
+                               " states; lower nbins or raise max_states");
+    states_ = cells * histories_;
+    q_.assign(states_ * na, 0.0);
+  }
+
+  static tx::Info info() {
+    return {"value_iteration", "1.0.0",
+            "Value iteration over every discretized state and k-action history: the exact planner "
+            "of the sequential architecture (Alg. 3.1). Each plan() call sweeps until the largest "
+            "value change is below epsilon or max_sweeps (or the budget's rollout count, read as "
+            "sweeps, or its deadline) is reached, warm-starting from the previous values. Uses "
+            "the model's exact distribution when offered, else averages `samples` draws. A "
+            "state-action the model cannot predict keeps value 0.",
+            {tx::param::real("gamma", "0", "Discount; 0 = the environment's discount.").range(0, 1),
+             tx::param::real("epsilon", "1e-4", "Stop sweeping when no value changes by more than this.")
+                 .at_least(0),
+             tx::param::integer("max_sweeps", "1000", "Upper bound on sweeps per plan() call.").at_least(1),
+             tx::param::integer("samples", "20",
+                                "Draws per state-action when the model offers no exact distribution.")
+                 .at_least(1),
+             tx::param::int_list("nbins", "[10]",
+                                 "Cells per feature (one value or one per feature); integer features "
+                                 "with at most that many values keep one cell per value.")
+                 .at_least(0),
+             tx::param::integer("max_states", "2000000",
+                                "Refuse discretizations with more state-histories than this.")
+                 .at_least(1)}};
+  }
+
+  std::unique_ptr<tx::Planner> clone() const override {
+    std::lock_guard<std::mutex> lock(q_mutex_);
+    return std::unique_ptr<tx::Planner>(new ValueIteration(*this));
+  }
+
+  uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double*, const uint32_t*,
+                uint32_t, const tx::Budget& budget, tx::Rng& rng) override {
+    std::lock_guard<std::mutex> plan_lock(plan_mutex_);  // sweeps are not parallel
+    const uint32_t n = spec_.num_features(), na = spec_.num_actions();
+    std::vector<double> q;
+    {
+      std::lock_guard<std::mutex> lock(q_mutex_);
+      q = q_;
+    }
+    std::vector<double> s(n), dist, next(n);
+    std::vector<uint32_t> h(k_);
+    uint32_t sweeps_allowed = max_sweeps_;
+    if (budget.max_rollouts) sweeps_allowed = static_cast<uint32_t>(std::min<uint64_t>(budget.max_rollouts, max_sweeps_));
+    uint64_t sweeps = 0;
+    for (; sweeps < sweeps_allowed; ++sweeps) {
+      if (budget.deadline_ns && host_.now_ns() >= budget.deadline_ns) break;
+      double delta = 0;
+      for (uint64_t idx = 0; idx < states_; ++idx) {
+        uint32_t hl = decode(idx, s.data(), h.data());
+        for (uint32_t a = 0; a < na; ++a) {
+          const double v = backup(model, explorer, s.data(), h.data(), hl, a, q, dist, next, rng);
+          double& cell = q[idx * na + a];
+          delta = std::max(delta, std::fabs(v - cell));
+          cell = v;
+        }
+      }
+      if (delta < epsilon_) {
+        ++sweeps;
+        break;
+      }
+    }
+    std::lock_guard<std::mutex> lock(q_mutex_);
+    q_.swap(q);
+    return sweeps;
+  }
+
+  void action_values(const double* state, const uint32_t* history, uint32_t history_length,
+                     double* values) const override {
+    const uint64_t idx = index(state, history, history_length);
+    const uint32_t na = spec_.num_actions();
+    std::lock_guard<std::mutex> lock(q_mutex_);
+    for (uint32_t a = 0; a < na; ++a) values[a] = q_[idx * na + a];
+  }
+
+ private:
+  ValueIteration(const ValueIteration& o)
+      : tx::Planner(o), spec_(o.spec_), host_(o.host_), k_(o.k_), gamma_(o.gamma_), epsilon_(o.epsilon_),
+        max_sweeps_(o.max_sweeps_), samples_(o.samples_), disc_(o.disc_), histories_(o.histories_),
+        states_(o.states_), q_(o.q_) {}
+
+  uint64_t index(const double* s, const uint32_t* h, uint32_t hl) const {
+    uint64_t hi = 0;
+    const uint64_t na = spec_.actions.size();
+    for (uint32_t i = 0; i < k_; ++i) hi = hi * (na + 1) + (i < hl ? h[i] + 1 : 0);
+    return disc_.index(s) * histories_ + hi;
+  }
+  // Representative state and history of a table index; returns the history length.
+  uint32_t decode(uint64_t idx, double* s, uint32_t* h) const {
+    uint64_t hi = idx % histories_;
+    disc_.state(idx / histories_, s);
+    const uint64_t na = spec_.actions.size();
+    uint32_t hl = k_;
+    for (uint32_t i = k_; i-- > 0;) {
+      const uint64_t d = hi % (na + 1);
+      hi /= (na + 1);
+      if (d == 0) hl = i;  // a gap: the history is shorter than i+1
+      else h[i] = static_cast<uint32_t>(d - 1);
+    }
+    return hl;
+  }
+  double state_value(const std::vector<double>& q, const double* s, const uint32_t* h, uint32_t hl) const {
+    const uint32_t na = spec_.num_actions();
+    const uint64_t idx = index(s, h, hl);
+    double best = q[idx * na];
+    for (uint32_t a = 1; a < na; ++a) best = std::max(best, q[idx * na + a]);
+    return best;
+  }
+  double backup(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* s, const uint32_t* h,
+                uint32_t hl, uint32_t a, const std::vector<double>& q, std::vector<double>& dist,
+                std::vector<double>& next, tx::Rng& rng) const {
+    const uint32_t n = spec_.num_features();
+    // History after taking a: a first, then the older ones, cut to k.
+    uint32_t h2[16];
+    uint32_t hl2 = 0;
+    if (k_ > 0) {
+      h2[hl2++] = a;
+      for (uint32_t i = 0; i < hl && hl2 < k_; ++i) h2[hl2++] = h[i];
+    }
+    const double bonus = explorer.has_bonus() ? explorer.planning_bonus(model.stats(s, h, hl, a)) : 0.0;
+    uint32_t count = 0;
+    if (model.distribution(s, h, hl, a, n, dist, count)) {
+      if (count == 0) return 0.0;
+      double v = 0;
+      for (uint32_t o = 0; o < count; ++o) {
+        const double* out = &dist[static_cast<size_t>(o) * (n + 3)];
+        const double future = out[2] > 0.5 ? 0.0 : state_value(q, out + 3, h2, hl2);
+        v += out[0] * (out[1] + gamma_ * future);
+      }
+      return v + bonus;
+    }
+    double total = 0;
+    uint32_t known = 0;
+    for (uint32_t i = 0; i < samples_; ++i) {
+      double r = 0;
+      bool terminal = false;
+      if (!model.sample(s, h, hl, a, rng, next.data(), r, terminal)) continue;
+      total += r + (terminal ? 0.0 : gamma_ * state_value(q, next.data(), h2, hl2));
+      ++known;
+    }
+    return known ? total / known + bonus : 0.0;
+  }
+
+  tx::EnvSpec spec_;
+  tx::Host host_;
+  uint32_t k_;
+  double gamma_ = 0.99, epsilon_ = 1e-4;
+  uint32_t max_sweeps_ = 1000, samples_ = 20;
+  tx::Discretizer disc_;
+  uint64_t histories_ = 1, states_ = 0;
+  std::mutex plan_mutex_;
+  mutable std::mutex q_mutex_;
+  std::vector<double> q_;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("value_iteration", ValueIteration)
