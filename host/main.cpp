@@ -197,13 +197,16 @@ int cmd_describe(const Args& a) {
 
 Config load_with_overrides(const Args& a) {
   if (a.positional.size() != 1) throw UsageError("expected one experiment file");
+  // Options are checked before the file is read: a usage error is not a bad file.
+  const uint64_t trials = option_uint(a, "--trials", 0), episodes = option_uint(a, "--episodes", 0);
+  const uint64_t seed = option_uint(a, "--seed", 0);
+  if ((a.options.count("--trials") && trials == 0) || (a.options.count("--episodes") && episodes == 0))
+    throw UsageError("--trials and --episodes must be at least 1");
   Config cfg = load_config(a.positional[0]);
   if (a.options.count("--output")) cfg.experiment.output = a.options.at("--output");
-  cfg.experiment.trials = static_cast<uint32_t>(option_uint(a, "--trials", cfg.experiment.trials));
-  cfg.experiment.episodes = static_cast<uint32_t>(option_uint(a, "--episodes", cfg.experiment.episodes));
-  cfg.experiment.seed = option_uint(a, "--seed", cfg.experiment.seed);
-  if (cfg.experiment.trials == 0 || cfg.experiment.episodes == 0)
-    throw UsageError("--trials and --episodes must be at least 1");
+  if (a.options.count("--trials")) cfg.experiment.trials = static_cast<uint32_t>(trials);
+  if (a.options.count("--episodes")) cfg.experiment.episodes = static_cast<uint32_t>(episodes);
+  if (a.options.count("--seed")) cfg.experiment.seed = seed;
   return cfg;
 }
 

@@ -27,7 +27,9 @@ void allow_keys(const ParamNode& map, const std::vector<std::string>& allowed) {
     if (!ok) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(*map.items[i], "unknown key '" + map.keys[i] + "' (expected one of: " + list + ")");
+      ParamNode where = *map.items[i];
+      if (i < map.key_locations.size()) where.location = map.key_locations[i];
+      fail(where, "unknown key '" + map.keys[i] + "' (expected one of: " + list + ")");
     }
   }
 }

@@ -63,6 +63,7 @@ std::shared_ptr<const ParamNode> param_tree_from_yaml(const YAML::Node& node,
           throw tx::ParameterError(location_of(kv.first.Mark(), file) + ": " + join_path(path, key) +
                                    ": duplicate key");
         out->keys.push_back(key);
+        out->key_locations.push_back(location_of(kv.first.Mark(), file));
         auto child = param_tree_from_yaml(kv.second, file, join_path(path, key));
         // A key with no value (`key:`) has no mark of its own; point at the key.
         if (kv.second.IsNull()) std::const_pointer_cast<ParamNode>(child)->location = location_of(kv.first.Mark(), file);
@@ -114,6 +115,7 @@ std::shared_ptr<const ParamNode> apply_overrides(const std::shared_ptr<const Par
     }
     if (!replaced) {
       out->keys.push_back(key);
+      out->key_locations.push_back(child->location);
       out->items.push_back(child);
     }
   }
@@ -171,6 +173,10 @@ const tx_param_node* api_get(const tx_param_node* n, const char* key) {
 }
 const char* api_location(const tx_param_node* n) { return n ? ParamNode::from(n)->location.c_str() : ""; }
 const char* api_path(const tx_param_node* n) { return n ? ParamNode::from(n)->path.c_str() : ""; }
+const char* api_key_location(const tx_param_node* n, size_t i) {
+  if (!n || i >= ParamNode::from(n)->key_locations.size()) return "";
+  return ParamNode::from(n)->key_locations[i].c_str();
+}
 }  // namespace
 
 std::string to_yaml_text(const ParamNode& node) {
@@ -191,6 +197,7 @@ const tx_params_api* params_api() {
     a.get = api_get;
     a.location = api_location;
     a.path = api_path;
+    a.key_location = api_key_location;
     return a;
   }();
   return &api;

@@ -1,4 +1,6 @@
-# texplore_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir])
+# texplore_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir] [FIXTURE])
+# (FIXTURE, in the texplore tree only: a test plugin, not installed and not
+# part of the built-in set.)
 #
 # Builds a texplore plugin library `tx_<NAME>.so`:
 #  - linked with -Wl,-z,defs, so an unresolved symbol fails the build, not
@@ -9,7 +11,7 @@
 set(_TEXPLORE_SDK_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 function(texplore_add_plugin NAME)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "FIXTURE" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "texplore_add_plugin(${NAME}): no SOURCES given")
   endif()
@@ -29,7 +31,7 @@ function(texplore_add_plugin NAME)
     set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TEXPLORE_PLUGIN_OUTPUT_DIR})
   endif()
   # In the texplore source tree: part of the built-in plugin set.
-  if(TARGET texplore_all_plugins)
+  if(TARGET texplore_all_plugins AND NOT ARG_FIXTURE)
     add_dependencies(texplore_all_plugins ${NAME})
     install(TARGETS ${NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texplore/plugins)
   endif()

@@ -123,6 +123,8 @@ typedef struct tx_params_api {
   const char* (*location)(const tx_param_node* node);
   /* Dotted path from the document root, e.g. "agent.model.params.trees". */
   const char* (*path)(const tx_param_node* node);
+  /* "file.yaml:LINE:COL" of the i-th map key (where an unknown key is). */
+  const char* (*key_location)(const tx_param_node* node, size_t index);
 } tx_params_api;
 
 /* Parameter schema, used by the host to validate YAML before create() and by

@@ -24,6 +24,7 @@ class ParamNode : public std::enable_shared_from_this<ParamNode> {
   std::string location;  // "file:line:col"
   std::string path;      // dotted path from the document root
   std::vector<std::string> keys;                        // maps, in order
+  std::vector<std::string> key_locations;               // "file:line:col" of each key
   std::vector<std::shared_ptr<const ParamNode>> items;  // list items / map values
 
   const ParamNode* get(const std::string& key) const;

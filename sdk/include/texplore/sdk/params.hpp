@@ -323,8 +323,14 @@ inline void validate_params(const tx_params_api* api, const tx_param_node* map,
       if (!known) {
         std::string names;
         for (const auto& d : schema) names += (names.empty() ? "" : ", ") + d.name;
-        reader.fail(key, "unknown parameter of '" + plugin_name + "' (known: " +
-                             (names.empty() ? "none" : names) + ")");
+        const std::string why = "unknown parameter of '" + plugin_name + "' (known: " +
+                                (names.empty() ? "none" : names) + ")";
+        if (TX_HAS_FIELD(api, tx_params_api, key_location) && api->key_location) {
+          const std::string path = api->path(map);
+          throw ParameterError(std::string(api->key_location(map, i)) + ": " +
+                               (path.empty() ? key : path + "." + key) + ": " + why);
+        }
+        reader.fail(key, why);
       }
     }
   }

@@ -1,0 +1,165 @@
+// The texplore executable: each bad input gives a one-line error naming the
+// file, the place and the cause, a non-zero exit, and writes no results.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string output;
+};
+
+CliRun texplore(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string("TEXPLORE_PLUGIN_PATH= ") + TEXPLORE_EXE + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), p)) > 0) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("texplore_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string experiment(const std::string& env_params, const std::string& extra = "") {
+    return "env: {name: two_rooms, params: " + env_params + "}\n"
+           "agent: {model: {name: tabular_model, params: {known_count: 2}}, planner: value_iteration}\n"
+           "experiment: {trials: 2, episodes: 3, output: " + (dir_ / "out").string() + "}\n" + extra;
+  }
+  fs::path dir_;
+};
+
+bool one_line(const std::string& s) {
+  return !s.empty() && s.find('\n') == s.size() - 1;
+}
+
+TEST_F(Cli, HelpForEveryCommand) {
+  for (const char* c : {"--help", "run --help", "check --help", "plugins --help", "describe --help"}) {
+    const CliRun r = texplore(c);
+    EXPECT_EQ(r.status, 0) << c;
+    EXPECT_NE(r.output.find("usage: texplore"), std::string::npos) << c;
+  }
+}
+
+TEST_F(Cli, PluginsListsKindNameVersionFile) {
+  const CliRun r = texplore("plugins");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("explorer greedy"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tx_tabular_model.so"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, DescribeShowsParametersWithDefaults) {
+  const CliRun r = texplore("describe epsilon_greedy");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("epsilon (real, default 0.1, range [0, 1])"), std::string::npos) << r.output;
+  const CliRun bad = texplore("describe nope");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_TRUE(one_line(bad.output)) << bad.output;
+}
+
+TEST_F(Cli, CheckAcceptsAValidFile) {
+  const CliRun r = texplore("check " + write("ok.yaml", experiment("{stochastic: true}")));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(": ok:"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "check runs nothing";
+}
+
+TEST_F(Cli, RunWritesCsvSummaryAndResolvedConfig) {
+  const CliRun r = texplore("run --quiet " + write("ok.yaml", experiment("{}")));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "episodes.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "summary.json"));
+  std::ifstream resolved(dir_ / "out" / "config.resolved.yaml");
+  std::string text((std::istreambuf_iterator<char>(resolved)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("stochastic: true"), std::string::npos) << "defaults filled in: " << text;
+  std::ifstream csv(dir_ / "out" / "episodes.csv");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 1 + 2 * 3);
+}
+
+struct BadCase {
+  const char* name;
+  const char* file_text;  // %OUT% is replaced by the output folder
+  const char* expect;     // substring of the one-line error
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(CliBadInput, OneLineErrorNonZeroExitNoResults) {
+  std::string text = GetParam().file_text;
+  const std::string out = (dir_ / "out").string();
+  for (size_t p; (p = text.find("%OUT%")) != std::string::npos;) text.replace(p, 5, out);
+  const std::string file = write("bad.yaml", text);
+  for (const char* cmd : {"check ", "run "}) {
+    const CliRun r = texplore(cmd + file);
+    EXPECT_EQ(r.status, 1) << cmd << r.output;
+    EXPECT_TRUE(one_line(r.output)) << cmd << r.output;
+    EXPECT_NE(r.output.find(file), std::string::npos) << "names the file: " << r.output;
+    EXPECT_NE(r.output.find(GetParam().expect), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << "no results for a bad file";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(
+        BadCase{"malformed", "env: [two_rooms\nagent: {}\n", "malformed YAML"},
+        BadCase{"unknown_key", "env: two_rooms\nagnet: {}\n", ":2:1: agnet: unknown key 'agnet'"},
+        BadCase{"wrong_type",
+                "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"
+                "experiment: {episodes: ten, output: %OUT%}\n",
+                ":3:24: experiment.episodes: expected an integer, got 'ten'"},
+        BadCase{"missing_key", "env: two_rooms\nagent: {model: tabular_model}\n",
+                "agent.planner: missing required key 'planner'"},
+        BadCase{"unknown_plugin",
+                "env: two_romos\nagent: {model: tabular_model, planner: value_iteration}\n"
+                "experiment: {output: %OUT%}\n",
+                ":1:6: env: unknown env plugin 'two_romos'"},
+        BadCase{"schema_refuses",
+                "env: two_rooms\nagent: {model: {name: tabular_model, params: {known_count: 0}}, "
+                "planner: value_iteration}\nexperiment: {output: %OUT%}\n",
+                "agent.model.params.known_count: value 0 is below the minimum 1"},
+        BadCase{"unknown_param",
+                "env: {name: two_rooms, params: {stochastik: true}}\n"
+                "agent: {model: tabular_model, planner: value_iteration}\nexperiment: {output: %OUT%}\n",
+                ":1:33: env.params.stochastik: unknown parameter of 'two_rooms'"},
+        BadCase{"plugin_file_missing",
+                "plugins: {files: [nothere.so]}\nenv: two_rooms\n"
+                "agent: {model: tabular_model, planner: value_iteration}\nexperiment: {output: %OUT%}\n",
+                "nothere.so: no such plugin file"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(texplore("").status, 2);
+  EXPECT_EQ(texplore("frobnicate").status, 2);
+  EXPECT_EQ(texplore("run").status, 2);
+  EXPECT_EQ(texplore("run x.yaml --trials -1").status, 2);
+  EXPECT_EQ(texplore("run x.yaml --bogus 1").status, 2);
+}
+
+}  // namespace

@@ -1,0 +1,117 @@
+// Experiment-file errors: each gives one line naming the file, the place and
+// the cause.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "texplore/core/config.hpp"
+#include "texplore/sdk/error.hpp"
+
+using texplore::parse_config;
+
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_config(yaml, "exp.yaml");
+  } catch (const tx::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kValid =
+    "env: two_rooms\n"
+    "agent:\n"
+    "  model: tabular_model\n"
+    "  planner: value_iteration\n";
+
+TEST(Config, ValidMinimalFileGetsDefaults) {
+  const auto c = parse_config(kValid, "dir/exp.yaml");
+  EXPECT_EQ(c.env.name, "two_rooms");
+  EXPECT_EQ(c.model.name, "tabular_model");
+  EXPECT_EQ(c.explorer.name, "greedy");
+  EXPECT_EQ(c.name, "exp");
+  EXPECT_EQ(c.experiment.output, "results/exp");
+  EXPECT_EQ(c.architecture.type, texplore::ArchitectureType::sequential);
+  EXPECT_TRUE(c.architecture.deterministic);
+}
+
+TEST(Config, MapFormOfPluginChoiceKeepsParams) {
+  const auto c = parse_config(
+      "env: {name: two_rooms, params: {stochastic: false}}\n"
+      "agent: {history: 2, model: tabular_model, planner: {name: value_iteration, params: {epsilon: 0.5}}}\n",
+      "exp.yaml");
+  ASSERT_TRUE(c.env.params);
+  ASSERT_NE(c.env.params->get("stochastic"), nullptr);
+  EXPECT_EQ(c.env.params->get("stochastic")->scalar, "false");
+  EXPECT_EQ(c.history, 2u);
+  EXPECT_EQ(c.planner.params->get("epsilon")->location, "exp.yaml:2:94");
+}
+
+TEST(Config, MalformedYamlNamesLineAndColumn) {
+  const std::string e = error_of("env: two_rooms\nagent: {model: [unclosed\n");
+  EXPECT_NE(e.find("exp.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed YAML"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+}
+
+TEST(Config, UnknownTopLevelKey) {
+  const std::string e = error_of(std::string(kValid) + "experimnet: {trials: 2}\n");
+  EXPECT_NE(e.find("exp.yaml:5:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'experimnet'"), std::string::npos) << e;
+}
+
+TEST(Config, UnknownNestedKey) {
+  const std::string e = error_of(std::string(kValid) + "experiment: {trials: 2, episdoes: 3}\n");
+  EXPECT_NE(e.find("exp.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("experiment.episdoes"), std::string::npos) << e;
+}
+
+TEST(Config, WrongType) {
+  const std::string e = error_of(std::string(kValid) + "experiment:\n  trials: many\n");
+  EXPECT_NE(e.find("exp.yaml:6:11: experiment.trials: expected an integer, got 'many'"), std::string::npos) << e;
+}
+
+TEST(Config, OutOfRangeValue) {
+  const std::string e = error_of(std::string(kValid) + "experiment: {trials: 0}\n");
+  EXPECT_NE(e.find("experiment.trials"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside"), std::string::npos) << e;
+}
+
+TEST(Config, MissingRequiredKey) {
+  const std::string e = error_of("env: two_rooms\nagent:\n  model: tabular_model\n");
+  EXPECT_NE(e.find("exp.yaml:3:3: agent.planner: missing required key 'planner'"), std::string::npos) << e;
+}
+
+TEST(Config, MissingEnv) {
+  const std::string e = error_of("agent: {model: a, planner: b}\n");
+  EXPECT_NE(e.find("env: missing required key 'env'"), std::string::npos) << e;
+}
+
+TEST(Config, WrongArchitectureType) {
+  const std::string e = error_of(std::string(kValid) + "architecture: {type: parallel}\n");
+  EXPECT_NE(e.find("architecture.type: expected sequential or rtmba, got 'parallel'"), std::string::npos) << e;
+}
+
+TEST(Config, DuplicateKey) {
+  const std::string e = error_of(std::string(kValid) + "env: mountain_car\n");
+  EXPECT_NE(e.find("duplicate key"), std::string::npos) << e;
+}
+
+TEST(Config, EmptyOrMissingFile) {
+  try {
+    texplore::load_config("/nonexistent/exp.yaml");
+    FAIL();
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/exp.yaml: cannot open"), std::string::npos);
+  }
+}
+
+TEST(Config, PluginPathsResolveRelativeToTheFile) {
+  const auto c = parse_config(std::string(kValid) + "plugins: {paths: [plug]}\n", "/a/b/exp.yaml");
+  ASSERT_EQ(c.plugin_paths.size(), 1u);
+  EXPECT_EQ(c.plugin_paths[0], "/a/b/plug");
+}
+
+}  // namespace

@@ -1,0 +1,124 @@
+// The runner: deterministic runs repeat bit for bit, the R-MAX slice learns,
+// and a misbehaving explorer fails its trial with a clear message.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "texplore/core/config.hpp"
+#include "texplore/core/runner.hpp"
+#include "texplore/core/runtime.hpp"
+
+namespace {
+
+using namespace texplore;
+
+std::string config_text(const std::string& architecture, const std::string& explorer = "greedy",
+                        int episodes = 30) {
+  return "env: two_rooms\n"
+         "agent:\n"
+         "  model: {name: tabular_model, params: {known_count: 3}}\n"
+         "  planner: value_iteration\n"
+         "  explorer: " + explorer + "\n"
+         "architecture: " + architecture + "\n"
+         "experiment: {episodes: " + std::to_string(episodes) + ", seed: 7}\n";
+}
+
+std::vector<double> returns(const TrialResult& r) {
+  std::vector<double> v;
+  for (const auto& e : r.episodes) v.push_back(e.episode_return);
+  return v;
+}
+
+TEST(Runner, SequentialDeterministicRunRepeatsBitForBit) {
+  const Config cfg = parse_config(config_text("{type: sequential, deterministic: true}"), "exp.yaml");
+  Runtime rt1, rt2;
+  const TrialResult a = run_trial(rt1, cfg, 0, nullptr, nullptr);
+  const TrialResult b = run_trial(rt2, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(a.failed) << a.error;
+  EXPECT_EQ(returns(a), returns(b));
+  const TrialResult c = run_trial(rt1, cfg, 1, nullptr, nullptr);
+  EXPECT_NE(returns(a), returns(c)) << "another trial has another seed";
+}
+
+TEST(Runner, RtmbaDeterministicRunRepeatsBitForBit) {
+  const Config cfg = parse_config(config_text("{type: rtmba, deterministic: true, rollouts_per_step: 50}"), "exp.yaml");
+  Runtime rt;
+  const TrialResult a = run_trial(rt, cfg, 0, nullptr, nullptr);
+  const TrialResult b = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(a.failed) << a.error;
+  EXPECT_EQ(returns(a), returns(b));
+}
+
+TEST(Runner, RmaxSliceLearnsTwoRooms) {
+  const Config cfg = parse_config(config_text("{type: sequential}", "greedy", 60), "exp.yaml");
+  Runtime rt;
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.episodes.size(), 60u);
+  double first = 0, last = 0;
+  for (int i = 0; i < 10; ++i) first += r.episodes[i].episode_return / 10;
+  for (int i = 50; i < 60; ++i) last += r.episodes[i].episode_return / 10;
+  // Optimal is about -9 from the right room's average start; exploring costs more.
+  EXPECT_GT(last, -16.0);
+  EXPECT_GT(last, first + 10.0);
+}
+
+TEST(Runner, RtmbaRealTimeRunsAndPlansInTheBackground) {
+  const Config cfg = parse_config(
+      config_text("{type: rtmba, deterministic: false, action_rate_hz: 500, planning_threads: 1}", "greedy", 3),
+      "exp.yaml");
+  Runtime rt;
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.episodes.size(), 3u);
+  uint64_t rollouts = 0, updates = 0;
+  for (const auto& e : r.episodes) {
+    rollouts += e.rollouts;
+    updates += e.model_updates;
+    EXPECT_GT(e.steps, 0u);
+    EXPECT_GE(e.latency_max_us, e.latency_p99_us);
+    EXPECT_GE(e.latency_p99_us, e.latency_median_us);
+  }
+  EXPECT_GT(rollouts, 0u);
+  EXPECT_GT(updates, 0u);
+}
+
+TEST(Runner, OutOfRangeActionFromExplorerFailsTheTrialClearly) {
+  Runtime::Options o;
+  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
+  Runtime rt(o);
+  const Config cfg = parse_config(config_text("{type: sequential}", "bad_action_explorer", 3), "exp.yaml");
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_TRUE(r.failed);
+  EXPECT_NE(r.error.find("explorer 'bad_action_explorer' returned action 4"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("exp.yaml:5:"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.episodes.empty());
+}
+
+TEST(Runner, StopFlagEndsTheTrialEarly) {
+  const Config cfg = parse_config(config_text("{type: sequential}", "greedy", 50), "exp.yaml");
+  Runtime rt;
+  std::atomic<bool> stop{false};
+  int seen = 0;
+  const TrialResult r = run_trial(rt, cfg, 0, [&](const EpisodeRecord&) { if (++seen == 2) stop = true; }, &stop);
+  EXPECT_FALSE(r.failed);
+  EXPECT_EQ(r.episodes.size(), 2u);
+}
+
+TEST(Runner, ComposeRefusesBadPluginParametersWithTheirLocation) {
+  const Config cfg = parse_config(
+      "env: {name: two_rooms, params: {stochastic: maybe}}\n"
+      "agent: {model: tabular_model, planner: value_iteration}\n",
+      "exp.yaml");
+  Runtime rt;
+  try {
+    compose(rt, cfg, 1);
+    FAIL();
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("exp.yaml:1:45: env.params.stochastic: expected true or false"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
