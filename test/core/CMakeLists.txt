@@ -1,10 +1,12 @@
 set(TEXPLORE_CORE_FIXTURE_DIR ${CMAKE_BINARY_DIR}/test/core-fixtures)
 texplore_add_plugin(bad_action_explorer SOURCES fixtures/bad_action_explorer.cpp FIXTURE
   OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
+texplore_add_plugin(slow_model SOURCES fixtures/slow_model.cpp FIXTURE
+  OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
 
 texplore_add_test(test_core
   SOURCES test_config.cpp test_runtime.cpp test_runner.cpp test_cli.cpp
-  DEPENDS texplore bad_action_explorer)
+  DEPENDS texplore bad_action_explorer slow_model)
 target_compile_definitions(test_core PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

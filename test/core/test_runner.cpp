@@ -95,6 +95,31 @@ TEST(Runner, OutOfRangeActionFromExplorerFailsTheTrialClearly) {
   EXPECT_TRUE(r.episodes.empty());
 }
 
+// Alg. A.1: model learning runs beside acting. With an update that takes
+// 40 ms and an action every 4 ms, an act loop that waited for the model
+// would do one update per step; RTMBA instead batches the experiences that
+// arrived during an update into the next one. (Counts, not clock readings,
+// so a busy machine cannot make this flake.)
+TEST(Runner, RtmbaActLoopDoesNotWaitForSlowModelUpdates) {
+  Runtime::Options o;
+  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
+  Runtime rt(o);
+  const Config cfg = parse_config(
+      "env: {name: two_rooms, params: {stochastic: false, start: [4, 10]}}\n"
+      "agent:\n"
+      "  model: {name: slow_model, params: {delay_ms: 40}}\n"
+      "  planner: {name: value_iteration, params: {max_sweeps: 2}}\n"
+      "architecture: {type: rtmba, deterministic: false, action_rate_hz: 250}\n"
+      "experiment: {episodes: 1, max_steps: 150, seed: 3}\n",
+      "exp.yaml");
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.episodes.size(), 1u);
+  const EpisodeRecord& e = r.episodes[0];
+  EXPECT_GE(e.steps, 20u) << "a random walk from (4,10) needs many steps to the goal";
+  EXPECT_LT(e.model_updates * 3, e.steps) << "updates batched: " << e.model_updates << " for " << e.steps;
+}
+
 TEST(Runner, StopFlagEndsTheTrialEarly) {
   const Config cfg = parse_config(config_text("{type: sequential}", "greedy", 50), "exp.yaml");
   Runtime rt;
