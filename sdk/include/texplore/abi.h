@@ -312,7 +312,9 @@ typedef struct tx_env_vtable {
   tx_status (*reset)(void* self, uint64_t seed, double* observation,
                      tx_error* err);
   /* [single] Apply `action`; an index >= num_actions is refused with
-   * TX_ERR_INVALID_ARGUMENT and changes nothing. */
+   * TX_ERR_INVALID_ARGUMENT and changes nothing. After a step that
+   * terminated or truncated the episode, step is refused with TX_ERR_STATE
+   * until the next reset. */
   tx_status (*step)(void* self, uint32_t action, double* observation,
                     tx_step_result* result, tx_error* err);
   /* [single] The book's seed experiences (possibly none). The array and the

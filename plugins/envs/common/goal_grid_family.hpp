@@ -1,0 +1,159 @@
+// Sensor Goal and Arbitrary Goal (book Section 6.3.2, Tables 6.4 / B.11 /
+// B.12): a grid with a new random goal cell every episode. Not in the
+// original code; the details are the [CHOICE]s of domains.md section 10.
+// Header-only, SDK headers only; the two plugin folders instantiate it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grid.hpp"
+#include "texplore/sdk.hpp"
+
+namespace txenv {
+namespace goal_grid {
+
+enum class Variant { sensor, arbitrary };
+
+// Book action order (Tables B.11/B.12): EAST, WEST, NORTH, SOUTH.
+constexpr grid::Dir kActions[4] = {grid::EAST, grid::WEST, grid::NORTH, grid::SOUTH};
+constexpr double kStepReward = -1.0, kGoalReward = 2.0;
+
+inline std::vector<tx::ParamDef> family_params(Variant v) {
+  std::vector<tx::ParamDef> p = {
+      tx::param::integer("width", "11",
+                         "Number of columns (X = 0..width-1). The book's text says 11 x 12 but "
+                         "its 58,564 state-actions imply 11 x 11 [DISAGREE; CHOICE 11].")
+          .range(2, 64),
+      tx::param::integer("height", "11", "Number of rows (Y = 0..height-1, Y = 0 is south).")
+          .range(2, 64),
+      tx::param::boolean("stochastic", "true",
+                         "Movement noise: 0.8 intended, 0.1 each perpendicular (Section 6.3.2). "
+                         "false = every move as intended."),
+      tx::param::integer("max_steps", "1000",
+                         "Episode cap in steps; reaching it truncates. 0 = no cap. Table 6.5 "
+                         "values near -976 suggest 1000 [CHOICE].")
+          .range(0, 100000000),
+  };
+  if (v == Variant::arbitrary)
+    p.push_back(tx::param::integer("mapping_seed", "-1",
+                                   "Seed of the fixed random one-to-one map from GOAL-ID to goal "
+                                   "cell, drawn once at construction. -1 = derive it from the "
+                                   "object's seed.")
+                    .at_least(-1));
+  return p;
+}
+
+class Family : public tx::Env {
+ public:
+  Family(const tx::Context& ctx, Variant v, const char* name)
+      : variant_(v), name_(name),
+        width_(static_cast<int>(ctx.params().get_int("width"))),
+        height_(static_cast<int>(ctx.params().get_int("height"))),
+        stochastic_(ctx.params().get_bool("stochastic")),
+        clock_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
+        walls_(height_, width_) {
+    if (v == Variant::arbitrary) {
+      // The fixed map pi: GOAL-ID -> cell (a Fisher-Yates shuffle), so the id
+      // names the task without telling where its goal is.
+      const long long ms = ctx.params().get_int("mapping_seed");
+      tx::Rng m(ms < 0 ? ctx.seed() : static_cast<uint64_t>(ms), 2);
+      const int n = width_ * height_;
+      pi_.resize(static_cast<size_t>(n));
+      for (int i = 0; i < n; ++i) pi_[static_cast<size_t>(i)] = i;
+      for (int i = n - 1; i > 0; --i)
+        std::swap(pi_[static_cast<size_t>(i)], pi_[static_cast<size_t>(m.uniform_int(0, i))]);
+    }
+    std::vector<double> obs(spec().num_features());
+    reset(ctx.seed(), obs.data());
+  }
+
+  tx::EnvSpec spec() const override {
+    tx::EnvSpec s;
+    s.name = name_;
+    s.features = {{"X", 0, double(width_ - 1), true}, {"Y", 0, double(height_ - 1), true}};
+    if (variant_ == Variant::sensor) {
+      s.features.push_back({"SENSE-N", 0, double(height_ - 1), true});
+      s.features.push_back({"SENSE-E", 0, double(width_ - 1), true});
+      s.features.push_back({"SENSE-S", 0, double(height_ - 1), true});
+      s.features.push_back({"SENSE-W", 0, double(width_ - 1), true});
+    } else {
+      s.features.push_back({"GOAL-ID", 0, double(width_ * height_ - 1), true});
+    }
+    s.actions = {"EAST", "WEST", "NORTH", "SOUTH"};
+    s.reward_min = kStepReward;
+    s.reward_max = kGoalReward;
+    s.discount = 0.99;
+    s.episodic = true;
+    s.max_steps = clock_.cap();
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) override {
+    rng_ = tx::Rng(seed);
+    const int n = width_ * height_;
+    int goal;
+    if (variant_ == Variant::arbitrary) {
+      goal_id_ = static_cast<int>(rng_.uniform_int(0, n - 1));
+      goal = pi_[static_cast<size_t>(goal_id_)];
+    } else {
+      goal = static_cast<int>(rng_.uniform_int(0, n - 1));
+    }
+    gy_ = goal / width_;
+    gx_ = goal % width_;
+    int start = static_cast<int>(rng_.uniform_int(0, n - 2));  // uniform over the other cells
+    if (start >= goal) ++start;
+    y_ = start / width_;
+    x_ = start % width_;
+    clock_.start();
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) override {
+    clock_.check_can_step(name_.c_str());
+    grid::Dir d = kActions[action];
+    if (stochastic_) d = grid::noisy(d, rng_);
+    walls_.move(y_, x_, d);
+    tx::StepResult r;
+    if (y_ == gy_ && x_ == gx_) {
+      r.reward = kGoalReward;
+      r.terminated = true;
+    } else {
+      r.reward = kStepReward;
+    }
+    clock_.count(r);
+    write(observation);
+    return r;
+  }
+
+ private:
+  void write(double* o) const {
+    o[0] = x_;
+    o[1] = y_;
+    if (variant_ == Variant::sensor) {
+      // The goal offset split into non-negative parts: all 0 at the goal.
+      o[2] = gy_ > y_ ? gy_ - y_ : 0;
+      o[3] = gx_ > x_ ? gx_ - x_ : 0;
+      o[4] = y_ > gy_ ? y_ - gy_ : 0;
+      o[5] = x_ > gx_ ? x_ - gx_ : 0;
+    } else {
+      o[2] = goal_id_;
+    }
+  }
+
+  Variant variant_;
+  std::string name_;
+  int width_, height_;
+  bool stochastic_;
+  grid::EpisodeClock clock_;
+  grid::Walls walls_;
+  std::vector<int> pi_;
+  tx::Rng rng_;
+  int x_ = 0, y_ = 0, gx_ = 0, gy_ = 0, goal_id_ = 0;
+};
+
+}  // namespace goal_grid
+}  // namespace txenv

@@ -1,0 +1,226 @@
+// The Two Room family of the book (domains.md section 5): Two Room (Section
+// 6.4), Delayed Gridworld (Section 5.3.2) and Multi-Goal (Section 5.3.2).
+// One world, three plugins (two_rooms, delayed_gridworld, multi_goal), each a
+// thin wrapper choosing its schema and defaults. Header-only, SDK headers
+// only; not a plugin.
+//
+// Layout (domains.md 5.1, verified by flood fill in the code: 51 reachable
+// cells = the book's "51 states"), ROW 0 = south:
+//
+//   COL:   0   1   2   3   4   5   6   7   8   9  10
+//   ROW4 | .   g2  .   .   . | # | .   .   .   .   . |
+//   ROW3 | .   .   .   .   . | # | .   .   .   .   . |
+//                             +---+
+//   ROW2 | .   .   .   .   .   D   .   .   .   .   . |
+//                             +---+
+//   ROW1 | .   G   .   .   . | # | .   .   .   .   . |
+//   ROW0 | .   .   .   .   . | # | .   .   .   .   . |
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid.hpp"
+#include "texplore/sdk.hpp"
+
+namespace txenv {
+namespace two_room {
+
+constexpr int kRows = 5, kCols = 11;
+constexpr int kWallCol = 5;
+constexpr int kDoorRow = 2;
+constexpr int kGoalRow = 1, kGoalCol = 1;    // G
+constexpr int kGoal2Row = 4, kGoal2Col = 1;  // g2, Multi-Goal only
+constexpr int kPlaceholder = -1;             // a "no-op" filling the delay queue
+
+inline grid::Walls make_walls() {
+  grid::Walls w(kRows, kCols);
+  for (int r = 0; r < kRows; ++r) {
+    if (r == kDoorRow) continue;
+    // Column 5 is wall apart from the doorway: its other cells are sealed
+    // pockets (the code keeps them as cells, unreachable).
+    w.wall_east_of(r, kWallCol - 1);
+    w.wall_east_of(r, kWallCol);
+  }
+  // The doorway is a one-cell corridor: walls above and below it.
+  w.wall_north_of(kDoorRow, kWallCol);
+  w.wall_north_of(kDoorRow - 1, kWallCol);
+  return w;
+}
+
+// Cells an agent can stand on (the 51 of Table 2.2): both rooms and D.
+inline bool walkable(int r, int c) {
+  if (r < 0 || r >= kRows || c < 0 || c >= kCols) return false;
+  return c != kWallCol || r == kDoorRow;
+}
+
+// Code action order N, S, E, W (index 0..3); the book's Section 5.3.2 text
+// lists the same order (its tables list N, E, S, W).
+inline std::vector<std::string> action_names() { return {"NORTH", "SOUTH", "EAST", "WEST"}; }
+
+enum class Goal { G, G2 };
+
+struct Options {
+  std::string name;
+  bool stochastic = true;
+  uint32_t delay = 0;               // d pending actions (Delayed Gridworld: 2)
+  double placeholder_reward = -1;   // reward while a placeholder executes
+  bool multi_goal = false;          // draw G or g2 each episode (p = 0.5)
+  int forced_goal = -1;             // -1 random, 0 G, 1 g2 (Multi-Goal tests)
+  uint32_t max_steps = 1000;
+  bool fixed_start = false;
+  int start_row = 0, start_col = 0;
+};
+
+// Reads `start: [ROW, COL]` (empty = uniform over the right room), refusing
+// cells no agent can stand on and the goal cells.
+inline void read_start(const tx::Params& p, Options& o) {
+  const auto v = p.get_int_list("start");
+  if (v.empty()) return;
+  if (v.size() != 2) p.fail("start", "expected [ROW, COL] (2 integers) or [] for the random start");
+  if (!walkable(static_cast<int>(v[0]), static_cast<int>(v[1])))
+    p.fail("start", "cell (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) +
+                        ") is not a walkable cell (rows 0..4, columns 0..10, column 5 only at "
+                        "the doorway (2, 5))");
+  if ((v[0] == kGoalRow && v[1] == kGoalCol) || (o.multi_goal && v[0] == kGoal2Row && v[1] == kGoal2Col))
+    p.fail("start", "the start cell may not be a goal cell");
+  o.fixed_start = true;
+  o.start_row = static_cast<int>(v[0]);
+  o.start_col = static_cast<int>(v[1]);
+}
+
+inline tx::ParamDef start_param() {
+  return tx::param::int_list("start", "[]",
+                             "Fixed start cell [ROW, COL] (a walkable, non-goal cell) instead of "
+                             "the book's uniform start over the right room (ROW ~ U{0..4}, "
+                             "COL ~ U{6..10}); default [] = the book's random start. For tests "
+                             "and demonstrations.");
+}
+inline tx::ParamDef stochastic_param() {
+  return tx::param::boolean("stochastic", "true",
+                            "Movement noise (book and code): the intended move with probability "
+                            "0.8, each perpendicular move with 0.1 (drawn as a 0.2 slip, then "
+                            "50/50). false = every move as intended.");
+}
+inline tx::ParamDef max_steps_param() {
+  return tx::param::integer("max_steps", "1000",
+                            "Episode cap in steps (the code's MAXSTEPS; the book states none); "
+                            "reaching it truncates the episode (not terminal). 0 = no cap.")
+      .range(0, 100000000);
+}
+
+class World {
+ public:
+  explicit World(Options o) : o_(std::move(o)), walls_(make_walls()) {}
+
+  tx::EnvSpec spec() const {
+    tx::EnvSpec s;
+    s.name = o_.name;
+    // Reported bounds as in the code: ROW max 5, one above the reachable 4.
+    s.features = {{"ROW", 0, 5, true}, {"COL", 0, 10, true}};
+    s.actions = action_names();
+    s.reward_min = -1;
+    s.reward_max = 0;
+    s.discount = 0.99;  // not stated in the book; the code's default
+    s.episodic = true;
+    s.max_steps = o_.max_steps;
+    s.action_rate_hz = 0;  // the book runs these untimed
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) {
+    rng_ = tx::Rng(seed);
+    goal_ = Goal::G;
+    if (o_.multi_goal) {
+      if (o_.forced_goal >= 0) goal_ = o_.forced_goal == 1 ? Goal::G2 : Goal::G;
+      else goal_ = rng_.bernoulli(0.5) ? Goal::G2 : Goal::G;
+    }
+    if (o_.fixed_start) {
+      row_ = o_.start_row;
+      col_ = o_.start_col;
+    } else {
+      row_ = static_cast<int>(rng_.uniform_int(0, kRows - 1));
+      col_ = static_cast<int>(rng_.uniform_int(kWallCol + 1, kCols - 1));
+    }
+    // Section 5.3: the queue starts with d placeholders; pending actions of
+    // the previous episode are discarded.
+    pending_.assign(o_.delay, kPlaceholder);
+    clock_ = grid::EpisodeClock(o_.max_steps);
+    clock_.start();
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) {
+    clock_.check_can_step(o_.name.c_str());
+    int executed = static_cast<int>(action);
+    if (!pending_.empty()) {
+      // FIFO: the action chosen at t takes effect at t + d.
+      executed = pending_.front();
+      pending_.erase(pending_.begin());
+      pending_.push_back(static_cast<int>(action));
+    }
+    tx::StepResult r;
+    if (executed == kPlaceholder) {
+      r.reward = o_.placeholder_reward;  // the agent does not move
+    } else {
+      grid::Dir d = static_cast<grid::Dir>(executed);
+      if (o_.stochastic) d = grid::noisy(d, rng_);
+      walls_.move(row_, col_, d);
+      if (at_active_goal()) {
+        r.reward = 0;
+        r.terminated = true;
+      } else {
+        r.reward = -1;
+      }
+    }
+    clock_.count(r);
+    write(observation);
+    return r;
+  }
+
+  // The seed experiences of Section 5.3.2 / the code, each with its intended
+  // outcome (domains.md 5.3 [CHOICE]). With a delay, the history is the
+  // queue pre-filled with the seed action (d copies), so the executed action
+  // equals the recorded one.
+  tx::Experience seed(int row, int col, grid::Dir a, Goal goal) const {
+    tx::Experience e;
+    e.state = {static_cast<double>(row), static_cast<double>(col)};
+    e.history.assign(o_.delay, static_cast<uint32_t>(a));
+    e.action = static_cast<uint32_t>(a);
+    int r = row, c = col;
+    walls_.move(r, c, a);
+    e.next_state = {static_cast<double>(r), static_cast<double>(c)};
+    const bool at_goal = goal == Goal::G ? (r == kGoalRow && c == kGoalCol)
+                                         : (r == kGoal2Row && c == kGoal2Col);
+    e.reward = at_goal ? 0 : -1;
+    e.terminal = at_goal;
+    return e;
+  }
+  tx::Experience goal_seed() const { return seed(kGoalRow + 1, kGoalCol, grid::SOUTH, Goal::G); }
+  tx::Experience door_seed() const { return seed(kDoorRow, kWallCol + 1, grid::WEST, Goal::G); }
+  tx::Experience goal2_seed() const { return seed(kGoal2Row - 1, kGoal2Col, grid::NORTH, Goal::G2); }
+
+  const Options& options() const { return o_; }
+
+ private:
+  bool at_active_goal() const {
+    if (goal_ == Goal::G2) return row_ == kGoal2Row && col_ == kGoal2Col;
+    return row_ == kGoalRow && col_ == kGoalCol;
+  }
+  void write(double* o) const {
+    o[0] = row_;
+    o[1] = col_;
+  }
+
+  Options o_;
+  grid::Walls walls_;
+  tx::Rng rng_;
+  grid::EpisodeClock clock_;
+  Goal goal_ = Goal::G;
+  int row_ = 0, col_ = kCols - 1;
+  std::vector<int> pending_;
+};
+
+}  // namespace two_room
+}  // namespace txenv

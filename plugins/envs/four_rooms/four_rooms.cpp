@@ -1,0 +1,118 @@
+// Four Rooms (book Table 2.2 sizes it only: 100 states, 4 actions). Facts:
+// domains.md section 12 (the code's FourRooms with negReward = true).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../common/grid.hpp"
+#include "texplore/sdk.hpp"
+
+namespace {
+
+namespace grid = txenv::grid;
+
+constexpr int kSize = 11;
+constexpr int kGoalRow = 1, kGoalCol = 10;
+
+// The 11 x 11 map of domains.md 12.1 (ROW 0 = south). '#' cells are walled
+// off on every side, so the doorways become 1-cell corridors.
+grid::Walls four_rooms_walls() {
+  grid::Walls w(kSize, kSize);
+  for (int r = 0; r < kSize; ++r)
+    if (r != 1 && r != 8) w.block_cell(r, 5);  // doorways (1,5), (8,5)
+  for (int c = 0; c < 5; ++c)
+    if (c != 1) w.block_cell(5, c);            // doorway (5,1)
+  for (int c = 6; c < kSize; ++c)
+    if (c != 8) w.block_cell(4, c);            // doorway (4,8)
+  return w;
+}
+
+class FourRooms : public tx::Env {
+ public:
+  explicit FourRooms(const tx::Context& ctx)
+      : walls_(four_rooms_walls()),
+        stochastic_(ctx.params().get_bool("stochastic")),
+        clock_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {
+    double obs[2];
+    reset(ctx.seed(), obs);
+  }
+
+  static tx::Info info() {
+    return {"four_rooms", "1.0.0",
+            "Four Rooms as in the original code (FourRooms, negReward = true); the book only "
+            "sizes it (Table 2.2: 100 states, 4 actions). An 11 x 11 grid (ROW 0 = south) with "
+            "rooms rows 0-4 x cols 0-4, rows 6-10 x cols 0-4, rows 0-3 x cols 6-10 and rows 5-10 "
+            "x cols 6-10, joined by 1-cell doorways (1,5), (8,5), (5,1) and (4,8); 104 reachable "
+            "cells (the book's 100 is approximate). -1 per step, 0 on entering the goal (1,10), "
+            "terminal. Moves 0.8 intended, 0.1 each perpendicular; walls and the boundary block. "
+            "Start uniform in the upper-left room (ROW 6-10, COL 0-4). No seeds. Actions in the "
+            "code's order N, S, E, W (the book lists none). Discount 0.99 (not stated in the "
+            "book; the code's default). The code's wall-distance features and shaped reward "
+            "variants are not offered (the book uses none of them).",
+            {
+                tx::param::boolean("stochastic", "true",
+                                   "Movement noise: 0.8 intended, 0.1 each perpendicular. false "
+                                   "= every move as intended."),
+                tx::param::integer("max_steps", "1000",
+                                   "Episode cap in steps; reaching it truncates. 0 = no cap.")
+                    .range(0, 100000000),
+            }};
+  }
+
+  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<FourRooms>(*this); }
+
+  tx::EnvSpec spec() const override {
+    tx::EnvSpec s;
+    s.name = "four_rooms";
+    s.features = {{"ROW", 0, kSize - 1, true}, {"COL", 0, kSize - 1, true}};
+    s.actions = {"NORTH", "SOUTH", "EAST", "WEST"};
+    s.reward_min = -1;
+    s.reward_max = 0;
+    s.discount = 0.99;
+    s.episodic = true;
+    s.max_steps = clock_.cap();
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) override {
+    rng_ = tx::Rng(seed);
+    row_ = static_cast<int>(rng_.uniform_int(6, 10));
+    col_ = static_cast<int>(rng_.uniform_int(0, 4));
+    clock_.start();
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) override {
+    clock_.check_can_step("four_rooms");
+    grid::Dir d = static_cast<grid::Dir>(action);
+    if (stochastic_) d = grid::noisy(d, rng_);
+    walls_.move(row_, col_, d);
+    tx::StepResult r;
+    if (row_ == kGoalRow && col_ == kGoalCol) {
+      r.reward = 0;
+      r.terminated = true;
+    } else {
+      r.reward = -1;
+    }
+    clock_.count(r);
+    write(observation);
+    return r;
+  }
+
+ private:
+  void write(double* o) const {
+    o[0] = row_;
+    o[1] = col_;
+  }
+
+  grid::Walls walls_;
+  bool stochastic_;
+  grid::EpisodeClock clock_;
+  tx::Rng rng_;
+  int row_ = 6, col_ = 0;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("four_rooms", FourRooms)

@@ -1,0 +1,4 @@
+texplore_add_plugin(independent_feature_trap_room SOURCES independent_feature_trap_room.cpp)
+if(COMMAND texplore_add_test)
+  texplore_add_test(test_independent_feature_trap_room SOURCES test_independent_feature_trap_room.cpp)
+endif()

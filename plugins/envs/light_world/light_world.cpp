@@ -1,0 +1,268 @@
+// Light World (Konidaris and Barto 2007; book Section 6.2.2, Table 6.3 /
+// B.10) and the episodic variant of Section 6.3.2 used for LEO. Facts:
+// domains.md section 9 (rooms, movement and object rules from the code).
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../common/grid.hpp"
+#include "texplore/sdk.hpp"
+
+namespace {
+
+namespace grid = txenv::grid;
+
+// Room geometry, H x W including the boundary; (y, x) with y = 0 the south
+// wall and x = 0 the west wall (domains.md 9.3).
+struct Room {
+  int h, w;
+  bool has_key;
+  int lock_y, lock_x;
+  int door_y, door_x;
+  grid::Dir exit;         // direction that leaves through the open door
+  int entry_y, entry_x;   // where the agent appears in the NEXT room
+};
+constexpr int kRooms = 4;
+const Room kRoom[kRooms] = {
+    {8, 7, true, 2, 6, 5, 6, grid::EAST, 3, 0},   // room 0 -> room 1 at (3,0)
+    {6, 5, true, 0, 3, 0, 1, grid::SOUTH, 7, 1},  // room 1 -> room 2 at (7,1)
+    {8, 5, false, 3, 4, 3, 0, grid::WEST, 3, 6},  // room 2 -> room 3 at (3,6)
+    {6, 7, true, 0, 4, 5, 2, grid::NORTH, 0, 2},  // room 3 -> room 0 at (0,2)
+};
+
+// Internal action codes. Moves use grid::Dir values.
+enum Act { A_NORTH = grid::NORTH, A_SOUTH = grid::SOUTH, A_EAST = grid::EAST,
+           A_WEST = grid::WEST, A_PICKUP = 4, A_PRESS = 5 };
+// Code order: NORTH, EAST, WEST, SOUTH, PICKUP, PRESS.
+constexpr Act kCodeActions[6] = {A_NORTH, A_EAST, A_WEST, A_SOUTH, A_PICKUP, A_PRESS};
+// Book order (Table 6.3): EAST, WEST, NORTH, SOUTH, PRESS, PICKUP.
+constexpr Act kBookActions[6] = {A_EAST, A_WEST, A_NORTH, A_SOUTH, A_PRESS, A_PICKUP};
+
+constexpr double kLeaveReward = 10.0;
+constexpr double kMoveSuccess = 0.9;    // 0.05 to either side
+constexpr double kObjectSuccess = 0.9;  // PICKUP / PRESS
+
+class LightWorld : public tx::Env {
+ public:
+  explicit LightWorld(const tx::Context& ctx)
+      : episodic_(ctx.params().get_string("variant") == "episodic"),
+        book_order_(ctx.params().get_string("ordering") == "book"),
+        book_sensors_(ctx.params().get_string("sensors") == "book"),
+        stochastic_(ctx.params().get_bool("stochastic")),
+        clock_(episodic_ ? static_cast<uint32_t>(ctx.params().get_int("max_steps")) : 0) {
+    if (!episodic_ && ctx.params().has("max_steps"))
+      ctx.params().fail("max_steps",
+                        "applies only to variant: episodic (the continuing Light World has no "
+                        "episodes; the runner's step budget limits it)");
+    double obs[17];
+    reset(ctx.seed(), obs);
+  }
+
+  static tx::Info info() {
+    return {
+        "light_world", "1.0.0",
+        "Light World (Konidaris and Barto 2007; book Section 6.2.2, Table B.10), with the room "
+        "layouts, movement and object rules of the original code (domains.md 9): four rooms "
+        "visited cyclically, each with a lock, a door and (except room 2) a key redrawn "
+        "uniformly in the interior on every reset and room entry. PICKUP on the key takes it, "
+        "PRESS on the lock with the key opens the door, moving out through the open door "
+        "enters the next room; both work with probability 0.9, moves go as intended with "
+        "probability 0.9 and to either side with 0.05. 12 light sensors (key = RED, lock = "
+        "GREEN, door = BLUE [CHOICE]) per cardinal direction: the book's values by default, 1 "
+        "at the light falling linearly to 0 at 20 steps (1 - d/20) [DISAGREE; sensors: code "
+        "gives the code's 10 - d], measured along one axis, 0 when the light is not in that "
+        "direction; key lights go out once the key is held, door lights are on only while the "
+        "door is open. Default variant: continuing (episodic = false), reward 0 per step and "
+        "+10 on leaving a room, as in Section 6.2.2. variant: episodic is the LEO task of "
+        "Section 6.3.2 (not in the code): the episode ends on leaving the first room, -1 per "
+        "step and +10 on the leaving step (replacing the -1) [CHOICE], cap 2000 steps "
+        "[CHOICE]. Features and actions in the book's order by default (ID, X, Y, KEY, LOCKED "
+        "= 1 - door open, RED-E, RED-W, RED-N, RED-S, GREEN-..., BLUE-...; EAST, WEST, NORTH, "
+        "SOUTH, PRESS, PICKUP) [DISAGREE; ordering: code gives Y, X, HAVE-KEY, DOOR-OPEN, "
+        "ROOM-ID, KEY-N/E/W/S, LOCK-..., DOOR-... and NORTH, EAST, WEST, SOUTH, PICKUP, PRESS]. "
+        "Reported bounds as the code's: X, Y [0, 8]; ROOM-ID [0, 3] (the code's HEAD; the 2015 "
+        "code's 2 was a bug). Action rate 2.5 Hz (Section 6.2.2). No seeds. Discount 0.99 (not "
+        "stated; the code's default).",
+        {
+            tx::param::string("variant", "continuing",
+                              "'continuing': Section 6.2.2 (0 per step, +10 per room left, never "
+                              "terminal). 'episodic': Section 6.3.2's LEO task (-1 per step, +10 "
+                              "and terminal on leaving the first room).")
+                .one_of("continuing|episodic"),
+            tx::param::string("sensors", "book",
+                              "Light sensor model: 'book' = 1 - d/20 (1 at the light, 0 at 20 "
+                              "steps; continuous, [0, 1]); 'code' = 10 - d (whole numbers, [0, "
+                              "10]). d is the distance along the sensor's axis in cells.")
+                .one_of("book|code"),
+            tx::param::string("ordering", "book",
+                              "Feature and action order: 'book' (Table 6.3) or 'code' (the "
+                              "original LightWorld).")
+                .one_of("book|code"),
+            tx::param::boolean("stochastic", "true",
+                               "Noise: moves 0.9 intended / 0.05 each side; PICKUP and PRESS "
+                               "succeed with probability 0.9. false = always as intended."),
+            tx::param::integer("max_steps", "2000",
+                               "Episode cap in steps of variant: episodic (reaching it "
+                               "truncates; 0 = no cap). Not allowed with variant: continuing.")
+                .range(0, 100000000),
+        }};
+  }
+
+  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<LightWorld>(*this); }
+
+  tx::EnvSpec spec() const override {
+    tx::EnvSpec s;
+    s.name = "light_world";
+    const double smax = book_sensors_ ? 1.0 : 10.0;
+    const bool sint = !book_sensors_;
+    if (book_order_) {
+      s.features = {{"ID", 0, kRooms - 1, true}, {"X", 0, 8, true},      {"Y", 0, 8, true},
+                    {"KEY", 0, 1, true},         {"LOCKED", 0, 1, true}};
+      for (const char* colour : {"RED", "GREEN", "BLUE"})
+        for (const char* dir : {"E", "W", "N", "S"})
+          s.features.push_back({std::string(colour) + "-" + dir, 0, smax, sint});
+      s.actions = {"EAST", "WEST", "NORTH", "SOUTH", "PRESS", "PICKUP"};
+    } else {
+      s.features = {{"Y", 0, 8, true},         {"X", 0, 8, true}, {"HAVE-KEY", 0, 1, true},
+                    {"DOOR-OPEN", 0, 1, true}, {"ROOM-ID", 0, kRooms - 1, true}};
+      for (const char* object : {"KEY", "LOCK", "DOOR"})
+        for (const char* dir : {"N", "E", "W", "S"})
+          s.features.push_back({std::string(object) + "-" + dir, 0, smax, sint});
+      s.actions = {"NORTH", "EAST", "WEST", "SOUTH", "PICKUP", "PRESS"};
+    }
+    s.reward_min = episodic_ ? -1.0 : 0.0;
+    s.reward_max = kLeaveReward;
+    s.discount = 0.99;
+    s.episodic = episodic_;
+    s.max_steps = clock_.cap();
+    s.action_rate_hz = 2.5;
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) override {
+    rng_ = tx::Rng(seed);
+    room_ = 0;
+    y_ = static_cast<int>(rng_.uniform_int(1, kRoom[0].h - 2));
+    x_ = static_cast<int>(rng_.uniform_int(1, kRoom[0].w - 2));
+    have_key_ = false;
+    door_open_ = false;
+    place_key();
+    clock_.start();
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) override {
+    clock_.check_can_step("light_world");
+    const Act a = (book_order_ ? kBookActions : kCodeActions)[action];
+    tx::StepResult r;
+    r.reward = episodic_ ? -1.0 : 0.0;
+    const Room& room = kRoom[room_];
+    if (a == A_PICKUP || a == A_PRESS) {
+      const bool works = !stochastic_ || rng_.bernoulli(kObjectSuccess);
+      if (works && a == A_PICKUP && !have_key_ && y_ == key_y_ && x_ == key_x_) have_key_ = true;
+      if (works && a == A_PRESS && have_key_ && y_ == room.lock_y && x_ == room.lock_x)
+        door_open_ = true;
+    } else {
+      grid::Dir d = static_cast<grid::Dir>(a);
+      if (stochastic_) d = grid::noisy(d, rng_, 1.0 - kMoveSuccess);
+      if (door_open_ && y_ == room.door_y && x_ == room.door_x && d == room.exit) {
+        r.reward = kLeaveReward;
+        if (episodic_) r.terminated = true;  // Section 6.3.2: leaving the first room ends it
+        enter_next_room();
+      } else {
+        move(d);
+      }
+    }
+    clock_.count(r);
+    write(observation);
+    return r;
+  }
+
+ private:
+  bool interior(int y, int x) const {
+    const Room& r = kRoom[room_];
+    return y >= 1 && y <= r.h - 2 && x >= 1 && x <= r.w - 2;
+  }
+  bool lock_or_door(int y, int x) const {
+    const Room& r = kRoom[room_];
+    return (y == r.lock_y && x == r.lock_x) || (y == r.door_y && x == r.door_x);
+  }
+  void move(grid::Dir d) {
+    const int ty = y_ + grid::d_row(d), tx = x_ + grid::d_col(d);
+    // From the interior: to another interior cell, or onto the lock or door
+    // in that wall (a closed door can be stood on). From a wall cell (lock,
+    // door, entry): only back inward.
+    const bool ok = interior(y_, x_) ? (interior(ty, tx) || lock_or_door(ty, tx)) : interior(ty, tx);
+    if (ok) y_ = ty, x_ = tx;
+  }
+  void enter_next_room() {
+    const Room& from = kRoom[room_];
+    y_ = from.entry_y;
+    x_ = from.entry_x;
+    room_ = (room_ + 1) % kRooms;
+    have_key_ = !kRoom[room_].has_key;  // room 2 has no key: as if held
+    door_open_ = false;
+    place_key();
+  }
+  void place_key() {
+    const Room& r = kRoom[room_];
+    if (!r.has_key || have_key_) return;
+    key_y_ = static_cast<int>(rng_.uniform_int(1, r.h - 2));
+    key_x_ = static_cast<int>(rng_.uniform_int(1, r.w - 2));
+  }
+  // Sensor for a light at (oy, ox), looking `d` from the agent.
+  double sense(bool visible, int oy, int ox, grid::Dir d) const {
+    if (!visible) return 0.0;
+    int dist = -1;
+    switch (d) {
+      case grid::NORTH: dist = oy >= y_ ? oy - y_ : -1; break;
+      case grid::SOUTH: dist = oy <= y_ ? y_ - oy : -1; break;
+      case grid::EAST: dist = ox >= x_ ? ox - x_ : -1; break;
+      case grid::WEST: dist = ox <= x_ ? x_ - ox : -1; break;
+    }
+    if (dist < 0) return 0.0;
+    if (book_sensors_) return std::max(0.0, 1.0 - dist / 20.0);  // Section 6.2.2
+    return std::max(0, 10 - dist);                              // the code's 10 - d
+  }
+  void write(double* o) const {
+    const Room& r = kRoom[room_];
+    const bool key_visible = r.has_key && !have_key_;
+    struct Light { bool visible; int y, x; };
+    const Light lights[3] = {{key_visible, key_y_, key_x_},
+                             {true, r.lock_y, r.lock_x},
+                             {door_open_, r.door_y, r.door_x}};
+    size_t i = 0;
+    if (book_order_) {
+      o[i++] = room_;
+      o[i++] = x_;
+      o[i++] = y_;
+      o[i++] = have_key_ ? 1 : 0;
+      o[i++] = door_open_ ? 0 : 1;  // LOCKED
+      for (const Light& l : lights)
+        for (grid::Dir d : {grid::EAST, grid::WEST, grid::NORTH, grid::SOUTH})
+          o[i++] = sense(l.visible, l.y, l.x, d);
+    } else {
+      o[i++] = y_;
+      o[i++] = x_;
+      o[i++] = have_key_ ? 1 : 0;
+      o[i++] = door_open_ ? 1 : 0;
+      o[i++] = room_;
+      for (const Light& l : lights)
+        for (grid::Dir d : {grid::NORTH, grid::EAST, grid::WEST, grid::SOUTH})
+          o[i++] = sense(l.visible, l.y, l.x, d);
+    }
+  }
+
+  bool episodic_, book_order_, book_sensors_, stochastic_;
+  grid::EpisodeClock clock_;
+  tx::Rng rng_;
+  int room_ = 0, y_ = 1, x_ = 1;
+  int key_y_ = 3, key_x_ = 1;
+  bool have_key_ = false, door_open_ = false;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("light_world", LightWorld)
