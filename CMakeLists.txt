@@ -65,7 +65,11 @@ endif()
 include(CMakePackageConfigHelpers)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/TexploreSDKConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
-install(FILES sdk/cmake/TexploreSDKConfig.cmake sdk/cmake/TexploreSDKFunctions.cmake
+configure_package_config_file(sdk/cmake/TexploreSDKConfig.cmake
+  ${CMAKE_BINARY_DIR}/TexploreSDKConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TexploreSDK
+  PATH_VARS CMAKE_INSTALL_BINDIR)
+install(FILES ${CMAKE_BINARY_DIR}/TexploreSDKConfig.cmake sdk/cmake/TexploreSDKFunctions.cmake
   sdk/cmake/texplore_plugin.map ${CMAKE_BINARY_DIR}/TexploreSDKConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TexploreSDK)
 install(EXPORT TexploreSDKTargets NAMESPACE TexploreSDK::

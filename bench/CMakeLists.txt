@@ -1,1 +1,10 @@
 # benchmarks
+find_package(benchmark REQUIRED)
+# UCT(λ) rollouts per second on mountain_car with a trained texplore_model.
+add_executable(bench_uct bench_uct.cpp)
+target_link_libraries(bench_uct PRIVATE texplore_core texplore_warnings benchmark::benchmark)
+add_dependencies(bench_uct texplore_all_plugins)
+# Forest (c45_tree / m5_tree members) sample, predict, update and copy costs.
+add_executable(bench_learners bench_learners.cpp)
+target_link_libraries(bench_learners PRIVATE texplore_core texplore_warnings benchmark::benchmark)
+add_dependencies(bench_learners texplore_all_plugins)

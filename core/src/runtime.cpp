@@ -323,8 +323,15 @@ void Runtime::load_file(const std::string& file) {
     lib.load(boost::dll::fs::path(canonical),
              boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
-    // Boost.DLL's message carries dlerror()'s text verbatim.
-    throw tx::Error(TX_ERR_ABI, file + ": cannot load: " + e.what());
+    // Boost.DLL wraps dlerror()'s text: "...load() failed (dlerror system
+    // message: TEXT): <errno text>". Surface TEXT verbatim, without the
+    // unrelated errno text.
+    std::string msg = e.what();
+    const std::string tag = "dlerror system message: ";
+    const auto b = msg.find(tag);
+    const auto end = msg.rfind("):");
+    if (b != std::string::npos && end != std::string::npos && end > b) msg = msg.substr(b + tag.size(), end - b - tag.size());
+    throw tx::Error(TX_ERR_ABI, file + ": cannot load: " + msg);
   }
   if (!lib.has(TX_ENTRY_SYMBOL))
     throw tx::Error(TX_ERR_ABI, file + ": not a texplore plugin: no '" TX_ENTRY_SYMBOL "' symbol");

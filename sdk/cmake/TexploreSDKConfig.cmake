@@ -1,13 +1,14 @@
-# find_package(TexploreSDK) -- headers, texplore_add_plugin(), and the
-# conformance suites (TexploreSDK::conformance) for testing a plugin.
+# find_package(TexploreSDK) -- headers, texplore_add_plugin(), the host
+# library and the conformance suites (TexploreSDK::conformance) for testing a
+# plugin. Configured at install time (configure_package_config_file).
+@PACKAGE_INIT@
 include(CMakeFindDependencyMacro)
+find_dependency(Threads)
+find_dependency(yaml-cpp)
+find_dependency(TBB)
+# The conformance suites are GoogleTest code; bring GoogleTest when present.
+find_package(GTest QUIET)
 include(${CMAKE_CURRENT_LIST_DIR}/TexploreSDKTargets.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/TexploreSDKFunctions.cmake)
-get_filename_component(_texplore_prefix "${CMAKE_CURRENT_LIST_DIR}/../../.." ABSOLUTE)
-set(TEXPLORE_EXECUTABLE "${_texplore_prefix}/bin/texplore")
-set(TEXPLORE_PLUGIN_DIR "${_texplore_prefix}/lib/texplore/plugins")
-if(TARGET TexploreSDK::core)
-  find_dependency(yaml-cpp)
-  find_dependency(TBB)
-  find_dependency(Threads)
-endif()
+set(TEXPLORE_EXECUTABLE "@PACKAGE_CMAKE_INSTALL_BINDIR@/texplore")
+set(TEXPLORE_PLUGIN_DIR "${PACKAGE_PREFIX_DIR}/lib/texplore/plugins")

@@ -33,7 +33,8 @@ function(texplore_add_plugin NAME)
   # In the texplore source tree: part of the built-in plugin set.
   if(TARGET texplore_all_plugins AND NOT ARG_FIXTURE)
     add_dependencies(texplore_all_plugins ${NAME})
-    install(TARGETS ${NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texplore/plugins)
+    # Always <prefix>/lib/texplore/plugins: the host looks there, next to bin/.
+    install(TARGETS ${NAME} LIBRARY DESTINATION lib/texplore/plugins)
   endif()
 endfunction()
 

@@ -64,11 +64,20 @@ class Context {
   // params: {...}}`). `overrides` are "key=value" pairs applied on top.
   Object create_learner(const std::string& key, const std::vector<Feature>& inputs, uint64_t seed,
                         const std::vector<std::string>& overrides = {}) const {
+    return create_plugin(TX_KIND_LEARNER, key, seed, inputs, overrides);
+  }
+
+  // Creates an object of any kind chosen by parameter `key` (same forms as
+  // create_learner), e.g. the environment a wrapper environment wraps. Models,
+  // planners and explorers receive this object's env spec and history length.
+  Object create_plugin(tx_kind kind, const std::string& key, uint64_t seed,
+                       const std::vector<Feature>& inputs = {},
+                       const std::vector<std::string>& overrides = {}) const {
     std::string name;
     const tx_param_node* child_params = nullptr;
     const tx_params_api* api = host_.params_api();
     const tx_param_node* n = params_.node(key);
-    if (n == nullptr) {
+    if (n == nullptr || api->type(n) == TX_NODE_NULL) {
       name = params_.get_string(key);  // the schema default
     } else if (api->type(n) == TX_NODE_SCALAR) {
       name = api->scalar(n);
@@ -101,11 +110,10 @@ class Context {
     tx_create_args a{};
     a.struct_size = sizeof(a);
     a.host = host_.c();
-    a.params = child_params ? child_params : n;
-    if (n && api->type(n) == TX_NODE_SCALAR) a.params = nullptr;
+    a.params = child_params;
     a.seed = seed;
     a.instance_name = instance.c_str();
-    a.env = env_c();
+    a.env = kind == TX_KIND_ENV ? nullptr : env_c();
     a.history_length = history_length();
     a.num_inputs = static_cast<uint32_t>(c_inputs.size());
     a.inputs = c_inputs.data();
@@ -113,8 +121,10 @@ class Context {
     a.overrides = ov.data();
     a.num_overrides = static_cast<uint32_t>(ov.size());
     try {
-      return host_.create(TX_KIND_LEARNER, name, a);
+      return host_.create(kind, name, a);
     } catch (const Error& e) {
+      // Parameter errors already name their YAML location and path.
+      if (e.status() == TX_ERR_PARAMETER) throw;
       throw Error(e.status(), params_.where(key) + ": " + e.what());
     }
   }

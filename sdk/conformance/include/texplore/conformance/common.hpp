@@ -206,7 +206,9 @@ inline void check_documented(tx_kind kind, const std::string& name) {
   for (const auto& d : info->params) {
     EXPECT_FALSE(d.name.empty()) << name << ": a parameter without a name";
     EXPECT_FALSE(d.description.empty()) << name << ": parameter '" << d.name << "' is undocumented";
-    if (d.has_min && d.has_max) EXPECT_LE(d.min, d.max) << name << "." << d.name;
+    if (d.has_min && d.has_max) {
+      EXPECT_LE(d.min, d.max) << name << "." << d.name;
+    }
   }
 }
 
@@ -227,7 +229,9 @@ void expect_refused(F&& f, tx_status status, const std::string& word, const std:
     f();
     ADD_FAILURE() << what << ": was accepted";
   } catch (const tx::Error& e) {
-    if (status != TX_OK) EXPECT_EQ(e.status(), status) << what << ": " << e.what();
+    if (status != TX_OK) {
+      EXPECT_EQ(e.status(), status) << what << ": " << e.what();
+    }
     EXPECT_TRUE(contains(e.what(), word))
         << what << ": the message does not mention '" << word << "': " << e.what();
   }

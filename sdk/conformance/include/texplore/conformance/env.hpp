@@ -207,7 +207,10 @@ inline void same_seed_same_trajectory(const std::string& name, const std::string
   std::vector<double> o1(nf), o2(nf);
   tx::EnvRef e(a.object);
   e.reset(99, o1.data());
-  for (uint32_t i = 0; i < 10; ++i) e.step(actions[i], o2.data());
+  for (uint32_t i = 0; i < 10; ++i) {
+    const tx::StepResult r = e.step(actions[i], o2.data());
+    if (r.terminated || r.truncated) break;
+  }
   e.reset(99, o2.data());
   EXPECT_EQ(o1, o2) << "reset(99) twice on one instance gave different start observations";
 }
@@ -336,7 +339,9 @@ inline void seed_experiences_well_formed(const std::string& name, const std::str
     EXPECT_TRUE(finite_all(x.state.data(), x.state.size())) << "seed experience " << i;
     EXPECT_TRUE(finite_all(x.next_state.data(), x.next_state.size())) << "seed experience " << i;
     EXPECT_TRUE(std::isfinite(x.reward)) << "seed experience " << i;
-    if (x.terminal) EXPECT_TRUE(s.episodic) << "seed experience " << i << " of a continuing task is terminal";
+    if (x.terminal) {
+      EXPECT_TRUE(s.episodic) << "seed experience " << i << " of a continuing task is terminal";
+    }
   }
   // Asking again gives the same experiences (the array is only valid until the
   // next call, which the SDK's EnvRef already copied out of).

@@ -144,6 +144,9 @@ inline void same_seed_same_choices(const std::string& name, const std::string& y
   tx::Object a = make(name, yaml, w, 7), b = make(name, yaml, w, 7);
   EXPECT_EQ(answers(tx::ExplorerRef(a), w), answers(tx::ExplorerRef(b), w))
       << "two explorers made with the same seed choose differently under the same random streams";
+  EXPECT_EQ(answers(tx::ExplorerRef(a), w), answers(tx::ExplorerRef(a), w))
+      << "asked twice with the same random streams, an explorer answers differently: const "
+         "queries must draw only from the tx::Rng they are given";
 }
 
 inline void copy_is_independent(const std::string& name, const std::string& yaml,

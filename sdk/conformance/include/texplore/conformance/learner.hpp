@@ -187,6 +187,9 @@ inline void same_seed_same_samples(const std::string& name, const std::string& y
   }
   EXPECT_EQ(answers(tx::LearnerRef(a), n), answers(tx::LearnerRef(b), n))
       << "two learners made with the same seed and trained on the same data answer differently";
+  EXPECT_EQ(answers(tx::LearnerRef(a), n), answers(tx::LearnerRef(a), n))
+      << "asked twice with the same random streams, a learner answers differently: const "
+         "queries must draw only from the tx::Rng they are given";
 }
 
 inline void copy_is_independent(const std::string& name, const std::string& yaml, uint32_t n) {

@@ -123,7 +123,9 @@ inline void sensible_predictions(const std::string& name, const std::string& yam
     const bool known = m.sample(x.state.data(), x.history.data(),
                                 static_cast<uint32_t>(x.history.size()), x.action, rng,
                                 next.data(), r, term);
-    if (known) EXPECT_TRUE(finite_all(next.data(), nf) && std::isfinite(r));
+    if (known) {
+      EXPECT_TRUE(finite_all(next.data(), nf) && std::isfinite(r));
+    }
   }
   // Seed experiences arrive through update() too.
   tx::EnvRef e(w.env.object);
@@ -155,9 +157,10 @@ inline void sensible_predictions(const std::string& name, const std::string& yam
     EXPECT_TRUE(std::isfinite(r) && r >= s.reward_min - rspan && r <= s.reward_max + rspan)
         << "query " << q << ": predicted reward " << r << " is far outside ["
         << s.reward_min << ", " << s.reward_max << "]";
-    if (!any_terminal)
+    if (!any_terminal) {
       EXPECT_FALSE(term) << "query " << q << ": predicts a terminal state, but no experience "
                             "it was trained on was terminal";
+    }
   }
   EXPECT_GE(known_count * 2, w.queries.size())
       << "after training on each input 3 times or more, the model predicts only " << known_count
@@ -210,7 +213,9 @@ inline void distribution_well_formed(const std::string& name, const std::string&
       EXPECT_TRUE(finite_all(row + 3, nf)) << "query " << q;
       sum += row[0];
     }
-    if (count > 0) EXPECT_NEAR(sum, 1.0, 1e-6) << "query " << q << ": probabilities do not sum to 1";
+    if (count > 0) {
+      EXPECT_NEAR(sum, 1.0, 1e-6) << "query " << q << ": probabilities do not sum to 1";
+    }
   }
 }
 
@@ -224,6 +229,9 @@ inline void same_seed_same_samples(const std::string& name, const std::string& y
   EXPECT_EQ(answers(tx::ModelRef(a), w), answers(tx::ModelRef(b), w))
       << "two models made with the same seed and trained on the same experiences answer "
          "differently under the same random streams";
+  EXPECT_EQ(answers(tx::ModelRef(a), w), answers(tx::ModelRef(a), w))
+      << "asked twice with the same random streams, a model answers differently: const "
+         "queries must draw only from the tx::Rng they are given";
 }
 
 // Experience that contradicts `data`: every transition loops back with the
@@ -346,8 +354,9 @@ inline void short_history_accepted(const std::string& name, const std::string& y
       tx::Rng rng(hl);
       double r = 0;
       bool term = false;
-      if (m.sample(x.state.data(), x.history.data(), hl, x.action, rng, next.data(), r, term))
+      if (m.sample(x.state.data(), x.history.data(), hl, x.action, rng, next.data(), r, term)) {
         EXPECT_TRUE(finite_all(next.data(), nf) && std::isfinite(r));
+      }
       const tx::ModelStats st = m.stats(x.state.data(), x.history.data(), hl, x.action);
       EXPECT_GE(st.members, 1u);
     }

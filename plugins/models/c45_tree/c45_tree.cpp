@@ -1,0 +1,265 @@
+// Incremental C4.5 decision tree (book §4.1, Fig. 4.1; Quinlan 1986): the
+// discrete learner of TEXPLORE's random forests (Alg. A.4).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "../tree_common/incremental_tree.hpp"
+#include "texplore/sdk.hpp"
+
+namespace {
+
+// Gains below this (nats) are rounding noise, not information.
+constexpr double kMinGain = 1e-9;
+
+struct NoExtra {};
+
+class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
+  using Base = txtree::TreeBase<C45Core, NoExtra>;
+  friend Base;
+
+ public:
+  C45Core(uint32_t p, const txtree::Settings& s) : Base(p, s) {}
+
+  void predict(const double* x, std::vector<tx_outcome>& out) const {
+    out.clear();
+    if (q_.empty()) return;
+    const Leaf& l = leaves_[txtree::descend(q_.data(), x)];
+    out.insert(out.end(), outcomes_.begin() + l.offset, outcomes_.begin() + l.offset + l.count);
+  }
+
+  // One uniform draw per call, whatever the leaf, so a stream's use does not
+  // depend on the tree's shape.
+  bool sample(const double* x, tx::Rng& rng, double& v) const {
+    if (q_.empty()) return false;
+    const Leaf& l = leaves_[txtree::descend(q_.data(), x)];
+    if (l.count == 0) return false;
+    const double u = rng.uniform();
+    const uint32_t last = l.offset + l.count - 1;
+    for (uint32_t j = l.offset; j < last; ++j) {
+      if (u < cum_[j]) {
+        v = outcomes_[j].value;
+        return true;
+      }
+    }
+    v = outcomes_[last].value;
+    return true;
+  }
+
+ private:
+  struct Leaf {
+    uint32_t offset = 0, count = 0;
+  };
+  struct Entry {
+    double x;
+    uint32_t c;
+  };
+
+  // Outputs are classes: exact values, numbered in order of first arrival.
+  void on_add(uint32_t k) {
+    const double y = y_[k];
+    auto it = std::lower_bound(by_value_.begin(), by_value_.end(), y,
+                               [](const std::pair<double, uint32_t>& a, double v) { return a.first < v; });
+    uint32_t c;
+    if (it != by_value_.end() && it->first == y) {
+      c = it->second;
+    } else {
+      c = static_cast<uint32_t>(class_value_.size());
+      class_value_.push_back(y);
+      by_value_.insert(it, {y, c});
+    }
+    cls_.push_back(c);
+    while (xlogx_.size() <= num_examples()) {
+      const double n = static_cast<double>(xlogx_.size());
+      xlogx_.push_back(n > 0 ? n * std::log(n) : 0.0);
+    }
+  }
+
+  // n * entropy of a count vector over the node's classes (in nats).
+  double n_entropy(uint32_t n, const uint32_t* counts) const {
+    double s = xlogx_[n];
+    for (uint32_t c : present_.v) s -= xlogx_[counts[c]];
+    return s;
+  }
+  double n_entropy_rest(uint32_t n, const uint32_t* total, const uint32_t* part) const {
+    double s = xlogx_[n];
+    for (uint32_t c : present_.v) s -= xlogx_[total[c] - part[c]];
+    return s;
+  }
+
+  // Best information-gain split (§4.1) over numeric (x > v) and categorical
+  // (x = v) tests of the candidate inputs; invalid when none gains.
+  txtree::Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask) {
+    const uint32_t* idx = sorted[0];
+    const size_t K = class_value_.size();
+    auto& tot = total_.v;
+    auto& left = left_.v;
+    auto& present = present_.v;
+    if (tot.size() < K) tot.resize(K, 0);
+    if (left.size() < K) left.resize(K, 0);
+    present.clear();
+    for (uint32_t r = 0; r < n; ++r)
+      if (tot[cls_[idx[r]]]++ == 0) present.push_back(cls_[idx[r]]);
+    txtree::Split best;
+    if (present.size() >= 2) {
+      std::sort(present.begin(), present.end());  // canonical summation order
+      const double parent = n_entropy(n, tot.data());
+      const double inv_n = 1.0 / n;
+      auto consider = [&](double e_a, double e_b, int32_t f, bool cat, double t, uint32_t n_true) {
+        const double gain = (parent - e_a - e_b) * inv_n;
+        if (gain > kMinGain && (!best.valid() || gain > best.score))
+          best = {f, cat, t, gain, n_true};
+      };
+      auto& e = entries_.v;
+      e.resize(n);
+      for (uint32_t f = 0; f < p_; ++f) {
+        if (!mask[f]) continue;
+        const uint32_t* l = sorted[f];
+        for (uint32_t r = 0; r < n; ++r) e[r] = {input(l[r])[f], cls_[l[r]]};
+        if (e.front().x == e.back().x) continue;
+        const int32_t fi = static_cast<int32_t>(f);
+        // x > v at every boundary between distinct values.
+        for (uint32_t r = 0; r + 1 < n; ++r) {
+          ++left[e[r].c];
+          if (e[r].x == e[r + 1].x) continue;
+          const uint32_t nl = r + 1;
+          consider(n_entropy(nl, left.data()), n_entropy_rest(n - nl, tot.data(), left.data()), fi,
+                   false, e[r].x, n - nl);
+        }
+        for (uint32_t c : present) left[c] = 0;
+        // x = v for every distinct value.
+        for (uint32_t a = 0; a < n;) {
+          uint32_t b = a;
+          while (b < n && e[b].x == e[a].x) ++left[e[b++].c];
+          consider(n_entropy(b - a, left.data()), n_entropy_rest(n - (b - a), tot.data(), left.data()),
+                   fi, true, e[a].x, b - a);
+          for (uint32_t c : present) left[c] = 0;
+          a = b;
+        }
+      }
+    }
+    for (uint32_t c : present) tot[c] = 0;
+    return best;
+  }
+
+  // Leaves predict the ratio of the outputs that reached them (Fig. 4.1),
+  // outcomes sorted by value.
+  void finalize() {
+    leaves_.clear();
+    outcomes_.clear();
+    cum_.clear();
+    build_query(q_, [](uint32_t) { return false; }, [this](uint32_t i) { return make_leaf(i); });
+  }
+
+  uint32_t make_leaf(uint32_t i) {
+    const Node& nd = nodes_[i];
+    auto& tot = total_.v;
+    auto& present = present_.v;
+    if (tot.size() < class_value_.size()) tot.resize(class_value_.size(), 0);
+    present.clear();
+    for (uint32_t r = nd.begin; r < nd.end; ++r)
+      if (tot[cls_[perm_[r]]]++ == 0) present.push_back(cls_[perm_[r]]);
+    std::sort(present.begin(), present.end(),
+              [this](uint32_t a, uint32_t b) { return class_value_[a] < class_value_[b]; });
+    Leaf l;
+    l.offset = static_cast<uint32_t>(outcomes_.size());
+    l.count = static_cast<uint32_t>(present.size());
+    const double n = nd.count();
+    double acc = 0;
+    for (uint32_t c : present) {
+      const double prob = tot[c] / n;
+      outcomes_.push_back({class_value_[c], prob});
+      acc += prob;
+      cum_.push_back(acc);
+      tot[c] = 0;
+    }
+    leaves_.push_back(l);
+    return static_cast<uint32_t>(leaves_.size() - 1);
+  }
+
+  std::vector<double> class_value_;                   // class id -> output value
+  std::vector<std::pair<double, uint32_t>> by_value_; // sorted, for lookup
+  std::vector<uint32_t> cls_;                         // class id of each example
+  std::vector<double> xlogx_;                         // c * log(c)
+  // Query side.
+  std::vector<txtree::QNode> q_;
+  std::vector<Leaf> leaves_;
+  std::vector<tx_outcome> outcomes_;
+  std::vector<double> cum_;
+  // Working memory (kept zeroed between uses).
+  txtree::Scratch<uint32_t> total_, left_, present_;
+  txtree::Scratch<Entry> entries_;
+};
+
+txtree::Settings settings_from(const tx::Context& ctx) {
+  const tx::Params& p = ctx.params();
+  txtree::Settings s;
+  s.feature_drop = p.get_real("feature_drop");
+  s.min_examples_to_split = static_cast<uint32_t>(p.get_int("min_examples_to_split"));
+  s.max_depth = static_cast<uint32_t>(p.get_int("max_depth"));
+  s.seed = ctx.seed();
+  return s;
+}
+
+class C45Tree final : public tx::Learner {
+ public:
+  static tx::Info info() {
+    tx::Info i;
+    i.name = "c45_tree";
+    i.version = "1.0.0";
+    i.description =
+        "Incremental C4.5 decision tree, TEXPLORE's discrete model learner (book §4.1, Fig. 4.1; "
+        "Quinlan 1986). Splits maximise information gain over both numeric tests (x > c) and "
+        "categorical tests (x = c) of every input; each leaf predicts the ratio of the training "
+        "outputs that reached it, as a distribution over those exact values. Incremental as the "
+        "book describes: a new example walks the tree, and where it changes a node's best split "
+        "the subtree is rebuilt from that node down, otherwise only leaf statistics change; the "
+        "result always equals a batch build on the same examples (all examples are kept). "
+        "Departures: no gain ratio, pruning or missing-value handling (the book names information "
+        "gain and no pruning); thresholds are observed values (x > v, v the largest value on the "
+        "false side); equal gains go to the lower input index, numeric before categorical, lower "
+        "threshold. feature_drop (Alg. A.4's f) is drawn per node position from the seed and the "
+        "node's path, so a position keeps its candidate inputs for the tree's lifetime, and if "
+        "every input was dropped one stays [CHOICE]. min_examples_to_split and max_depth are given "
+        "by neither the book nor domains.md [CHOICE].";
+    i.params = {
+        tx::param::real("feature_drop", "0",
+                        "Probability f that each input is left out of a node's split candidates "
+                        "(book Alg. A.4, §4.2). 0 for a single tree; random_forest passes its own f "
+                        "(0.2 in the book, §5.1.1). Unitless probability.")
+            .range(0, 1),
+        tx::param::integer("min_examples_to_split", "2",
+                           "A node with fewer training examples stays a leaf. 2 splits as soon as "
+                           "two examples disagree, so leaves refine down to single states (§4.1) "
+                           "[CHOICE]. Count of examples.")
+            .at_least(2),
+        tx::param::integer("max_depth", "0",
+                           "Deepest level that may still split (the root is level 0); 0 = no limit. "
+                           "Count of levels.")
+            .at_least(0),
+    };
+    return i;
+  }
+
+  explicit C45Tree(const tx::Context& ctx) : core_(ctx.num_inputs(), settings_from(ctx)) {}
+
+  std::unique_ptr<tx::Learner> clone() const override { return std::make_unique<C45Tree>(*this); }
+  void update(const double* inputs, const double* outputs, uint32_t count) override {
+    core_.update(inputs, outputs, count);
+  }
+  void predict(const double* input, std::vector<tx_outcome>& out) const override {
+    core_.predict(input, out);
+  }
+  bool sample(const double* input, tx::Rng& rng, double& out) const override {
+    return core_.sample(input, rng, out);
+  }
+
+ private:
+  C45Core core_;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("c45_tree", C45Tree)

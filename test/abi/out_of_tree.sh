@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Out-of-tree check of the SDK: install the current build tree into a fresh
+# prefix, build sdk/examples against it with find_package(TexploreSDK), run
+# the example's own conformance test, and load the resulting plugin with the
+# installed host (`texplore plugins`, `texplore describe`).
+set -euo pipefail
+
+build_tree="" example="" work="" cmake="cmake" ctest="ctest" generator="Ninja" cxx="" flags=""
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --build-tree) build_tree="$2"; shift 2 ;;
+    --example) example="$2"; shift 2 ;;
+    --work) work="$2"; shift 2 ;;
+    --cmake) cmake="$2"; shift 2 ;;
+    --ctest) ctest="$2"; shift 2 ;;
+    --generator) generator="$2"; shift 2 ;;
+    --cxx) cxx="$2"; shift 2 ;;
+    --flags) flags="$2"; shift 2 ;;
+    *) echo "out_of_tree.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[[ -n "$build_tree" && -n "$example" && -n "$work" ]] || {
+  echo "usage: out_of_tree.sh --build-tree DIR --example DIR --work DIR [...]" >&2; exit 2; }
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+step() { echo "== $*"; }
+
+rm -rf "$work"
+mkdir -p "$work"
+prefix="$work/prefix"
+unset TEXPLORE_PLUGIN_PATH
+
+step "install $build_tree into $prefix"
+"$cmake" --install "$build_tree" --prefix "$prefix" > "$work/install.log" 2>&1 ||
+  { cat "$work/install.log" >&2; fail "cmake --install failed (is the build tree fully built?)"; }
+[[ -x "$prefix/bin/texplore" ]] || fail "no bin/texplore in the installed prefix"
+[[ -f "$prefix/include/texplore/abi.h" ]] || fail "abi.h not installed"
+[[ -f "$prefix/include/texplore/conformance.hpp" ]] || fail "conformance.hpp not installed"
+
+step "configure $example against the installed SDK"
+configure=("$cmake" -S "$example" -B "$work/build" -G "$generator"
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release)
+[[ -n "$cxx" ]] && configure+=(-DCMAKE_CXX_COMPILER="$cxx")
+if [[ -n "$flags" ]]; then
+  configure+=(-DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags"
+    -DCMAKE_MODULE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags")
+fi
+"${configure[@]}" > "$work/configure.log" 2>&1 ||
+  { cat "$work/configure.log" >&2; fail "configuring the example failed"; }
+
+step "build the example"
+"$cmake" --build "$work/build" -j2 > "$work/build.log" 2>&1 ||
+  { cat "$work/build.log" >&2; fail "building the example failed"; }
+
+plugin_dir="$work/build/plugins"
+plugin="$plugin_dir/tx_chain_walk.so"
+[[ -f "$plugin" ]] || fail "the example did not produce $plugin"
+
+step "the plugin exports only the entry symbol"
+if command -v nm > /dev/null; then
+  exported=$(nm -D --defined-only "$plugin" | awk '$2 ~ /^[TDBRVW]$/ {print $3}' | sort -u)
+  [[ "$exported" == "texplore_plugin_entry" ]] ||
+    fail "tx_chain_walk.so exports more than texplore_plugin_entry: $(echo $exported)"
+fi
+
+step "texplore plugins --plugin-path $plugin_dir"
+listing=$("$prefix/bin/texplore" plugins --plugin-path "$plugin_dir" 2>&1) ||
+  { echo "$listing" >&2; fail "texplore plugins failed"; }
+echo "$listing"
+line=$(grep -E '(^|[[:space:]])chain_walk([[:space:]]|$)' <<< "$listing" || true)
+[[ -n "$line" ]] || fail "texplore plugins does not list chain_walk"
+grep -q 'env' <<< "$line" || fail "chain_walk is not listed as an env: $line"
+grep -q '1\.0\.0' <<< "$line" || fail "chain_walk's version 1.0.0 is not listed: $line"
+grep -q 'tx_chain_walk\.so' <<< "$line" || fail "chain_walk's file is not listed: $line"
+
+step "texplore describe chain_walk"
+description=$(TEXPLORE_PLUGIN_PATH="$plugin_dir" "$prefix/bin/texplore" describe chain_walk 2>&1) ||
+  { echo "$description" >&2; fail "texplore describe chain_walk failed"; }
+echo "$description"
+for word in length slip goal_reward return_reward max_steps Strens; do
+  grep -q "$word" <<< "$description" || fail "texplore describe does not mention '$word'"
+done
+
+step "texplore run chain_walk.yaml (shortened to 1 trial of 2 episodes)"
+# plugins.paths in the file is relative to it: build/plugins = $work/build/plugins.
+sed -e 's/^  trials: .*/  trials: 1/' -e 's/^  episodes: .*/  episodes: 2/' \
+  -e "s#^  output: .*#  output: $work/results#" "$example/chain_walk.yaml" > "$work/chain_walk.yaml"
+(cd "$work" && "$prefix/bin/texplore" run chain_walk.yaml) > "$work/run.log" 2>&1 ||
+  { cat "$work/run.log" >&2; fail "texplore run chain_walk.yaml failed"; }
+tail -n 2 "$work/run.log"
+[[ -s "$work/results/episodes.csv" && -s "$work/results/summary.json" ]] ||
+  fail "texplore run wrote no episodes.csv / summary.json"
+
+step "the example's conformance test"
+"$ctest" --test-dir "$work/build" --output-on-failure -j2 > "$work/ctest.log" 2>&1 ||
+  { cat "$work/ctest.log" >&2; fail "the example's conformance test failed"; }
+tail -n 3 "$work/ctest.log"
+
+echo "out-of-tree example: OK"
