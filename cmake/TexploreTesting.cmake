@@ -15,5 +15,5 @@ function(texplore_add_test NAME)
     GTest::gtest GTest::gmock GTest::gtest_main ${ARG_LIBRARIES})
   add_dependencies(${NAME} texplore_all_plugins ${ARG_DEPENDS})
   gtest_discover_tests(${NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "TEXPLORE_PLUGIN_PATH=")
+    PROPERTIES ENVIRONMENT "TEXPLORE_PLUGIN_PATH=" LABELS ${NAME})
 endfunction()

@@ -17,22 +17,30 @@ cmake --build build-ci -j"$jobs"
 step "tests"
 ctest --test-dir build-ci --output-on-failure -j"$jobs" --timeout 600
 
+# The sanitizer passes build every plugin (tests load them all) but only the
+# test programs that exercise the host, the ABI boundary and the concurrent
+# parts, so the whole script stays well inside CI's time on 2 cores.
+asan_tests=(test_core test_loader test_abi_layout test_conformance_reference test_texplore_model
+            test_uct_planner test_random_forest test_m5_tree test_c45_tree test_two_rooms test_mountain_car)
+tsan_tests=(test_core test_conformance_reference test_texplore_model test_uct_planner test_random_forest
+            test_vehicle_velocity)
 if [[ $sanitizers == 1 ]]; then
   step "build (ASan+UBSan)"
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTEXPLORE_WERROR=ON \
     -DTEXPLORE_SANITIZE=address,undefined -DTEXPLORE_BUILD_BENCH=OFF >/dev/null
-  cmake --build build-asan -j"$jobs"
+  cmake --build build-asan -j"$jobs" --target texplore "${asan_tests[@]}"
   step "tests under ASan+UBSan"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -LE slow
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 \
+      -L "^($(IFS='|'; echo "${asan_tests[*]}"))\$"
 
   step "build (TSan)"
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTEXPLORE_WERROR=ON \
     -DTEXPLORE_SANITIZE=thread -DTEXPLORE_BUILD_BENCH=OFF >/dev/null
-  cmake --build build-tsan -j"$jobs"
+  cmake --build build-tsan -j"$jobs" --target texplore "${tsan_tests[@]}"
   step "concurrent tests under TSan"
   TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 \
-      -R 'Rtmba|RealTime|Realtime|Concurren|Parallel|Thread'
+      -L "^($(IFS='|'; echo "${tsan_tests[*]}"))\$" -R 'Rtmba|RealTime|Realtime|Concurren|Parallel|Thread'
 fi
 step "done"
