@@ -7,6 +7,11 @@ add_library(texplore_core STATIC
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp
   src/results.cpp
+  src/sweep.cpp
+  src/progress.cpp
+  src/experiment.cpp
+  src/plot.cpp
+  src/mpi.cpp
 )
 add_library(TexploreSDK::core ALIAS texplore_core)
 target_include_directories(texplore_core PUBLIC
@@ -19,3 +24,25 @@ target_link_libraries(texplore_core
 set_target_properties(texplore_core PROPERTIES EXPORT_NAME core)
 install(TARGETS texplore_core EXPORT TexploreSDKTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/texplore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Experiments at scale: `texplore sweep` distributes trials over MPI ranks
+# when OpenMPI (or another MPI) is installed; without it the same commands run
+# on one machine. MPI is linked only into the build tree's programs and, for an
+# installed core, by its library files (no find_package(MPI) needed there).
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  message(STATUS "texplore: MPI found (${MPI_C_LIBRARIES}): 'texplore sweep' can run under mpirun")
+  target_compile_definitions(texplore_core PRIVATE TEXPLORE_WITH_MPI)
+  target_link_libraries(texplore_core PRIVATE $<BUILD_INTERFACE:MPI::MPI_C>)
+  foreach(lib IN LISTS MPI_C_LIBRARIES)
+    set_property(TARGET texplore_core APPEND PROPERTY INTERFACE_LINK_LIBRARIES "$<INSTALL_INTERFACE:${lib}>")
+  endforeach()
+else()
+  message(STATUS "texplore: MPI not found: 'texplore sweep' runs on one machine only")
+endif()
+set(TEXPLORE_WITH_MPI ${MPI_C_FOUND} CACHE INTERNAL "texplore_core was built with MPI")
+# `texplore reproduce` finds the book's experiments in the source tree too.
+target_compile_definitions(texplore_core PRIVATE
+  TEXPLORE_SOURCE_BOOK_DIR="${PROJECT_SOURCE_DIR}/experiments/book")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/book
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/texplore/experiments OPTIONAL)

@@ -15,9 +15,11 @@
 #include <vector>
 
 #include "texplore/core/config.hpp"
+#include "texplore/core/experiment.hpp"
 #include "texplore/core/results.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
+#include "texplore/core/sweep.hpp"
 #include "texplore/sdk/error.hpp"
 
 namespace fs = std::filesystem;
@@ -31,7 +33,11 @@ const char* kMainHelp =
     "Sample-efficient real-time model-based RL (TEXPLORE) with plugins.\n"
     "\n"
     "commands:\n"
-    "  run FILE.yaml        run the experiment a YAML file composes\n"
+    "  run FILE.yaml        run every trial of the experiment a YAML file composes\n"
+    "  run --resume DIR     continue an interrupted experiment\n"
+    "  sweep FILE.yaml      run every run of the file's sweep: block (also under mpirun)\n"
+    "  plot DIR             draw learning curves, cumulative reward and heat maps + report.html\n"
+    "  reproduce FIGURE     run one of the book's figures (experiments/book) and plot it\n"
     "  check FILE.yaml      validate the file, load and create every plugin, run nothing\n"
     "  plugins              list every plugin found (kind, name, version, file)\n"
     "  describe NAME        show a plugin's description and parameters\n"
@@ -43,20 +49,82 @@ const char* kMainHelp =
 
 const char* kRunHelp =
     "usage: texplore run FILE.yaml [options]\n"
+    "       texplore run --resume DIR [--jobs N] [--quiet]\n"
     "\n"
-    "Runs every trial of the experiment and writes, under the output folder:\n"
-    "  episodes.csv          one row per episode (trial, episode, return, steps, ...)\n"
-    "  summary.json          mean and 95% CI of the return per episode across trials\n"
+    "Runs every trial of the experiment, --jobs at a time, each with its own seed\n"
+    "stream and its own runtime (in deterministic mode the results equal those of\n"
+    "running the trials one by one). A file with a sweep: block runs every run of\n"
+    "it, as 'texplore sweep' does. Writes, under the output folder:\n"
+    "  index.json            the runs, their sweep settings and how many trials are saved\n"
     "  config.resolved.yaml  the configuration with every default filled in\n"
+    "  trials/trial-NNNN.csv each finished trial, saved as soon as it finishes\n"
+    "  episodes.csv          one row per episode (trial, episode, return, steps, wall\n"
+    "                        time, act latency median/p99/max, rollouts, model updates)\n"
+    "  summary.json          mean and 95% CI of the return per episode, cumulative\n"
+    "                        return, time to experiment.threshold\n"
+    "(for a sweep, the last four are in one subfolder per run).\n"
+    "Ctrl-C stops at the next step, keeps every finished trial and prints how to\n"
+    "resume; --resume DIR then runs only the trials not saved yet (and failed ones).\n"
     "\n"
     "options:\n"
     "  --output DIR        override experiment.output\n"
     "  --trials N          override experiment.trials\n"
     "  --episodes N        override experiment.episodes\n"
     "  --seed N            override experiment.seed\n"
+    "  --jobs N            trials run at once (default: the cores)\n"
+    "  --resume DIR        continue the experiment in DIR (no FILE)\n"
     "  --plugin-path DIR   also search DIR for plugins (repeatable)\n"
-    "  --quiet             one line per trial instead of one per episode\n"
-    "exit status: 0 done, 1 bad input, 2 usage error, 3 some trials failed\n";
+    "  --quiet             one line per trial instead of a live display or one line\n"
+    "                      per episode (the display is live on a terminal only)\n"
+    "exit status: 0 done, 1 bad input or a write failed, 2 usage error,\n"
+    "             3 some trials failed, 130 interrupted\n";
+
+const char* kSweepHelp =
+    "usage: texplore sweep FILE.yaml [options]     (options as 'texplore run')\n"
+    "       texplore sweep --list FILE.yaml\n"
+    "       mpirun -np N texplore sweep FILE.yaml  (many processes or machines)\n"
+    "\n"
+    "Expands the file's sweep: block into runs and runs all their trials:\n"
+    "  sweep:\n"
+    "    grid:                           # every combination\n"
+    "      agent.model.params.trees: [1, 5, 10]\n"
+    "      env.params.stochastic: [true, false]\n"
+    "    variants:                       # named settings, crossed with the grid\n"
+    "      - {name: texplore, set: {agent.model.name: texplore_model}}\n"
+    "      - {name: rmax, set: {agent.model: {name: tabular_model}}}\n"
+    "Paths address the YAML tree; a path through a key the file lacks is an error\n"
+    "naming the sweep line, and every run is composed once before anything runs.\n"
+    "Runs are named from their settings (e.g. rmax,trees=5) and get one subfolder\n"
+    "each under the output folder, listed in its index.json.\n"
+    "Under mpirun, rank 0 hands out trials to every rank and writes all files, in\n"
+    "the same layout (see docs/experiments.md for a cluster).\n"
+    "\n"
+    "options: --output --trials --episodes --seed --jobs --resume --plugin-path --quiet\n"
+    "  --list   print the runs and their settings, run nothing\n";
+
+const char* kPlotHelp =
+    "usage: texplore plot DIR [--window N] [--format png|svg|png,svg] [--gnuplot PROGRAM]\n"
+    "\n"
+    "Draws, from an experiment folder, with gnuplot:\n"
+    "  plots/learning_curve.{png,svg}  reward per episode, mean and 95% CI band over\n"
+    "                                  trials, after a sliding window (plot.window)\n"
+    "  plots/cumulative.{png,svg}      cumulative reward, mean and 95% CI band\n"
+    "  plots/heatmap-*.{png,svg}       state visits of the first/last plot.heatmap.episodes\n"
+    "                                  episodes, for runs with experiment.record_visits\n"
+    "and report.html, which puts them beside each run's configuration. The data\n"
+    "and the gnuplot script stay in plots/ for redrawing.\n"
+    "  --window N   sliding window in episodes (default: the file's plot.window)\n";
+
+const char* kReproduceHelp =
+    "usage: texplore reproduce FIGURE [options]\n"
+    "       texplore reproduce --list\n"
+    "\n"
+    "Runs the experiment of a book figure (experiments/book/<figure>.yaml; FIGURE\n"
+    "is e.g. 6.18 or fig6_18) and plots it, as 'texplore sweep' then 'texplore plot'.\n"
+    "The files' trial counts are scaled down to run in minutes; each says the book's.\n"
+    "\n"
+    "options: --output --trials --episodes --seed --jobs --plugin-path --quiet\n"
+    "  --list   list the figures available\n";
 
 const char* kCheckHelp =
     "usage: texplore check FILE.yaml [--plugin-path DIR]...\n"
@@ -82,7 +150,7 @@ struct Args {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;
   std::vector<std::string> plugin_paths;
-  bool help = false, quiet = false, problems = false;
+  bool help = false, quiet = false, problems = false, list = false;
 };
 
 struct UsageError : std::runtime_error {
@@ -96,6 +164,7 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::string>
     if (s == "--help" || s == "-h") a.help = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "--problems") a.problems = true;
+    else if (s == "--list") a.list = true;
     else if (s == "--plugin-path") {
       if (i + 1 >= argc) throw UsageError("--plugin-path needs a folder");
       a.plugin_paths.push_back(argv[++i]);
@@ -129,7 +198,23 @@ Runtime::Options runtime_options(const Args& a) {
 }
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+// First Ctrl-C: stop at the next step and save; a second one quits at once
+// (every file is written atomically, so nothing saved can be damaged).
+extern "C" void on_signal(int sig) {
+  if (g_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  const char msg[] = "\ntexplore: stopping after the current step (Ctrl-C again to quit at once)\n";
+  ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof(msg) - 1);
+  (void)ignored;
+}
+
+void install_signal_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
 
 int cmd_plugins(const Args& a) {
   if (a.help) {
@@ -195,19 +280,41 @@ int cmd_describe(const Args& a) {
   return 0;
 }
 
-Config load_with_overrides(const Args& a) {
-  if (a.positional.size() != 1) throw UsageError("expected one experiment file");
+const std::vector<std::string> kRunOptions = {"--output", "--trials", "--episodes", "--seed", "--jobs", "--resume"};
+
+ExperimentOptions experiment_options(const Args& a) {
+  ExperimentOptions o;
+  const uint64_t jobs = option_uint(a, "--jobs", 0);
+  if (a.options.count("--jobs") && (jobs == 0 || jobs > 4096)) throw UsageError("--jobs must be between 1 and 4096");
+  o.jobs = static_cast<unsigned>(jobs);
+  o.quiet = a.quiet;
+  o.plugin_paths = a.plugin_paths;
+  o.stop = &g_stop;
+  return o;
+}
+
+// The plan of FILE with the command line's overrides applied to every run.
+SweepPlan plan_with_overrides(const Args& a, const std::string& file) {
   // Options are checked before the file is read: a usage error is not a bad file.
   const uint64_t trials = option_uint(a, "--trials", 0), episodes = option_uint(a, "--episodes", 0);
   const uint64_t seed = option_uint(a, "--seed", 0);
   if ((a.options.count("--trials") && trials == 0) || (a.options.count("--episodes") && episodes == 0))
     throw UsageError("--trials and --episodes must be at least 1");
-  Config cfg = load_config(a.positional[0]);
-  if (a.options.count("--output")) cfg.experiment.output = a.options.at("--output");
-  if (a.options.count("--trials")) cfg.experiment.trials = static_cast<uint32_t>(trials);
-  if (a.options.count("--episodes")) cfg.experiment.episodes = static_cast<uint32_t>(episodes);
-  if (a.options.count("--seed")) cfg.experiment.seed = seed;
-  return cfg;
+  SweepPlan plan = load_sweep(file);
+  if (a.options.count("--output")) plan.output = a.options.at("--output");
+  for (auto& run : plan.runs) {
+    Config& cfg = run.config;
+    cfg.experiment.output = plan.is_sweep ? plan.output + "/" + run.name : plan.output;
+    if (a.options.count("--trials")) cfg.experiment.trials = static_cast<uint32_t>(trials);
+    if (a.options.count("--episodes")) cfg.experiment.episodes = static_cast<uint32_t>(episodes);
+    if (a.options.count("--seed")) cfg.experiment.seed = seed;
+  }
+  return plan;
+}
+
+SweepPlan plan_from_args(const Args& a) {
+  if (a.positional.size() != 1) throw UsageError("expected one experiment file");
+  return plan_with_overrides(a, a.positional[0]);
 }
 
 int cmd_check(const Args& a) {
@@ -215,15 +322,40 @@ int cmd_check(const Args& a) {
     std::cout << kCheckHelp;
     return 0;
   }
-  Config cfg = load_with_overrides(a);
-  Runtime rt(runtime_options(a));
-  load_config_plugins(rt, cfg);
-  Agent agent = compose(rt, cfg, trial_seed(cfg, 0));
-  std::cout << cfg.file << ": ok: env " << cfg.env.name << " (" << agent.spec.num_features() << " features, "
-            << agent.spec.num_actions() << " actions), model " << cfg.model.name << ", planner "
-            << cfg.planner.name << ", explorer " << cfg.explorer.name << "; " << cfg.experiment.trials
-            << " trials x " << cfg.experiment.episodes << " episodes -> " << cfg.experiment.output << "\n";
+  const SweepPlan plan = plan_from_args(a);
+  for (const auto& run : plan.runs) {
+    const Config& cfg = run.config;
+    Runtime rt(runtime_options(a));
+    load_config_plugins(rt, cfg);
+    Agent agent;
+    try {
+      agent = compose(rt, cfg, trial_seed(cfg, 0));
+    } catch (const tx::Error& e) {
+      if (!plan.is_sweep) throw;
+      throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
+    }
+    std::cout << cfg.file << ": ok: " << (plan.is_sweep ? "run " + run.name + ": " : "") << "env " << cfg.env.name
+              << " (" << agent.spec.num_features() << " features, " << agent.spec.num_actions()
+              << " actions), model " << cfg.model.name << ", planner " << cfg.planner.name << ", explorer "
+              << cfg.explorer.name << "; " << cfg.experiment.trials << " trials x " << cfg.experiment.episodes
+              << " episodes -> " << cfg.experiment.output << "\n";
+  }
   return 0;
+}
+
+int run_or_resume(const Args& a) {
+  ExperimentOptions o = experiment_options(a);
+  if (a.options.count("--resume")) {
+    if (!a.positional.empty()) throw UsageError("--resume DIR takes no experiment file");
+    for (const char* k : {"--output", "--trials", "--episodes", "--seed"})
+      if (a.options.count(k))
+        throw UsageError(std::string(k) + " cannot be changed on --resume (the folder's configuration is used)");
+    install_signal_handlers();
+    return resume_experiment(a.options.at("--resume"), o).exit_code();
+  }
+  const SweepPlan plan = plan_from_args(a);
+  install_signal_handlers();
+  return run_experiment(plan, o).exit_code();
 }
 
 int cmd_run(const Args& a) {
@@ -231,81 +363,136 @@ int cmd_run(const Args& a) {
     std::cout << kRunHelp;
     return 0;
   }
-  Config cfg = load_with_overrides(a);
-  Runtime rt(runtime_options(a));
-  load_config_plugins(rt, cfg);
-  { Agent check = compose(rt, cfg, trial_seed(cfg, 0)); }  // fail before any output is written
+  return run_or_resume(a);
+}
 
-  const std::string out = cfg.experiment.output;
-  write_file_atomic(out + "/config.resolved.yaml", resolved_config_yaml(cfg, &rt));
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-
-  std::vector<TrialResult> trials;
-  std::string csv = episodes_csv_header();
-  int failed = 0;
-  for (uint32_t t = 0; t < cfg.experiment.trials && !g_stop.load(); ++t) {
-    auto on_episode = [&](const EpisodeRecord& r) {
-      if (a.quiet) return;
-      std::cout << "trial " << t + 1 << "/" << cfg.experiment.trials << " episode " << r.episode + 1 << "/"
-                << cfg.experiment.episodes << ": return " << r.episode_return << ", steps " << r.steps
-                << ", rollouts " << r.rollouts << ", act p99 " << std::setprecision(3) << r.latency_p99_us
-                << " us" << std::setprecision(6) << "\n";
-    };
-    TrialResult res = run_trial(rt, cfg, t, on_episode, &g_stop);
-    for (const auto& e : res.episodes) csv += episode_csv_row(e);
-    double sum = 0;
-    for (const auto& e : res.episodes) sum += e.episode_return;
-    if (res.failed) {
-      ++failed;
-      std::cerr << "texplore: trial " << t + 1 << " failed after " << res.episodes.size()
-                << " episodes: " << res.error << "\n";
-    } else {
-      std::cout << "trial " << t + 1 << "/" << cfg.experiment.trials << " done: " << res.episodes.size()
-                << " episodes, mean return "
-                << (res.episodes.empty() ? 0.0 : sum / static_cast<double>(res.episodes.size())) << "\n";
+int cmd_sweep(const Args& a) {
+  if (a.help) {
+    std::cout << kSweepHelp;
+    return 0;
+  }
+  if (a.list) {
+    const SweepPlan plan = plan_from_args(a);
+    for (const auto& run : plan.runs) {
+      std::cout << run.config.experiment.output;
+      for (const auto& kv : run.assignments) std::cout << "  " << kv.first << "=" << kv.second;
+      std::cout << "\n";
     }
-    trials.push_back(std::move(res));
-    // Rewritten after every trial, atomically: an interruption loses at most
-    // the trial in progress.
-    write_file_atomic(out + "/episodes.csv", csv);
-    write_file_atomic(out + "/summary.json", summary_json(cfg, trials));
+    std::cout << plan.runs.size() << " run" << (plan.runs.size() == 1 ? "" : "s") << "\n";
+    return 0;
   }
-  if (g_stop.load()) {
-    std::cerr << "texplore: interrupted; " << trials.size() << " trial(s) written to " << out << "\n";
-    return 130;
+  return run_or_resume(a);
+}
+
+PlotOptions plot_options(const Args& a) {
+  PlotOptions p;
+  const uint64_t w = option_uint(a, "--window", 0);
+  if (a.options.count("--window") && (w == 0 || w > 100000)) throw UsageError("--window must be between 1 and 100000");
+  p.window = static_cast<uint32_t>(w);
+  if (a.options.count("--format")) {
+    const std::string f = a.options.at("--format");
+    p.png = f.find("png") != std::string::npos;
+    p.svg = f.find("svg") != std::string::npos;
+    if (!p.png && !p.svg) throw UsageError("--format expects png, svg or png,svg");
   }
-  std::cout << "results: " << out << "/episodes.csv, " << out << "/summary.json\n";
-  return failed ? 3 : 0;
+  if (a.options.count("--gnuplot")) p.gnuplot = a.options.at("--gnuplot");
+  return p;
+}
+
+int cmd_plot(const Args& a) {
+  if (a.help) {
+    std::cout << kPlotHelp;
+    return 0;
+  }
+  if (a.positional.size() != 1) throw UsageError("expected one experiment folder");
+  const PlotOptions p = plot_options(a);
+  const PlotOutcome out = plot_experiment(a.positional[0], p);
+  std::cout << "plots: " << a.positional[0] << "/plots/learning_curve.*, cumulative.*";
+  size_t heat = 0;
+  for (const auto& f : out.files) heat += f.find("heatmap-") != std::string::npos && f.find(".dat") == std::string::npos;
+  if (heat) std::cout << ", " << heat << " heat map images";
+  std::cout << "\nreport: " << out.report << "\n";
+  return 0;
+}
+
+int cmd_reproduce(const Args& a) {
+  if (a.help) {
+    std::cout << kReproduceHelp;
+    return 0;
+  }
+  if (a.list) {
+    const auto figs = book_figures();
+    if (figs.empty()) throw tx::Error(TX_ERR_NOT_FOUND, "no book experiments found (experiments/book)");
+    for (const auto& f : figs) std::cout << std::left << std::setw(34) << f.id << " " << f.title << "\n";
+    return 0;
+  }
+  if (a.positional.size() != 1) throw UsageError("expected one figure (see 'texplore reproduce --list')");
+  if (a.options.count("--resume")) throw UsageError("use 'texplore run --resume DIR', then 'texplore plot DIR'");
+  ExperimentOptions o = experiment_options(a);
+  const BookFigure fig = find_book_figure(a.positional[0]);
+  const SweepPlan plan = plan_with_overrides(a, fig.file);
+  std::cout << "texplore: reproducing " << fig.id << " from " << fig.file << "\n";
+  install_signal_handlers();
+  const ExperimentOutcome out = run_experiment(plan, o);
+  if (out.interrupted) return out.exit_code();
+  mpi::finalize();  // gnuplot is a child process: not under MPI
+  plot_experiment(out.output, PlotOptions{});
+  std::cout << "report: " << out.output << "/report.html\n";
+  return out.exit_code();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit or a full disk must fail a write with a message, not
+  // kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
+  struct MpiGuard {
+    ~MpiGuard() { mpi::finalize(); }
+  } mpi_guard;
+  mpi::init_if_launched(&argc, &argv);
   if (argc < 2) {
     std::cerr << kMainHelp;
     return 2;
   }
   const std::string cmd = argv[1];
+  if (mpi::active() && mpi::rank() > 0) {
+    // The other ranks only compute the trials rank 0 hands out.
+    if (cmd != "run" && cmd != "sweep" && cmd != "reproduce") return 0;
+    ExperimentOptions o;
+    try {
+      o = experiment_options(parse_args(argc, argv, 2, kRunOptions));
+    } catch (const std::exception&) {
+      o.stop = &g_stop;  // rank 0 reports the usage error and cancels
+    }
+    install_signal_handlers();
+    return mpi::serve(o);
+  }
   try {
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::cout << kMainHelp;
       return 0;
     }
     if (cmd == "--version") {
-      std::cout << "texplore 0.1.0 (ABI " << TX_ABI_MAJOR << "." << TX_ABI_MINOR << ")\n";
+      std::cout << "texplore 0.1.0 (ABI " << TX_ABI_MAJOR << "." << TX_ABI_MINOR << ")"
+                << (mpi::compiled() ? " with MPI" : "") << "\n";
       return 0;
     }
-    if (cmd == "run") return cmd_run(parse_args(argc, argv, 2, {"--output", "--trials", "--episodes", "--seed"}));
+    if (cmd == "run") return cmd_run(parse_args(argc, argv, 2, kRunOptions));
+    if (cmd == "sweep") return cmd_sweep(parse_args(argc, argv, 2, kRunOptions));
+    if (cmd == "reproduce") return cmd_reproduce(parse_args(argc, argv, 2, kRunOptions));
+    if (cmd == "plot") return cmd_plot(parse_args(argc, argv, 2, {"--window", "--format", "--gnuplot"}));
     if (cmd == "check") return cmd_check(parse_args(argc, argv, 2, {}));
     if (cmd == "plugins") return cmd_plugins(parse_args(argc, argv, 2, {}));
     if (cmd == "describe") return cmd_describe(parse_args(argc, argv, 2, {}));
     std::cerr << "texplore: unknown command '" << cmd << "'\n" << kMainHelp;
     return 2;
   } catch (const UsageError& e) {
+    mpi::cancel();
     std::cerr << "texplore " << cmd << ": " << e.what() << " (see 'texplore " << cmd << " --help')\n";
     return 2;
   } catch (const std::exception& e) {
+    mpi::cancel();
     std::cerr << "texplore: error: " << e.what() << "\n";
     return 1;
   }

@@ -1,5 +1,7 @@
 #include "texplore/core/config.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -136,13 +138,17 @@ std::vector<std::string> string_list(const ParamNode& map, const std::string& ke
   return out;
 }
 
-Config build(std::shared_ptr<const ParamNode> root, const std::string& file) {
+}  // namespace
+
+Config build_config(std::shared_ptr<const ParamNode> root, const std::string& file) {
   Config cfg;
   cfg.file = file;
   cfg.root = root;
   const ParamNode& r = *root;
   if (r.type != TX_NODE_MAP) fail(r, "an experiment file must be a map (env, agent, architecture, experiment)");
-  allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment"});
+  // `sweep` is expanded before this (texplore/core/sweep.hpp); `plot` only
+  // shapes what `texplore plot` draws.
+  allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment", "sweep", "plot"});
   cfg.name = get_string(r, "name", fs::path(file).stem().string());
   cfg.description = get_string(r, "description", "");
 
@@ -188,22 +194,49 @@ Config build(std::shared_ptr<const ParamNode> root, const std::string& file) {
 
   ExperimentConfig& x = cfg.experiment;
   if (const ParamNode* ex = child(r, "experiment")) {
-    allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences"});
+    allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences", "threshold",
+                     "record_visits"});
     x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, 100000);
     x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, 100000000);
     x.max_steps = get_uint<uint32_t>(*ex, "max_steps", x.max_steps, 0, 100000000);
     x.seed = get_uint<uint64_t>(*ex, "seed", x.seed, 0, (1LL << 62));
     x.output = get_string(*ex, "output", "");
     x.seed_experiences = get_bool(*ex, "seed_experiences", x.seed_experiences);
+    if (const ParamNode* t = child(*ex, "threshold"); t && t->type != TX_NODE_NULL)
+      x.threshold = get_real(*ex, "threshold", 0, -1e300, 1e300);
+    x.record_visits = get_bool(*ex, "record_visits", x.record_visits);
   }
   if (x.output.empty()) x.output = "results/" + cfg.name;
+
+  PlotConfig& pl = cfg.plot;
+  if (const ParamNode* p = child(r, "plot")) {
+    allow_keys(*p, {"window", "title", "heatmap", "book_figure", "book_result"});
+    pl.window = get_uint<uint32_t>(*p, "window", pl.window, 1, 100000);
+    pl.title = get_string(*p, "title", pl.title);
+    pl.book_figure = get_string(*p, "book_figure", pl.book_figure);
+    pl.book_result = get_string(*p, "book_result", pl.book_result);
+    if (const ParamNode* h = child(*p, "heatmap")) {
+      allow_keys(*h, {"x", "y", "episodes"});
+      pl.heatmap_x = get_string(*h, "x", pl.heatmap_x);
+      pl.heatmap_y = get_string(*h, "y", pl.heatmap_y);
+      pl.heatmap_episodes = get_uint<uint32_t>(*h, "episodes", pl.heatmap_episodes, 1, 100000000);
+    }
+  }
   return cfg;
 }
 
-}  // namespace
+std::string read_text_file(const std::string& file, const std::string& what) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw tx::Error(TX_ERR_NOT_FOUND, file + ": is a folder, not " + what);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot open " + what);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 Config parse_config(const std::string& text, const std::string& origin) {
-  return build(parse_param_text(text, origin), origin);
+  return build_config(parse_param_text(text, origin), origin);
 }
 
 Config load_config(const std::string& file) {
@@ -215,6 +248,34 @@ Config load_config(const std::string& file) {
     throw tx::ParameterError(file + ": the experiment file is empty");
   return parse_config(ss.str(), file);
 }
+
+namespace {
+// The shortest text that reads back as exactly `v`.
+std::string exact_real(double v) {
+  char buf[40];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof(buf), "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // stays a real
+  return s;
+}
+
+std::string yaml_string(const std::string& s) {
+  ParamNode d;
+  d.type = TX_NODE_SCALAR;
+  d.scalar = s;
+  return to_yaml_text(d);
+}
+
+std::string absolute(const std::string& p) {
+  if (p.empty()) return p;
+  std::error_code ec;
+  const fs::path a = fs::absolute(p, ec);
+  return ec ? p : a.lexically_normal().string();
+}
+}  // namespace
 
 std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
   std::ostringstream os;
@@ -235,17 +296,19 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
     return to_yaml_text(m);
   };
   auto plugin = [&](const char* key, const PluginChoice& p, const char* indent) {
-    os << indent << key << ":\n" << indent << "  name: " << p.name << "\n";
-    if (!p.file.empty()) os << indent << "  file: " << p.file << "\n";
+    os << indent << key << ":\n" << indent << "  name: " << yaml_string(p.name) << "\n";
+    if (!p.file.empty()) os << indent << "  file: " << yaml_string(absolute(p.file)) << "\n";
     os << indent << "  params: " << params(p) << "\n";
   };
-  os << "name: " << c.name << "\n";
-  if (!c.description.empty()) {
-    ParamNode d;
-    d.type = TX_NODE_SCALAR;
-    d.scalar = c.description;
-    os << "description: " << to_yaml_text(d) << "\n";
-  }
+  auto list = [&](const std::vector<std::string>& v) {
+    std::string out = "[";
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + yaml_string(absolute(v[i]));
+    return out + "]";
+  };
+  os << "name: " << yaml_string(c.name) << "\n";
+  if (!c.description.empty()) os << "description: " << yaml_string(c.description) << "\n";
+  if (!c.plugin_paths.empty() || !c.plugin_files.empty())
+    os << "plugins:\n  paths: " << list(c.plugin_paths) << "\n  files: " << list(c.plugin_files) << "\n";
   plugin("env", c.env, "");
   os << "agent:\n  history: " << c.history << "\n";
   plugin("model", c.model, "  ");
@@ -254,13 +317,20 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
   const auto& a = c.architecture;
   os << "architecture:\n  type: " << (a.type == ArchitectureType::rtmba ? "rtmba" : "sequential")
      << "\n  deterministic: " << (a.deterministic ? "true" : "false")
-     << "\n  rollouts_per_step: " << a.rollouts_per_step << "\n  planning_time: " << a.planning_time
-     << "\n  action_rate_hz: " << a.action_rate_hz << "\n  planning_threads: " << a.planning_threads
-     << "\n  planning_slice: " << a.planning_slice << "\n";
+     << "\n  rollouts_per_step: " << a.rollouts_per_step << "\n  planning_time: " << exact_real(a.planning_time)
+     << "\n  action_rate_hz: " << exact_real(a.action_rate_hz) << "\n  planning_threads: " << a.planning_threads
+     << "\n  planning_slice: " << exact_real(a.planning_slice) << "\n";
   const auto& x = c.experiment;
   os << "experiment:\n  trials: " << x.trials << "\n  episodes: " << x.episodes
-     << "\n  max_steps: " << x.max_steps << "\n  seed: " << x.seed << "\n  output: " << x.output
-     << "\n  seed_experiences: " << (x.seed_experiences ? "true" : "false") << "\n";
+     << "\n  max_steps: " << x.max_steps << "\n  seed: " << x.seed << "\n  output: " << yaml_string(x.output)
+     << "\n  seed_experiences: " << (x.seed_experiences ? "true" : "false")
+     << "\n  threshold: " << (std::isnan(x.threshold) ? std::string("null") : exact_real(x.threshold))
+     << "\n  record_visits: " << (x.record_visits ? "true" : "false") << "\n";
+  const auto& p = c.plot;
+  os << "plot:\n  window: " << p.window << "\n  title: " << yaml_string(p.title) << "\n  heatmap: {x: "
+     << yaml_string(p.heatmap_x) << ", y: " << yaml_string(p.heatmap_y) << ", episodes: " << p.heatmap_episodes
+     << "}\n  book_figure: " << yaml_string(p.book_figure) << "\n  book_result: " << yaml_string(p.book_result)
+     << "\n";
   return os.str();
 }
 

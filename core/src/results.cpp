@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "texplore/sdk/error.hpp"
 
@@ -32,6 +34,9 @@ std::string num(double v) {
   os << std::setprecision(10) << v;
   return os.str();
 }
+}  // namespace
+
+std::string json_number(double v) { return num(v); }
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
@@ -53,7 +58,6 @@ std::string json_string(const std::string& s) {
   }
   return out + "\"";
 }
-}  // namespace
 
 MeanCI mean_ci(const std::vector<double>& v) {
   MeanCI r;
@@ -125,14 +129,53 @@ std::string summary_json(const Config& config, const std::vector<TrialResult>& t
   os << "],\n  \"return_per_episode\": [\n";
   std::vector<double> cumulative(trials.size(), 0.0);
   for (size_t e = 0; e < episodes; ++e) {
-    std::vector<double> v;
-    for (const auto& t : trials)
-      if (e < t.episodes.size()) v.push_back(t.episodes[e].episode_return);
-    const MeanCI m = mean_ci(v);
+    std::vector<double> v, c;
+    for (size_t i = 0; i < trials.size(); ++i) {
+      const auto& t = trials[i];
+      if (e >= t.episodes.size()) continue;
+      v.push_back(t.episodes[e].episode_return);
+      cumulative[i] += t.episodes[e].episode_return;
+      c.push_back(cumulative[i]);
+    }
+    const MeanCI m = mean_ci(v), cm = mean_ci(c);
     os << "    {\"episode\": " << e << ", \"mean\": " << num(m.mean) << ", \"ci95\": " << num(m.half_width)
-       << ", \"n\": " << m.n << "}" << (e + 1 < episodes ? ",\n" : "\n");
+       << ", \"n\": " << m.n << ", \"cumulative_mean\": " << num(cm.mean)
+       << ", \"cumulative_ci95\": " << num(cm.half_width) << "}" << (e + 1 < episodes ? ",\n" : "\n");
   }
   os << "  ],\n";
+  // Time to threshold: the first episode whose trailing plot.window mean
+  // return reaches the threshold, per trial.
+  os << "  \"threshold\": " << num(config.experiment.threshold) << ",\n";
+  if (std::isfinite(config.experiment.threshold)) {
+    const size_t w = std::max<uint32_t>(1, config.plot.window);
+    std::vector<double> ep, st, wall;
+    for (const auto& t : trials) {
+      double sum = 0, steps = 0, secs = 0;
+      for (size_t e = 0; e < t.episodes.size(); ++e) {
+        sum += t.episodes[e].episode_return;
+        if (e >= w) sum -= t.episodes[e - w].episode_return;
+        steps += t.episodes[e].steps;
+        secs += t.episodes[e].wall_time_s;
+        const double mean = sum / static_cast<double>(std::min(w, e + 1));
+        if (mean >= config.experiment.threshold) {
+          ep.push_back(static_cast<double>(e + 1));
+          st.push_back(steps);
+          wall.push_back(secs);
+          break;
+        }
+      }
+    }
+    const MeanCI a = mean_ci(ep), b = mean_ci(st), c = mean_ci(wall);
+    os << "  \"time_to_threshold\": {\"window\": " << w << ", \"reached\": " << ep.size()
+       << ", \"trials\": " << trials.size() << ", \"episodes_mean\": " << num(ep.empty() ? NAN : a.mean)
+       << ", \"episodes_ci95\": " << num(ep.empty() ? NAN : a.half_width)
+       << ", \"steps_mean\": " << num(ep.empty() ? NAN : b.mean)
+       << ", \"steps_ci95\": " << num(ep.empty() ? NAN : b.half_width)
+       << ", \"wall_time_s_mean\": " << num(ep.empty() ? NAN : c.mean)
+       << ", \"wall_time_s_ci95\": " << num(ep.empty() ? NAN : c.half_width) << "},\n";
+  } else {
+    os << "  \"time_to_threshold\": null,\n";
+  }
   // First-10 vs last-10 episode means, per trial, then across trials.
   auto window_mean = [&](bool last) {
     std::vector<double> v;
@@ -159,6 +202,272 @@ std::string summary_json(const Config& config, const std::vector<TrialResult>& t
      << "  \"cumulative_return_mean\": " << num(c.mean) << ", \"cumulative_return_ci95\": " << num(c.half_width)
      << "\n}\n";
   return os.str();
+}
+
+
+// ---- per-trial files --------------------------------------------------------
+
+namespace {
+
+// The runner may record visits in EpisodeRecord::visits (a list of
+// {state, count}); until it does, trials simply carry none.
+template <class E, class = void>
+struct has_visits : std::false_type {};
+template <class E>
+struct has_visits<E, std::void_t<decltype(std::declval<const E&>().visits)>> : std::true_type {};
+
+template <class E>
+std::vector<StateCount> visits_of(const E& e) {
+  std::vector<StateCount> out;
+  if constexpr (has_visits<E>::value) {
+    for (const auto& v : e.visits) {
+      StateCount c;
+      c.state.assign(v.state.begin(), v.state.end());
+      c.count = v.count;
+      out.push_back(std::move(c));
+    }
+  } else {
+    (void)e;
+  }
+  return out;
+}
+
+std::string full(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+const char* kTrialMagic = "# texplore trial v1";
+
+[[noreturn]] void bad_file(const std::string& origin, size_t line, const std::string& why) {
+  throw tx::Error(TX_ERR_STATE, origin + ":" + std::to_string(line) + ": " + why);
+}
+
+std::string unquote(const std::string& s, const std::string& origin, size_t line) {
+  if (s.size() < 2 || s.front() != '"' || s.back() != '"') bad_file(origin, line, "expected a quoted string");
+  std::string out;
+  for (size_t i = 1; i + 1 < s.size(); ++i) {
+    char c = s[i];
+    if (c != '\\') {
+      out += c;
+      continue;
+    }
+    if (++i + 1 > s.size() - 1) bad_file(origin, line, "bad escape");
+    switch (s[i]) {
+      case 'n': out += '\n'; break;
+      case 't': out += '\t'; break;
+      case 'u': {
+        if (i + 4 >= s.size()) bad_file(origin, line, "bad escape");
+        out += static_cast<char>(std::strtol(s.substr(i + 1, 4).c_str(), nullptr, 16));
+        i += 4;
+        break;
+      }
+      default: out += s[i];
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t p = s.find(sep, start);
+    out.push_back(s.substr(start, p == std::string::npos ? std::string::npos : p - start));
+    if (p == std::string::npos) break;
+    start = p + 1;
+  }
+  return out;
+}
+
+bool to_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end && *end == 0;
+}
+
+bool to_u64(const std::string& s, uint64_t& v) {
+  if (s.empty() || s[0] == '-') return false;
+  char* end = nullptr;
+  v = std::strtoull(s.c_str(), &end, 10);
+  return end && *end == 0;
+}
+
+// Columns of an episode row, by name, into a record.
+bool set_column(EpisodeRecord& r, const std::string& name, const std::string& value) {
+  double d = 0;
+  uint64_t u = 0;
+  if (name == "return" || name == "wall_time_s" || name == "act_latency_median_us" ||
+      name == "act_latency_p99_us" || name == "act_latency_max_us") {
+    if (!to_double(value, d)) return false;
+    if (name == "return") r.episode_return = d;
+    else if (name == "wall_time_s") r.wall_time_s = d;
+    else if (name == "act_latency_median_us") r.latency_median_us = d;
+    else if (name == "act_latency_p99_us") r.latency_p99_us = d;
+    else r.latency_max_us = d;
+    return true;
+  }
+  if (name == "trial" || name == "episode" || name == "steps" || name == "terminated" || name == "rollouts" ||
+      name == "model_updates" || name == "deadline_misses") {
+    if (!to_u64(value, u)) return false;
+    if (name == "trial") r.trial = static_cast<uint32_t>(u);
+    else if (name == "episode") r.episode = static_cast<uint32_t>(u);
+    else if (name == "steps") r.steps = static_cast<uint32_t>(u);
+    else if (name == "terminated") r.terminated = u != 0;
+    else if (name == "rollouts") r.rollouts = u;
+    else if (name == "model_updates") r.model_updates = u;
+    else r.deadline_misses = u;
+    return true;
+  }
+  return true;  // a column this version does not know
+}
+
+}  // namespace
+
+std::string trial_file_name(uint32_t trial) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "trial-%04u.csv", trial);
+  return buf;
+}
+
+TrialRecord trial_record(const TrialResult& result, const std::string& worker) {
+  TrialRecord rec;
+  rec.result = result;
+  rec.worker = worker;
+  bool any = false;
+  std::vector<std::vector<StateCount>> visits;
+  for (const auto& e : result.episodes) {
+    visits.push_back(visits_of(e));
+    any = any || !visits.back().empty();
+  }
+  if (any) rec.visits = std::move(visits);
+  return rec;
+}
+
+std::string trial_file_text(const TrialRecord& rec) {
+  const TrialResult& r = rec.result;
+  std::ostringstream os;
+  os << kTrialMagic << "\n"
+     << "trial " << r.trial << "\nseed " << r.seed << "\nstatus " << (r.failed ? "failed" : "ok") << "\nerror "
+     << json_string(r.error) << "\nworker " << json_string(rec.worker) << "\nepisodes " << r.episodes.size()
+     << "\ncolumns " << episodes_csv_header();
+  for (const auto& e : r.episodes) {
+    os << "e " << e.trial << ',' << e.episode << ',' << full(e.episode_return) << ',' << e.steps << ','
+       << (e.terminated ? 1 : 0) << ',' << full(e.wall_time_s) << ',' << full(e.latency_median_us) << ','
+       << full(e.latency_p99_us) << ',' << full(e.latency_max_us) << ',' << e.rollouts << ',' << e.model_updates
+       << ',' << e.deadline_misses << '\n';
+  }
+  for (size_t ep = 0; ep < rec.visits.size(); ++ep) {
+    for (const auto& v : rec.visits[ep]) {
+      os << "v " << ep << ' ' << v.count;
+      for (int64_t x : v.state) os << ' ' << x;
+      os << '\n';
+    }
+  }
+  os << "end\n";
+  return os.str();
+}
+
+TrialRecord parse_trial_file(const std::string& text, const std::string& origin) {
+  TrialRecord rec;
+  TrialResult& r = rec.result;
+  std::istringstream in(text);
+  std::string line;
+  size_t n = 0;
+  std::vector<std::string> columns;
+  uint64_t declared = 0;
+  bool ended = false, have_trial = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1) {
+      if (line != kTrialMagic) bad_file(origin, n, "not a texplore trial file");
+      continue;
+    }
+    if (ended) bad_file(origin, n, "text after 'end'");
+    if (line == "end") {
+      ended = true;
+      continue;
+    }
+    const size_t sp = line.find(' ');
+    const std::string key = line.substr(0, sp);
+    const std::string rest = sp == std::string::npos ? "" : line.substr(sp + 1);
+    uint64_t u = 0;
+    if (key == "trial") {
+      if (!to_u64(rest, u)) bad_file(origin, n, "bad trial number");
+      r.trial = static_cast<uint32_t>(u);
+      have_trial = true;
+    } else if (key == "seed") {
+      if (!to_u64(rest, u)) bad_file(origin, n, "bad seed");
+      r.seed = u;
+    } else if (key == "status") {
+      if (rest != "ok" && rest != "failed") bad_file(origin, n, "status must be ok or failed");
+      r.failed = rest == "failed";
+    } else if (key == "error") {
+      r.error = unquote(rest, origin, n);
+    } else if (key == "worker") {
+      rec.worker = unquote(rest, origin, n);
+    } else if (key == "episodes") {
+      if (!to_u64(rest, declared)) bad_file(origin, n, "bad episode count");
+    } else if (key == "columns") {
+      columns = split(rest, ',');
+    } else if (key == "e") {
+      const auto cells = split(rest, ',');
+      if (columns.empty() || cells.size() != columns.size())
+        bad_file(origin, n, "episode row with " + std::to_string(cells.size()) + " columns, expected " +
+                                std::to_string(columns.size()));
+      EpisodeRecord e;
+      for (size_t i = 0; i < cells.size(); ++i)
+        if (!set_column(e, columns[i], cells[i])) bad_file(origin, n, "bad " + columns[i] + " '" + cells[i] + "'");
+      r.episodes.push_back(e);
+    } else if (key == "v") {
+      std::istringstream vs(rest);
+      uint64_t ep = 0, count = 0;
+      if (!(vs >> ep >> count) || ep >= declared) bad_file(origin, n, "bad visit line");
+      StateCount c;
+      c.count = count;
+      for (int64_t x; vs >> x;) c.state.push_back(x);
+      if (rec.visits.size() < declared) rec.visits.resize(declared);
+      rec.visits[ep].push_back(std::move(c));
+    } else {
+      bad_file(origin, n, "unknown line '" + key + "'");
+    }
+  }
+  if (!ended) bad_file(origin, n, "truncated (no 'end' line)");
+  if (!have_trial) bad_file(origin, n, "no trial number");
+  if (declared != r.episodes.size())
+    bad_file(origin, n, "declares " + std::to_string(declared) + " episodes but has " +
+                            std::to_string(r.episodes.size()));
+  return rec;
+}
+
+std::vector<TrialResult> parse_episodes_csv(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  std::string line;
+  size_t n = 0;
+  std::vector<std::string> columns;
+  std::map<uint32_t, TrialResult> trials;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (columns.empty()) {
+      columns = split(line, ',');
+      continue;
+    }
+    const auto cells = split(line, ',');
+    if (cells.size() != columns.size()) bad_file(origin, n, "row has a different number of columns than the header");
+    EpisodeRecord e;
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (!set_column(e, columns[i], cells[i])) bad_file(origin, n, "bad " + columns[i] + " '" + cells[i] + "'");
+    TrialResult& t = trials[e.trial];
+    t.trial = e.trial;
+    t.episodes.push_back(e);
+  }
+  std::vector<TrialResult> out;
+  for (auto& kv : trials) out.push_back(std::move(kv.second));
+  return out;
 }
 
 }  // namespace texplore

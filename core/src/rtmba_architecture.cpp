@@ -133,6 +133,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
   std::vector<uint32_t> h;
   std::vector<double> latencies;
+  VisitCounter visits(ctx.config.experiment.record_visits);
 
   if (arch.deterministic) {
     for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped(); ++ep) {
@@ -142,6 +143,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       const auto t0 = std::chrono::steady_clock::now();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
       ctx.env.reset(ctx.episode_seed(ep), s.data());
+      visits.add(s);
       h.clear();
       latencies.clear();
       for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped(); ++step) {
@@ -157,6 +159,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}});
         ctx.push_history(h, a);
         s.swap(s_next);
+        visits.add(s);
         ctx.runtime.advance_virtual_clock(period_ns);
         if (r.terminated || r.truncated) {
           rec.terminated = r.terminated;
@@ -171,6 +174,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.rollouts = bg.rollouts.load() - rollouts0;
       rec.model_updates = bg.model_updates.load() - updates0;
       rec.wall_time_s = seconds_since(t0);
+      visits.move_into(rec);
       result.episodes.push_back(rec);
       if (ctx.on_episode) ctx.on_episode(rec);
     }
@@ -197,8 +201,11 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   // Planning slices on their own arena (lines 22-26). Each slice re-enqueues
   // itself until stop; nothing ever blocks the act thread.
   const int threads = static_cast<int>(arch.planning_threads);
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
-                                  static_cast<size_t>(threads) + 1);
+  // Make sure the planning arena gets its workers; several concurrent
+  // real-time trials (run --jobs) then compete for cores, not for workers.
+  const size_t wanted = std::max(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+                                 static_cast<size_t>(threads) + 1);
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, wanted);
   // One slot is reserved for this thread, which only joins to start and stop
   // the slices; `threads` workers run them.
   tbb::task_arena arena(threads + 1, 1);
@@ -237,6 +244,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       const auto t0 = std::chrono::steady_clock::now();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
       if (ep > 0) ctx.env.reset(ctx.episode_seed(ep), s.data());
+      visits.add(s);
       h.clear();
       bg.state.set(s, h);
       latencies.clear();
@@ -255,7 +263,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           ctx.env.realtime_submit(a);
           const uint64_t before = tick;
           bool ticked = false;
-          while (!ticked && !bg.stop.load())
+          // A world that stopped its clock answers at once with no tick; a
+          // few empty answers in a row end the episode rather than spin.
+          for (int empty = 0; !ticked && empty < 3 && !bg.stop.load(); ++empty)
             ticked = ctx.env.realtime_wait(10 * period_ns, tick, s_next.data(), r, applied);
           if (!ticked) break;
           if (tick > before + 1) rec.deadline_misses += tick - before - 1;
@@ -268,6 +278,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         bg.updates.push(tx::Experience{s, h, taken, s_next, r.reward, r.terminated});  // line 33
         ctx.push_history(h, taken);                                                       // lines 34-37
         s.swap(s_next);                                                                   // line 38
+        visits.add(s);
         bg.state.set(s, h);                                                               // line 39
         if (r.terminated || r.truncated) {
           rec.terminated = r.terminated;
@@ -287,6 +298,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.rollouts = bg.rollouts.load() - rollouts0;
       rec.model_updates = bg.model_updates.load() - updates0;
       rec.wall_time_s = seconds_since(t0);
+      visits.move_into(rec);
       result.episodes.push_back(rec);
       if (ctx.on_episode) ctx.on_episode(rec);
     }

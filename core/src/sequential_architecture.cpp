@@ -35,12 +35,14 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
   std::vector<uint32_t> h;
   std::vector<double> latencies;
+  VisitCounter visits(ctx.config.experiment.record_visits);
   for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped(); ++ep) {
     EpisodeRecord rec;
     rec.trial = ctx.trial;
     rec.episode = ep;
     const auto t0 = std::chrono::steady_clock::now();
     ctx.env.reset(ctx.episode_seed(ep), s.data());
+    visits.add(s);
     h.clear();
     latencies.clear();
     rec.model_updates = updates;
@@ -59,6 +61,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       ++rec.model_updates;
       ctx.push_history(h, a);
       s.swap(s_next);  // line 10
+      visits.add(s);
       if (arch.deterministic) ctx.runtime.advance_virtual_clock(step_ns);
       if (r.terminated || r.truncated) {
         rec.terminated = r.terminated;
@@ -72,6 +75,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     rec.latency_p99_us = lat.p99_us;
     rec.latency_max_us = lat.max_us;
     rec.wall_time_s = seconds_since(t0);
+    visits.move_into(rec);
     result.episodes.push_back(rec);
     if (ctx.on_episode) ctx.on_episode(rec);
   }

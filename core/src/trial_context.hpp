@@ -2,7 +2,9 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <deque>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,26 @@ namespace texplore::detail {
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// Counts the states of one episode when the experiment records visits.
+class VisitCounter {
+ public:
+  explicit VisitCounter(bool on) : on_(on) {}
+  void add(const std::vector<double>& s) {
+    if (!on_) return;
+    std::vector<int64_t> key(s.size());
+    for (size_t i = 0; i < s.size(); ++i) key[i] = std::llround(s[i]);
+    ++counts_[key];
+  }
+  void move_into(EpisodeRecord& r) {
+    for (auto& [state, count] : counts_) r.visits.push_back({state, count});
+    counts_.clear();
+  }
+
+ private:
+  bool on_;
+  std::map<std::vector<int64_t>, uint64_t> counts_;
+};
 
 struct TrialContext {
   Runtime& runtime;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,21 @@ struct ExperimentConfig {
   uint64_t seed = 1;
   std::string output;      // folder; default results/<name>
   bool seed_experiences = true;
+  // Return an episode must reach for "time to threshold" in summary.json
+  // (NaN: not reported).
+  double threshold = std::numeric_limits<double>::quiet_NaN();
+  // Record the (integer) states each episode visits, for heat maps.
+  bool record_visits = false;
+};
+
+// How `texplore plot` draws a run's figures.
+struct PlotConfig {
+  uint32_t window = 1;              // sliding window (episodes) of learning curves
+  std::string title;                // default: the experiment's name
+  std::string heatmap_x, heatmap_y; // feature names of the heat map axes ("" = guess)
+  uint32_t heatmap_episodes = 50;   // heat maps of the first and the last N episodes
+  std::string book_figure;          // e.g. "6.18": the book figure reproduced
+  std::string book_result;          // what the book reports, shown beside ours
 };
 
 struct Config {
@@ -53,6 +69,7 @@ struct Config {
   uint32_t history = 0;  // k, the number of past actions the agent keeps
   ArchitectureConfig architecture;
   ExperimentConfig experiment;
+  PlotConfig plot;
   std::shared_ptr<const ParamNode> root;
 };
 
@@ -61,10 +78,17 @@ struct Config {
 // Throws tx::Error: "FILE:LINE:COL: path: cause".
 Config load_config(const std::string& file);
 Config parse_config(const std::string& text, const std::string& origin);
+// Builds a Config from an already parsed tree (a `sweep:` block in it is
+// ignored: texplore/core/sweep.hpp expands it).
+Config build_config(std::shared_ptr<const ParamNode> root, const std::string& file);
+// Reads a whole text file; throws tx::Error naming the file.
+std::string read_text_file(const std::string& file, const std::string& what);
 
 class Runtime;
 // The configuration as YAML with every default filled in (plugin parameter
-// defaults too, when `runtime` knows the plugins).
+// defaults too, when `runtime` knows the plugins). parse_config() of the text
+// gives back the same configuration: numbers keep every digit and plugin
+// paths are absolute, so a run can be resumed or distributed from it.
 std::string resolved_config_yaml(const Config& config, const Runtime* runtime);
 
 }  // namespace texplore

@@ -25,7 +25,42 @@ void write_file_atomic(const std::string& path, const std::string& content);
 std::string episodes_csv_header();
 std::string episode_csv_row(const EpisodeRecord& r);
 
-// The JSON summary of one run (all its trials).
+// The JSON summary of one run (all its trials): mean and 95% CI of the
+// return per episode and of the cumulative return, first/last 10 episodes,
+// and, when experiment.threshold is set, the time (episodes, steps, seconds)
+// each trial took until its plot.window-episode mean return reached it.
 std::string summary_json(const Config& config, const std::vector<TrialResult>& trials);
+
+// JSON text helpers shared by the writers.
+std::string json_string(const std::string& s);
+std::string json_number(double v);  // null when not finite
+
+// ---- per-trial files ------------------------------------------------------
+// Every finished trial is saved on its own, atomically, as
+// <run>/trials/trial-NNNN.csv; a trial whose file exists is done (resume).
+
+// The states one episode visited, when experiment.record_visits is on.
+struct StateCount {
+  std::vector<int64_t> state;
+  uint64_t count = 0;
+};
+
+struct TrialRecord {
+  TrialResult result;
+  std::string worker;                          // "rank 1 of 2 on host" / "local"
+  std::vector<std::vector<StateCount>> visits;  // per episode; empty: not recorded
+};
+
+std::string trial_file_name(uint32_t trial);  // "trial-0003.csv"
+// The file text. Numbers keep every digit, so parsing it back gives the
+// same values. Visits come from `visits` if given, else from the episodes.
+std::string trial_file_text(const TrialRecord& record);
+TrialRecord trial_record(const TrialResult& result, const std::string& worker);
+// Throws tx::Error "origin:line: cause" on a malformed or truncated file.
+TrialRecord parse_trial_file(const std::string& text, const std::string& origin);
+
+// Parses an episodes.csv (the header names the columns; unknown ones are
+// ignored), for folders written before trial files existed.
+std::vector<TrialResult> parse_episodes_csv(const std::string& text, const std::string& origin);
 
 }  // namespace texplore

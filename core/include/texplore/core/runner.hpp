@@ -16,6 +16,13 @@
 
 namespace texplore {
 
+// One state an episode was in, each feature rounded to an integer, and how
+// often (for state-visit heat maps of grid domains).
+struct StateVisit {
+  std::vector<int64_t> state;
+  uint64_t count = 0;
+};
+
 struct EpisodeRecord {
   uint32_t trial = 0;
   uint32_t episode = 0;
@@ -27,6 +34,9 @@ struct EpisodeRecord {
   uint64_t rollouts = 0;
   uint64_t model_updates = 0;
   uint64_t deadline_misses = 0;
+  // With experiment.record_visits: every state of the episode (the start
+  // state and each next state), sorted by state. Empty otherwise.
+  std::vector<StateVisit> visits;
 };
 
 struct TrialResult {

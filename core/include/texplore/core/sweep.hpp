@@ -1,0 +1,59 @@
+// Sweeps: a `sweep:` block in an experiment file expands one file into many
+// runs, a grid over any parameter path and/or named variants:
+//
+//   sweep:
+//     grid:                                # every combination of the lists
+//       agent.model.params.trees: [1, 5, 10]
+//       env.params.stochastic: [true, false]
+//     variants:                            # each variant sets some paths
+//       - {name: texplore, set: {agent.model.name: texplore_model}}
+//       - {name: rmax, set: {agent.model: {name: tabular_model}}}
+//
+// Runs are variants x grid, named readably ("rmax,trees=5,stochastic=true").
+// A path must lead through keys the file has (a missing `params` map, or a
+// missing top-level `architecture`/`experiment`/`plot` section, is created);
+// its last key may be new: the run is validated like a file, and its plugin
+// parameters by the plugin's schema when the run is composed.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "texplore/core/config.hpp"
+#include "texplore/core/param_tree.hpp"
+
+namespace texplore {
+
+struct SweepRun {
+  std::string name;  // readable and usable as a folder name
+  // The path = value settings that made this run (value as YAML flow text).
+  std::vector<std::pair<std::string, std::string>> assignments;
+  Config config;
+};
+
+struct SweepPlan {
+  std::string file;
+  std::string name;    // the experiment's name
+  std::string output;  // the output folder of the whole experiment
+  bool is_sweep = false;
+  std::vector<SweepRun> runs;  // exactly one when is_sweep is false
+};
+
+// Reads an experiment file and expands its sweep. Throws tx::Error naming the
+// file, line and path of any problem.
+SweepPlan load_sweep(const std::string& file);
+SweepPlan parse_sweep(const std::string& text, const std::string& origin);
+
+// A copy of `root` with the node at dotted `path` replaced by (or set to)
+// `value`; `value` keeps its own source location, its paths are rewritten.
+// Throws tx::ParameterError "<where>: sweep path 'p': cause" when the path
+// does not lead through existing maps.
+std::shared_ptr<const ParamNode> set_path(const std::shared_ptr<const ParamNode>& root, const std::string& path,
+                                          const std::shared_ptr<const ParamNode>& value, const std::string& where);
+
+// Characters outside [A-Za-z0-9._=+,-] become '_'.
+std::string safe_name(const std::string& s);
+
+}  // namespace texplore

@@ -1,0 +1,569 @@
+#include "texplore/core/experiment.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "texplore/core/results.hpp"
+#include "texplore/core/runner.hpp"
+#include "texplore/core/runtime.hpp"
+#include "texplore/sdk/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace texplore {
+
+namespace detail {
+
+TrialRecord execute_trial(const Config& config, uint32_t trial, const std::vector<std::string>& plugin_paths,
+                          const std::atomic<bool>* stop, const EpisodeCallback& on_episode,
+                          const std::string& worker, const std::function<void(const std::string&)>& warn) {
+  TrialResult r;
+  try {
+    Runtime::Options ro;
+    ro.extra_paths = plugin_paths;
+    if (warn) {
+      ro.log = [&warn, trial](LogLevel level, const std::string& source, const std::string& message) {
+        static const char* names[] = {"debug", "info", "warning", "error"};
+        warn("texplore: " + std::string(names[static_cast<int>(level)]) + ": trial " + std::to_string(trial + 1) +
+             ": " + source + ": " + message);
+      };
+    }
+    Runtime rt(ro);
+    load_config_plugins(rt, config);
+    r = run_trial(rt, config, trial, on_episode, stop);
+  } catch (const std::exception& e) {
+    r.trial = trial;
+    r.seed = trial_seed(config, trial);
+    r.failed = true;
+    r.error = e.what();
+  }
+  return trial_record(r, worker);
+}
+
+bool interrupted(const Config& config, const TrialResult& r, const std::atomic<bool>* stop) {
+  return !r.failed && stop && stop->load() && r.episodes.size() < config.experiment.episodes;
+}
+
+}  // namespace detail
+
+namespace {
+
+std::string hostname() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "localhost";
+  return buf;
+}
+
+std::string worker_name() {
+  if (mpi::active())
+    return "rank " + std::to_string(mpi::rank()) + " of " + std::to_string(mpi::size()) + " on " + hostname();
+  return "local on " + hostname();
+}
+
+unsigned default_jobs(unsigned requested) {
+  if (requested) return requested;
+  unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (mpi::active()) cores = std::max(1u, cores / static_cast<unsigned>(std::max(1, mpi::local_size())));
+  return cores;
+}
+
+struct RunState {
+  std::string name;
+  std::string rel;  // folder relative to the output folder ("." for a single run)
+  std::string dir;  // output/rel
+  std::string resolved;
+  Config config;  // parsed back from `resolved`: what every rank runs
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::string spec_json = "null";
+  std::map<uint32_t, TrialRecord> saved;
+  size_t failed() const {
+    size_t n = 0;
+    for (const auto& kv : saved) n += kv.second.result.failed ? 1 : 0;
+    return n;
+  }
+  bool done(uint32_t trial) const {
+    auto it = saved.find(trial);
+    return it != saved.end() && !it->second.result.failed;
+  }
+};
+
+std::string spec_json(const tx::EnvSpec& s) {
+  std::ostringstream os;
+  os << "{\"env\": " << json_string(s.name) << ", \"features\": [";
+  for (size_t i = 0; i < s.features.size(); ++i) {
+    const auto& f = s.features[i];
+    os << (i ? ", " : "") << "{\"name\": " << json_string(f.name) << ", \"min\": " << json_number(f.min)
+       << ", \"max\": " << json_number(f.max) << ", \"integer\": " << (f.is_integer ? "true" : "false") << "}";
+  }
+  os << "], \"actions\": [";
+  for (size_t i = 0; i < s.actions.size(); ++i) os << (i ? ", " : "") << json_string(s.actions[i]);
+  os << "]}";
+  return os.str();
+}
+
+std::string yaml_node_json(const YAML::Node& n);
+
+class Store {
+ public:
+  std::string root;
+  std::string name, file;
+  bool is_sweep = false;
+  std::vector<RunState> runs;
+
+  void prepare(const SweepPlan& plan, const ExperimentOptions& o) {
+    root = plan.output;
+    name = plan.name;
+    file = plan.file;
+    is_sweep = plan.is_sweep;
+    for (const auto& run : plan.runs) {
+      RunState st;
+      st.name = run.name;
+      st.rel = plan.is_sweep ? run.name : ".";
+      st.dir = plan.is_sweep ? root + "/" + run.name : root;
+      st.settings = run.assignments;
+      // Compose once, so every parameter of every run is checked by its
+      // plugin before anything is written or run.
+      Runtime::Options ro;
+      ro.extra_paths = o.plugin_paths;
+      Runtime rt(ro);
+      load_config_plugins(rt, run.config);
+      try {
+        Agent agent = compose(rt, run.config, trial_seed(run.config, 0));
+        st.spec_json = spec_json(agent.spec);
+      } catch (const tx::Error& e) {
+        if (!plan.is_sweep) throw;
+        throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
+      }
+      Config out = run.config;
+      out.experiment.output = st.dir;
+      st.resolved = "# texplore: the resolved configuration of run '" + run.name + "'" +
+                    (plan.is_sweep ? " of the sweep in " + plan.file : " from " + plan.file) + "\n";
+      for (const auto& s : run.assignments) st.resolved += "# sweep: " + s.first + " = " + s.second + "\n";
+      st.resolved += resolved_config_yaml(out, &rt);
+      st.config = parse_config(st.resolved, st.dir + "/config.resolved.yaml");
+      runs.push_back(std::move(st));
+    }
+    // A folder that holds an unfinished experiment is not silently replaced.
+    std::error_code ec;
+    if (fs::exists(root + "/index.json", ec)) {
+      FolderState f;
+      bool readable = true;
+      try {
+        f = inspect_experiment(root);
+      } catch (const std::exception&) {
+        readable = false;
+      }
+      if (readable && f.saved < f.trials)
+        throw tx::Error(TX_ERR_STATE, root + ": holds an unfinished experiment (" + std::to_string(f.saved) +
+                                          " of " + std::to_string(f.trials) +
+                                          " trials saved); continue it with 'texplore run --resume " + root +
+                                          "', or remove the folder to start again");
+    }
+    for (const auto& st : runs) fs::remove_all(st.dir + "/trials", ec);
+    for (const auto& st : runs) {
+      write_file_atomic(st.dir + "/config.resolved.yaml", st.resolved);
+      fs::create_directories(st.dir + "/trials", ec);
+      if (ec) throw tx::Error(TX_ERR_STATE, st.dir + "/trials: cannot create folder: " + ec.message());
+    }
+    write_index();
+  }
+
+  void load(const std::string& dir, const std::function<void(const std::string&)>& warn) {
+    root = dir;
+    while (root.size() > 1 && root.back() == '/') root.pop_back();
+    const std::string index = root + "/index.json";
+    std::error_code ec;
+    if (!fs::exists(index, ec))
+      throw tx::Error(TX_ERR_NOT_FOUND, root + ": no index.json here: not an experiment folder written by "
+                                              "'texplore run' or 'texplore sweep'");
+    YAML::Node j;
+    try {
+      j = YAML::LoadFile(index);
+    } catch (const YAML::Exception& e) {
+      throw tx::Error(TX_ERR_STATE, index + ": unreadable: " + e.msg);
+    }
+    try {
+      name = j["name"].as<std::string>("");
+      file = j["file"].as<std::string>("");
+      is_sweep = j["sweep"].as<bool>(false);
+      for (const auto& r : j["runs"]) {
+        RunState st;
+        st.name = r["name"].as<std::string>();
+        st.rel = r["dir"].as<std::string>();
+        st.dir = st.rel == "." ? root : root + "/" + st.rel;
+        for (const auto& s : r["settings"])
+          st.settings.emplace_back(s["path"].as<std::string>(), s["value"].as<std::string>());
+        if (r["spec"]) st.spec_json = yaml_node_json(r["spec"]);
+        const std::string cfg_file = st.dir + "/config.resolved.yaml";
+        st.resolved = read_text_file(cfg_file, "resolved configuration");
+        st.config = parse_config(st.resolved, cfg_file);
+        st.config.experiment.output = st.dir;
+        runs.push_back(std::move(st));
+      }
+    } catch (const YAML::Exception& e) {
+      throw tx::Error(TX_ERR_STATE, index + ": not a texplore index: " + e.msg);
+    }
+    for (auto& st : runs) {
+      for (uint32_t t = 0; t < st.config.experiment.trials; ++t) {
+        const std::string f = st.dir + "/trials/" + trial_file_name(t);
+        if (!fs::exists(f, ec)) continue;
+        try {
+          TrialRecord rec = parse_trial_file(read_text_file(f, "trial file"), f);
+          if (rec.result.trial != t) throw tx::Error(TX_ERR_STATE, f + ": holds trial " + std::to_string(rec.result.trial));
+          st.saved[t] = std::move(rec);
+        } catch (const std::exception& e) {
+          if (warn) warn(std::string("texplore: warning: ") + e.what() + " (the trial will run again)");
+        }
+      }
+    }
+  }
+
+  size_t trials() const {
+    size_t n = 0;
+    for (const auto& r : runs) n += r.config.experiment.trials;
+    return n;
+  }
+  size_t saved() const {
+    size_t n = 0;
+    for (const auto& r : runs) n += r.saved.size();
+    return n;
+  }
+  size_t failed() const {
+    size_t n = 0;
+    for (const auto& r : runs) n += r.failed();
+    return n;
+  }
+
+  // Saves a finished trial and everything derived from it.
+  void save(uint32_t run, const std::string& text) {
+    RunState& st = runs.at(run);
+    TrialRecord rec = parse_trial_file(text, "trial result");
+    write_file_atomic(st.dir + "/trials/" + trial_file_name(rec.result.trial), text);
+    st.saved[rec.result.trial] = std::move(rec);
+    write_aggregates(st);
+    write_index();
+  }
+
+  void write_aggregates(const RunState& st) {
+    std::string csv = episodes_csv_header();
+    std::vector<TrialResult> trials;
+    for (const auto& kv : st.saved) {
+      for (const auto& e : kv.second.result.episodes) csv += episode_csv_row(e);
+      trials.push_back(kv.second.result);
+    }
+    write_file_atomic(st.dir + "/episodes.csv", csv);
+    write_file_atomic(st.dir + "/summary.json", summary_json(st.config, trials));
+  }
+
+  void write_index() {
+    std::ostringstream os;
+    os << "{\n  \"format\": \"texplore-experiment/1\",\n  \"name\": " << json_string(name)
+       << ",\n  \"file\": " << json_string(file) << ",\n  \"sweep\": " << (is_sweep ? "true" : "false")
+       << ",\n  \"trials\": " << trials() << ",\n  \"saved\": " << saved() << ",\n  \"failed\": " << failed()
+       << ",\n  \"runs\": [\n";
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const RunState& r = runs[i];
+      os << "    {\"name\": " << json_string(r.name) << ", \"dir\": " << json_string(r.rel)
+         << ", \"trials\": " << r.config.experiment.trials << ", \"episodes\": " << r.config.experiment.episodes
+         << ", \"saved\": " << r.saved.size() << ", \"failed\": " << r.failed() << ",\n     \"settings\": [";
+      for (size_t k = 0; k < r.settings.size(); ++k)
+        os << (k ? ", " : "") << "{\"path\": " << json_string(r.settings[k].first)
+           << ", \"value\": " << json_string(r.settings[k].second) << "}";
+      os << "],\n     \"summary\": " << json_string(r.rel == "." ? "summary.json" : r.rel + "/summary.json")
+         << ", \"episodes_csv\": " << json_string(r.rel == "." ? "episodes.csv" : r.rel + "/episodes.csv")
+         << ",\n     \"spec\": " << r.spec_json << "}" << (i + 1 < runs.size() ? ",\n" : "\n");
+    }
+    os << "  ]\n}\n";
+    write_file_atomic(root + "/index.json", os.str());
+  }
+};
+
+std::string yaml_node_json(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: {
+      std::string s = "{";
+      bool first = true;
+      for (const auto& kv : n) {
+        s += (first ? "" : ", ") + json_string(kv.first.Scalar()) + ": " + yaml_node_json(kv.second);
+        first = false;
+      }
+      return s + "}";
+    }
+    case YAML::NodeType::Sequence: {
+      std::string s = "[";
+      bool first = true;
+      for (const auto& v : n) {
+        s += (first ? "" : ", ") + yaml_node_json(v);
+        first = false;
+      }
+      return s + "]";
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& v = n.Scalar();
+      if (n.Tag() == "!") return json_string(v);  // it was quoted
+      if (v == "true" || v == "false" || v == "null") return v;
+      char* end = nullptr;
+      std::strtod(v.c_str(), &end);
+      if (!v.empty() && end && *end == 0) return v;
+      return json_string(v);
+    }
+    default: return "null";
+  }
+}
+
+// Runs every task: `jobs` trial threads here, and other ranks under MPI.
+ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t already_saved) {
+  std::atomic<bool> own_stop{false};
+  std::atomic<bool>* stop = o.stop ? o.stop : &own_stop;
+  const unsigned jobs = default_jobs(o.jobs);
+  const bool distributed = mpi::active() && mpi::size() > 1;
+
+  std::vector<detail::Task> tasks;
+  for (uint32_t r = 0; r < store.runs.size(); ++r)
+    for (uint32_t t = 0; t < store.runs[r].config.experiment.trials; ++t)
+      if (!store.runs[r].done(t)) tasks.push_back({r, t});
+
+  Progress::Mode mode = o.live ? Progress::Mode::live : Progress::automatic(o.quiet);
+  Progress progress(mode, *o.out, *o.err);
+  std::vector<Progress::RunInfo> infos;
+  for (const auto& r : store.runs) {
+    Progress::RunInfo info;
+    info.name = r.name;
+    info.episodes = r.config.experiment.episodes;
+    info.already_done = 0;
+    for (uint32_t t = 0; t < r.config.experiment.trials; ++t) (r.done(t) ? info.already_done : info.trials) += 1;
+    infos.push_back(info);
+  }
+
+  ExperimentOutcome out;
+  out.output = store.root;
+  out.runs = store.runs.size();
+  out.trials = store.trials();
+
+  bool realtime = false;
+  for (const auto& r : store.runs) realtime = realtime || !r.config.architecture.deterministic;
+  {
+    std::ostringstream os;
+    os << "texplore: " << tasks.size() << " trial" << (tasks.size() == 1 ? "" : "s") << " of " << store.runs.size()
+       << " run" << (store.runs.size() == 1 ? "" : "s");
+    if (already_saved) os << " (" << already_saved << " already saved)";
+    const size_t used = std::max<size_t>(1, std::min<size_t>(jobs, tasks.size()));
+    os << " on " << used << " thread" << (used == 1 ? "" : "s");
+    if (distributed) os << " x " << mpi::size() << " MPI ranks";
+    os << " -> " << store.root;
+    progress.note(os.str());
+    if (realtime && (jobs > 1 || distributed))
+      progress.note("texplore: note: real-time (non-deterministic) runs share the cores with each other; use "
+                    "--jobs 1 for timing-faithful results");
+  }
+  progress.begin(infos);
+
+  // The queue every local thread and remote rank takes from.
+  std::mutex qm;
+  size_t next = 0;
+  auto take = [&](detail::Task& t) {
+    std::lock_guard<std::mutex> lock(qm);
+    if (stop->load() || next >= tasks.size()) return false;
+    t = tasks[next++];
+    return true;
+  };
+
+  struct Finished {
+    detail::Task task;
+    std::string text;  // trial file text; empty when interrupted
+    TrialResult result;
+  };
+  std::mutex fm;
+  std::condition_variable fcv;
+  std::deque<Finished> finished;
+  std::atomic<unsigned> threads_alive{0};
+  const std::string worker = worker_name();
+  auto warn = [&progress](const std::string& s) { progress.warn(s); };
+
+  std::vector<std::thread> threads;
+  const unsigned nthreads = static_cast<unsigned>(std::min<size_t>(jobs, tasks.size()));
+  threads_alive = nthreads;
+  for (unsigned i = 0; i < nthreads; ++i) {
+    threads.emplace_back([&] {
+      detail::Task t;
+      while (take(t)) {
+        progress.trial_started(t.run, t.trial);
+        const Config& cfg = store.runs[t.run].config;
+        auto on_episode = [&progress, &t](const EpisodeRecord& r) { progress.episode(t.run, r); };
+        TrialRecord rec = detail::execute_trial(cfg, t.trial, o.plugin_paths, stop, on_episode, worker, warn);
+        Finished f;
+        f.task = t;
+        f.result = rec.result;
+        if (!detail::interrupted(cfg, rec.result, stop)) f.text = trial_file_text(rec);
+        std::lock_guard<std::mutex> lock(fm);
+        finished.push_back(std::move(f));
+        fcv.notify_all();
+      }
+      std::lock_guard<std::mutex> lock(fm);
+      --threads_alive;
+      fcv.notify_all();
+    });
+  }
+
+  std::string fatal;
+  tx_status fatal_status = TX_ERR_STATE;
+  auto save = [&](const detail::Task& t, const std::string& text, const TrialResult& result) {
+    if (text.empty()) {
+      progress.trial_finished(t.run, result, true);
+      return;
+    }
+    progress.trial_finished(t.run, result, false);
+    if (!fatal.empty()) return;
+    try {
+      store.save(t.run, text);
+      ++out.ran;
+    } catch (const tx::Error& e) {
+      fatal = e.what();
+      fatal_status = e.status();
+      stop->store(true);
+    } catch (const std::exception& e) {
+      fatal = e.what();
+      stop->store(true);
+    }
+  };
+
+  detail::RemoteHooks hooks;
+  if (distributed) {
+    std::vector<std::string> names, resolved;
+    for (const auto& r : store.runs) {
+      names.push_back(r.name);
+      resolved.push_back(r.resolved);
+    }
+    detail::mpi_send_plan(names, resolved);
+    hooks.take = take;
+    hooks.result = [&](const detail::Task& t, const std::string& text) {
+      TrialResult r;
+      try {
+        r = parse_trial_file(text, "trial from another rank").result;
+      } catch (const std::exception& e) {
+        progress.warn(std::string("texplore: warning: bad trial from another rank: ") + e.what());
+        return;
+      }
+      save(t, text, r);
+    };
+    hooks.lost = [&](const detail::Task& t, bool) {
+      TrialResult r;
+      r.trial = t.trial;
+      progress.trial_finished(t.run, r, true);
+    };
+    hooks.started = [&](const detail::Task& t) { progress.trial_started(t.run, t.trial); };
+    hooks.episode = [&](uint32_t run, const EpisodeRecord& e) { progress.episode(run, e); };
+  }
+
+  bool remote_done = !distributed;
+  while (true) {
+    std::deque<Finished> batch;
+    {
+      std::unique_lock<std::mutex> lock(fm);
+      fcv.wait_for(lock, std::chrono::milliseconds(distributed ? 5 : 200),
+                   [&] { return !finished.empty() || threads_alive == 0; });
+      batch.swap(finished);
+    }
+    for (auto& f : batch) save(f.task, f.text, f.result);
+    if (distributed && !remote_done) remote_done = detail::mpi_poll(hooks, stop->load());
+    std::lock_guard<std::mutex> lock(fm);
+    if (threads_alive == 0 && finished.empty() && remote_done) break;
+  }
+  for (auto& th : threads) th.join();
+  {
+    std::deque<Finished> rest;
+    rest.swap(finished);
+    for (auto& f : rest) save(f.task, f.text, f.result);
+  }
+  progress.end();
+
+  out.saved = store.saved();
+  out.failed = store.failed();
+  const size_t good = out.saved - out.failed;
+  if (!fatal.empty())
+    throw tx::Error(fatal_status, fatal + "; " + std::to_string(out.saved) + " of " + std::to_string(out.trials) +
+                                      " trials are saved in " + store.root +
+                                      "; once fixed, continue with 'texplore run --resume " + store.root + "'");
+  out.interrupted = good < out.trials && stop->load();
+  std::ostream& os = *o.out;
+  if (out.interrupted) {
+    *o.err << "texplore: interrupted: " << out.saved << " of " << out.trials << " trials saved in " << store.root
+           << "; continue with: texplore run --resume " << store.root << "\n";
+  } else {
+    if (store.runs.size() == 1 && store.runs[0].rel == ".")
+      os << "results: " << store.root << "/episodes.csv, " << store.root << "/summary.json\n";
+    else
+      os << "results: " << store.root << "/index.json (" << store.runs.size() << " runs, " << out.trials
+         << " trials" << (out.failed ? ", " + std::to_string(out.failed) + " failed" : "") << "); plot with: texplore plot "
+         << store.root << "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+void check_plan(const SweepPlan& plan, const ExperimentOptions& o) {
+  for (const auto& run : plan.runs) {
+    Runtime::Options ro;
+    ro.extra_paths = o.plugin_paths;
+    Runtime rt(ro);
+    load_config_plugins(rt, run.config);
+    try {
+      Agent agent = compose(rt, run.config, trial_seed(run.config, 0));
+    } catch (const tx::Error& e) {
+      if (!plan.is_sweep) throw;
+      throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
+    }
+  }
+}
+
+ExperimentOutcome run_experiment(const SweepPlan& plan, const ExperimentOptions& o) {
+  Store store;
+  store.prepare(plan, o);
+  return execute(store, o, 0);
+}
+
+ExperimentOutcome resume_experiment(const std::string& dir, const ExperimentOptions& o) {
+  Store store;
+  store.load(dir, [&o](const std::string& s) { *o.err << s << "\n"; });
+  size_t good = 0;
+  for (const auto& r : store.runs)
+    for (uint32_t t = 0; t < r.config.experiment.trials; ++t) good += r.done(t) ? 1 : 0;
+  // Compose every run once, so a plugin that went missing is reported now.
+  for (const auto& r : store.runs) {
+    Runtime::Options ro;
+    ro.extra_paths = o.plugin_paths;
+    Runtime rt(ro);
+    load_config_plugins(rt, r.config);
+    Agent agent = compose(rt, r.config, trial_seed(r.config, 0));
+  }
+  // Rewrite what derives from the trials (a kill may have come between a
+  // trial file and these).
+  for (const auto& r : store.runs) store.write_aggregates(r);
+  store.write_index();
+  return execute(store, o, good);
+}
+
+FolderState inspect_experiment(const std::string& dir) {
+  Store store;
+  store.load(dir, nullptr);
+  FolderState f;
+  f.runs = store.runs.size();
+  f.trials = store.trials();
+  f.saved = store.saved();
+  f.failed = store.failed();
+  return f;
+}
+
+}  // namespace texplore

@@ -1,0 +1,594 @@
+// `texplore plot`: learning curves with 95% confidence bands over a sliding
+// window (as the book's figures), cumulative-reward curves and state-visit
+// heat maps (as its Fuel World figures 5.5/5.6), drawn by gnuplot into PNG
+// and SVG, and an HTML report that sets them beside each run's config.
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "texplore/core/experiment.hpp"
+#include "texplore/core/results.hpp"
+#include "texplore/sdk/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace texplore {
+namespace {
+
+struct FeatureInfo {
+  std::string name;
+  double min = 0, max = 0;
+  bool integer = false;
+};
+
+struct PlotRun {
+  std::string name, rel, dir;
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::string resolved;  // config text
+  Config config;
+  bool have_config = false;
+  std::vector<FeatureInfo> features;
+  std::vector<TrialRecord> trials;
+};
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string read_if(const std::string& f) {
+  std::error_code ec;
+  if (!fs::exists(f, ec)) return "";
+  return read_text_file(f, "file");
+}
+
+void load_trials(PlotRun& run) {
+  std::error_code ec;
+  const fs::path tdir = fs::path(run.dir) / "trials";
+  if (fs::is_directory(tdir, ec)) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(tdir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("trial-", 0) == 0 && e.path().extension() == ".csv") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      try {
+        run.trials.push_back(parse_trial_file(read_text_file(f.string(), "trial file"), f.string()));
+      } catch (const std::exception&) {
+        // A damaged trial is left out of the figures; resume runs it again.
+      }
+    }
+  }
+  if (run.trials.empty()) {
+    const std::string csv = read_if(run.dir + "/episodes.csv");
+    if (!csv.empty())
+      for (auto& t : parse_episodes_csv(csv, run.dir + "/episodes.csv")) {
+        TrialRecord r;
+        r.result = std::move(t);
+        run.trials.push_back(std::move(r));
+      }
+  }
+}
+
+std::vector<PlotRun> load_runs(const std::string& dir) {
+  std::vector<PlotRun> runs;
+  const std::string index = dir + "/index.json";
+  std::error_code ec;
+  if (fs::exists(index, ec)) {
+    YAML::Node j;
+    try {
+      j = YAML::LoadFile(index);
+      for (const auto& r : j["runs"]) {
+        PlotRun run;
+        run.name = r["name"].as<std::string>();
+        run.rel = r["dir"].as<std::string>();
+        run.dir = run.rel == "." ? dir : dir + "/" + run.rel;
+        for (const auto& s : r["settings"])
+          run.settings.emplace_back(s["path"].as<std::string>(), s["value"].as<std::string>());
+        if (r["spec"] && r["spec"]["features"])
+          for (const auto& f : r["spec"]["features"])
+            run.features.push_back({f["name"].as<std::string>(), f["min"].as<double>(0), f["max"].as<double>(0),
+                                    f["integer"].as<bool>(false)});
+        runs.push_back(std::move(run));
+      }
+    } catch (const YAML::Exception& e) {
+      throw tx::Error(TX_ERR_STATE, index + ": unreadable: " + e.msg);
+    }
+  } else {
+    PlotRun run;
+    run.name = fs::path(dir).filename().string();
+    run.rel = ".";
+    run.dir = dir;
+    runs.push_back(std::move(run));
+  }
+  for (auto& run : runs) {
+    run.resolved = read_if(run.dir + "/config.resolved.yaml");
+    if (!run.resolved.empty()) {
+      try {
+        run.config = parse_config(run.resolved, run.dir + "/config.resolved.yaml");
+        run.have_config = true;
+      } catch (const std::exception&) {
+        // Plotting does not need the config; the report shows its text.
+      }
+    }
+    load_trials(run);
+  }
+  return runs;
+}
+
+struct Curve {
+  std::vector<double> mean, lo, hi, cmean, clo, chi;
+  std::vector<size_t> n;
+};
+
+Curve curves(const PlotRun& run, uint32_t window) {
+  Curve c;
+  size_t episodes = 0;
+  for (const auto& t : run.trials) episodes = std::max(episodes, t.result.episodes.size());
+  const size_t w = std::max<uint32_t>(1, window);
+  std::vector<double> wsum(run.trials.size(), 0), csum(run.trials.size(), 0);
+  for (size_t e = 0; e < episodes; ++e) {
+    std::vector<double> v, cv;
+    for (size_t i = 0; i < run.trials.size(); ++i) {
+      const auto& eps = run.trials[i].result.episodes;
+      if (e >= eps.size()) continue;
+      wsum[i] += eps[e].episode_return;
+      if (e >= w) wsum[i] -= eps[e - w].episode_return;
+      csum[i] += eps[e].episode_return;
+      v.push_back(wsum[i] / static_cast<double>(std::min(w, e + 1)));
+      cv.push_back(csum[i]);
+    }
+    const MeanCI m = mean_ci(v), cm = mean_ci(cv);
+    c.mean.push_back(m.mean);
+    c.lo.push_back(m.mean - m.half_width);
+    c.hi.push_back(m.mean + m.half_width);
+    c.cmean.push_back(cm.mean);
+    c.clo.push_back(cm.mean - cm.half_width);
+    c.chi.push_back(cm.mean + cm.half_width);
+    c.n.push_back(m.n);
+  }
+  return c;
+}
+
+std::string gp_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string html(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+
+struct Heatmap {
+  std::string title, base;  // base file name without extension
+  size_t run = 0;
+  long x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  std::string xname, yname;
+};
+
+int index_of(const std::vector<FeatureInfo>& f, const std::string& name) {
+  for (size_t i = 0; i < f.size(); ++i)
+    if (lower(f[i].name) == lower(name)) return static_cast<int>(i);
+  return -1;
+}
+
+// Picks the heat map axes: the configured names, else col/x across and
+// row/y down, else the first two integer features.
+bool heat_axes(const PlotRun& run, int& xi, int& yi) {
+  const auto& f = run.features;
+  xi = yi = -1;
+  if (run.have_config && !run.config.plot.heatmap_x.empty()) xi = index_of(f, run.config.plot.heatmap_x);
+  if (run.have_config && !run.config.plot.heatmap_y.empty()) yi = index_of(f, run.config.plot.heatmap_y);
+  for (const char* n : {"col", "column", "x"})
+    if (xi < 0) xi = index_of(f, n);
+  for (const char* n : {"row", "y"})
+    if (yi < 0) yi = index_of(f, n);
+  for (size_t i = 0; i < f.size() && (xi < 0 || yi < 0); ++i) {
+    if (!f[i].integer || static_cast<int>(i) == xi || static_cast<int>(i) == yi) continue;
+    if (xi < 0) xi = static_cast<int>(i);
+    else yi = static_cast<int>(i);
+  }
+  return xi >= 0 && yi >= 0 && xi != yi;
+}
+
+// Runs gnuplot on `script` in `dir`; its output goes to gnuplot.log there.
+void run_gnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script) {
+  const std::string log = dir + "/gnuplot.log";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw tx::Error(TX_ERR_STATE, std::string("cannot start gnuplot: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    FILE* f = std::freopen("gnuplot.log", "w", stdout);
+    if (f) dup2(fileno(stdout), fileno(stderr));
+    execlp(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw tx::Error(TX_ERR_NOT_FOUND, "gnuplot not found ('" + gnuplot +
+                                          "'): install it (apt-get install gnuplot-nox, as tools/install-deps.sh "
+                                          "does); the data and scripts are in " + dir);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::string first;
+    std::ifstream in(log);
+    for (std::string l; std::getline(in, l);)
+      if (l.find_first_not_of(" \t^") != std::string::npos) first = l;
+    throw tx::Error(TX_ERR_STATE, "gnuplot failed on " + dir + "/" + script + ": " + first + " (see " + log + ")");
+  }
+}
+
+}  // namespace
+
+PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
+  std::string dir = dir_in;
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no such folder");
+  std::vector<PlotRun> runs = load_runs(dir);
+  size_t with_data = 0;
+  for (const auto& r : runs) with_data += r.trials.empty() ? 0 : 1;
+  if (with_data == 0)
+    throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no results to plot (no trials saved yet; run 'texplore run' or "
+                                            "'texplore sweep' first)");
+
+  const std::string pdir = dir + "/plots";
+  fs::create_directories(pdir + "/data", ec);
+  if (ec) throw tx::Error(TX_ERR_STATE, pdir + ": cannot create folder: " + ec.message());
+  PlotOutcome out;
+
+  const PlotRun* first = nullptr;
+  for (const auto& r : runs)
+    if (r.have_config && !first) first = &r;
+  const uint32_t window = o.window ? o.window : first ? first->config.plot.window : 1;
+  std::string title = first && !first->config.plot.title.empty() ? first->config.plot.title : "";
+  std::string exp_name;
+  {
+    YAML::Node j;
+    try {
+      if (fs::exists(dir + "/index.json", ec)) j = YAML::LoadFile(dir + "/index.json");
+      exp_name = j["name"].as<std::string>("");
+    } catch (const std::exception&) {
+    }
+    if (exp_name.empty()) exp_name = runs.size() == 1 ? runs[0].name : fs::path(dir).filename().string();
+  }
+  if (title.empty()) title = exp_name;
+  const double threshold = first ? first->config.experiment.threshold : NAN;
+
+  // ---- data files ----------------------------------------------------------
+  std::vector<size_t> plotted;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].trials.empty()) continue;
+    const Curve c = curves(runs[i], window);
+    char name[64];
+    std::snprintf(name, sizeof(name), "data/run-%02zu.dat", i);
+    std::ostringstream os;
+    os << "# run " << runs[i].name << ": " << runs[i].trials.size() << " trials, " << window
+       << "-episode sliding window\n# episode mean ci_low ci_high cumulative_mean cumulative_low cumulative_high n\n";
+    char buf[256];
+    for (size_t e = 0; e < c.mean.size(); ++e) {
+      std::snprintf(buf, sizeof(buf), "%zu %.10g %.10g %.10g %.10g %.10g %.10g %zu\n", e + 1, c.mean[e], c.lo[e],
+                    c.hi[e], c.cmean[e], c.clo[e], c.chi[e], c.n[e]);
+      os << buf;
+    }
+    write_file_atomic(pdir + "/" + name, os.str());
+    out.files.push_back(pdir + "/" + name);
+    plotted.push_back(i);
+  }
+
+  // ---- heat maps -------------------------------------------------------------
+  std::vector<Heatmap> heatmaps;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const PlotRun& run = runs[i];
+    bool has_visits = false;
+    for (const auto& t : run.trials) has_visits = has_visits || !t.visits.empty();
+    int xi = -1, yi = -1;
+    if (!has_visits || !heat_axes(run, xi, yi)) continue;
+    const auto& fx = run.features[static_cast<size_t>(xi)];
+    const auto& fy = run.features[static_cast<size_t>(yi)];
+    const long x0 = std::lround(fx.min), x1 = std::lround(fx.max), y0 = std::lround(fy.min), y1 = std::lround(fy.max);
+    if (x1 < x0 || y1 < y0 || (x1 - x0 + 1) * (y1 - y0 + 1) > 4000000) continue;
+    const uint32_t n = run.have_config ? run.config.plot.heatmap_episodes : 50;
+    for (int phase = 0; phase < 2; ++phase) {
+      std::vector<double> grid(static_cast<size_t>((x1 - x0 + 1) * (y1 - y0 + 1)), 0.0);
+      size_t trials = 0;
+      for (const auto& t : run.trials) {
+        if (t.visits.empty()) continue;
+        ++trials;
+        const size_t total = t.visits.size();
+        const size_t from = phase == 0 ? 0 : (total > n ? total - n : 0);
+        const size_t to = phase == 0 ? std::min<size_t>(n, total) : total;
+        for (size_t e = from; e < to; ++e)
+          for (const auto& v : t.visits[e]) {
+            if (static_cast<size_t>(std::max(xi, yi)) >= v.state.size()) continue;
+            const long x = static_cast<long>(v.state[static_cast<size_t>(xi)]);
+            const long y = static_cast<long>(v.state[static_cast<size_t>(yi)]);
+            if (x < x0 || x > x1 || y < y0 || y > y1) continue;
+            grid[static_cast<size_t>((y - y0) * (x1 - x0 + 1) + (x - x0))] += static_cast<double>(v.count);
+          }
+      }
+      if (!trials) continue;
+      std::ostringstream os;
+      os << "# visits per trial to (" << fx.name << ", " << fy.name << "), summed over the other features, "
+         << (phase == 0 ? "first " : "last ") << n << " episodes, " << trials << " trials\n";
+      for (long x = x0; x <= x1; ++x) {
+        for (long y = y0; y <= y1; ++y)
+          os << x << ' ' << y << ' '
+             << grid[static_cast<size_t>((y - y0) * (x1 - x0 + 1) + (x - x0))] / static_cast<double>(trials) << '\n';
+        os << '\n';
+      }
+      char base[64];
+      std::snprintf(base, sizeof(base), "heatmap-%02zu-%s", i, phase == 0 ? "first" : "last");
+      write_file_atomic(pdir + "/data/" + base + ".dat", os.str());
+      out.files.push_back(pdir + "/data/" + std::string(base) + ".dat");
+      Heatmap h;
+      h.base = base;
+      h.run = i;
+      h.x0 = x0, h.x1 = x1, h.y0 = y0, h.y1 = y1;
+      h.xname = fx.name;
+      h.yname = fy.name;
+      h.title = run.name + ": visits per trial, " + (phase == 0 ? "first " : "last ") + std::to_string(n) +
+                " episodes (" + fx.name + " x " + fy.name + ")";
+      heatmaps.push_back(h);
+    }
+  }
+
+  // ---- gnuplot script --------------------------------------------------------
+  std::ostringstream gp;
+  gp << "# Generated by 'texplore plot'; run 'gnuplot plots.gp' in this folder to redraw.\n"
+     << "set datafile commentschars '#'\nset grid\nset key outside top center horizontal\n";
+  struct Term {
+    const char* ext;
+    const char* term;
+  };
+  std::vector<Term> terms;
+  if (o.png) terms.push_back({"png", "pngcairo size 1100,650 noenhanced font 'sans,11'"});
+  if (o.svg) terms.push_back({"svg", "svg size 1100,650 dynamic noenhanced font 'sans,11'"});
+  auto curve_plot = [&](bool cumulative, const std::string& base, const std::string& ylabel) {
+    for (const auto& t : terms) {
+      gp << "\nset terminal " << t.term << "\nset output '" << base << "." << t.ext << "'\n"
+         << "set title " << gp_string(title + (cumulative ? ": cumulative reward" : ": reward per episode")) << "\n"
+         << "set xlabel 'Episode'\nset ylabel " << gp_string(ylabel) << "\n";
+      if (!cumulative && std::isfinite(threshold))
+        gp << "set arrow 1 from graph 0, first " << threshold << " to graph 1, first " << threshold
+           << " nohead dashtype 2 lc rgb '#777777'\n";
+      else
+        gp << "unset arrow 1\n";
+      gp << "plot ";
+      for (size_t k = 0; k < plotted.size(); ++k) {
+        const size_t i = plotted[k];
+        char file[64];
+        std::snprintf(file, sizeof(file), "data/run-%02zu.dat", i);
+        const char* color = kColors[k % 8];
+        const int dt = static_cast<int>(k / 8) + 1;
+        const int c0 = cumulative ? 6 : 3;
+        gp << (k ? ", \\\n     " : "") << "'" << file << "' using 1:" << c0 << ":" << c0 + 1
+           << " with filledcurves fc rgb '" << color << "' fs transparent solid 0.18 noborder notitle, \\\n     '"
+           << file << "' using 1:" << (cumulative ? 5 : 2) << " with lines lw 2 dt " << dt << " lc rgb '" << color
+           << "' title " << gp_string(runs[i].name + " (" + std::to_string(runs[i].trials.size()) + " trials)");
+      }
+      gp << "\n";
+    }
+  };
+  curve_plot(false, "learning_curve",
+             window > 1 ? "Average reward (" + std::to_string(window) + "-episode sliding window, 95% CI)"
+                        : "Reward per episode (mean, 95% CI)");
+  curve_plot(true, "cumulative", "Cumulative reward (mean, 95% CI)");
+  gp << "\nunset arrow 1\n";
+  for (const auto& h : heatmaps) {
+    // Grid rows count downwards, as the book draws its grid worlds.
+    const bool rows_down = lower(h.yname) == "row";
+    for (const auto& t : terms) {
+      gp << "\nset terminal " << t.term << "\nset output '" << h.base << "." << t.ext << "'\n"
+         << "set title " << gp_string(h.title) << "\nset xlabel " << gp_string(h.xname) << "\nset ylabel "
+         << gp_string(h.yname) << "\nunset grid\nset key off\n"
+         << "set palette defined (0 '#ffffff', 1 '#fde725', 2 '#21918c', 3 '#3b0f70')\nset size ratio -1\n"
+         << "set xrange [" << h.x0 - 0.5 << ":" << h.x1 + 0.5 << "]\n";
+      if (rows_down) gp << "set yrange [" << h.y1 + 0.5 << ":" << h.y0 - 0.5 << "]\n";
+      else gp << "set yrange [" << h.y0 - 0.5 << ":" << h.y1 + 0.5 << "]\n";
+      gp << "plot 'data/" << h.base << ".dat' using 1:2:3 with image\n"
+         << "set size noratio\nset autoscale xy\nset grid\nset key outside top center horizontal\n";
+    }
+  }
+  write_file_atomic(pdir + "/plots.gp", gp.str());
+  out.files.push_back(pdir + "/plots.gp");
+  run_gnuplot(o.gnuplot, pdir, "plots.gp");
+  std::vector<std::string> images = {"learning_curve", "cumulative"};
+  for (const auto& h : heatmaps) images.push_back(h.base);
+  for (const auto& b : images)
+    for (const auto& t : terms) out.files.push_back(pdir + "/" + b + "." + t.ext);
+
+  // ---- HTML report -----------------------------------------------------------
+  const char* ext = o.svg ? "svg" : "png";
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html(title)
+    << "</title>\n<style>body{font-family:sans-serif;margin:1.5em;max-width:1800px}"
+       ".row{display:flex;flex-wrap:wrap;gap:1.5em;align-items:flex-start}.fig{flex:1 1 700px;min-width:500px}"
+       ".fig img{width:100%;border:1px solid #ddd}.side{flex:1 1 420px;min-width:360px}"
+       "pre{background:#f6f6f6;padding:.6em;overflow:auto;font-size:12px;max-height:28em}"
+       "table{border-collapse:collapse;font-size:14px}td,th{border:1px solid #ccc;padding:.25em .6em;text-align:right}"
+       "td:first-child,th:first-child{text-align:left}.book{background:#fff8e0;padding:.6em;border-left:4px solid #e0b000}"
+       "</style></head><body>\n<h1>" << html(title) << "</h1>\n<p>Experiment folder <code>" << html(dir)
+    << "</code>. Curves show the mean over trials with a 95% confidence band (Student t)"
+    << (window > 1 ? ", each trial first averaged over a " + std::to_string(window) + "-episode sliding window" : "")
+    << ".</p>\n";
+  if (first && (!first->config.plot.book_figure.empty() || !first->config.plot.book_result.empty())) {
+    h << "<div class=\"book\"><b>Book";
+    if (!first->config.plot.book_figure.empty()) h << " figure " << html(first->config.plot.book_figure);
+    h << ":</b> " << html(first->config.plot.book_result) << "</div>\n";
+  }
+  h << "<h2>Runs</h2>\n<table><tr><th>run</th><th>trials</th><th>failed</th><th>episodes</th>"
+       "<th>first 10 mean</th><th>last 10 mean</th><th>cumulative return (95% CI)</th></tr>\n";
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const PlotRun& r = runs[i];
+    std::vector<TrialResult> results;
+    size_t failed = 0, episodes = 0;
+    for (const auto& t : r.trials) {
+      results.push_back(t.result);
+      failed += t.result.failed ? 1 : 0;
+      episodes = std::max(episodes, t.result.episodes.size());
+    }
+    auto window_mean = [&](bool last) {
+      std::vector<double> v;
+      for (const auto& t : results) {
+        if (t.episodes.empty()) continue;
+        const size_t w = std::min<size_t>(10, t.episodes.size());
+        const size_t b = last ? t.episodes.size() - w : 0;
+        double s = 0;
+        for (size_t e = b; e < b + w; ++e) s += t.episodes[e].episode_return;
+        v.push_back(s / static_cast<double>(w));
+      }
+      return mean_ci(v);
+    };
+    std::vector<double> cum;
+    for (const auto& t : results) {
+      double s = 0;
+      for (const auto& e : t.episodes) s += e.episode_return;
+      if (!t.episodes.empty()) cum.push_back(s);
+    }
+    const MeanCI f10 = window_mean(false), l10 = window_mean(true), c = mean_ci(cum);
+    char buf[512];
+    std::snprintf(buf, sizeof(buf),
+                  "<tr><td>%s</td><td>%zu</td><td>%zu</td><td>%zu</td><td>%.4g</td><td>%.4g</td><td>%.5g &plusmn; "
+                  "%.3g</td></tr>\n",
+                  html(r.name).c_str(), results.size(), failed, episodes, f10.mean, l10.mean, c.mean, c.half_width);
+    h << buf;
+  }
+  h << "</table>\n";
+  auto config_side = [&](size_t i) {
+    const PlotRun& r = runs[i];
+    std::ostringstream s;
+    s << "<div class=\"side\"><h3>" << html(r.name) << "</h3>";
+    if (!r.settings.empty()) {
+      s << "<p>";
+      for (const auto& kv : r.settings) s << "<code>" << html(kv.first) << " = " << html(kv.second) << "</code><br>";
+      s << "</p>";
+    }
+    s << "<details" << (runs.size() == 1 ? " open" : "") << "><summary>config.resolved.yaml</summary><pre>"
+      << html(r.resolved.empty() ? "(not found)" : r.resolved) << "</pre></details></div>\n";
+    return s.str();
+  };
+  h << "<h2>Learning curves</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/learning_curve." << ext
+    << "\" alt=\"learning curves\"></div><div class=\"fig\"><img src=\"plots/cumulative." << ext
+    << "\" alt=\"cumulative reward\"></div></div>\n";
+  if (!heatmaps.empty()) {
+    h << "<h2>State visits</h2>\n<div class=\"row\">";
+    for (const auto& hm : heatmaps)
+      h << "<div class=\"fig\" style=\"flex-basis:500px\"><img src=\"plots/" << hm.base << "." << ext << "\" alt=\""
+        << html(hm.title) << "\"></div>";
+    h << "</div>\n";
+  }
+  h << "<h2>Configurations</h2>\n<div class=\"row\">";
+  for (size_t i = 0; i < runs.size(); ++i) h << config_side(i);
+  h << "</div>\n<p>Data: <code>plots/data/*.dat</code>, script: <code>plots/plots.gp</code>, per-episode CSV and "
+       "summary.json in each run's folder.</p>\n</body></html>\n";
+  out.report = dir + "/report.html";
+  write_file_atomic(out.report, h.str());
+  out.files.push_back(out.report);
+  return out;
+}
+
+// ---- book figures ---------------------------------------------------------------
+
+namespace {
+std::vector<std::string> book_dirs() {
+  std::vector<std::string> dirs;
+  if (const char* e = std::getenv("TEXPLORE_BOOK_DIR")) dirs.push_back(e);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share/texplore/experiments/book").string());
+  dirs.push_back("experiments/book");
+#ifdef TEXPLORE_SOURCE_BOOK_DIR
+  dirs.push_back(TEXPLORE_SOURCE_BOOK_DIR);
+#endif
+  return dirs;
+}
+
+std::string normalize(std::string s) {
+  s = lower(fs::path(s).filename().string());
+  if (s.size() > 5 && s.compare(s.size() - 5, 5, ".yaml") == 0) s.resize(s.size() - 5);
+  for (auto& c : s)
+    if (c == '.' || c == '-') c = '_';
+  if (!s.empty() && std::isdigit(static_cast<unsigned char>(s[0]))) s = "fig" + s;
+  return s;
+}
+}  // namespace
+
+std::vector<BookFigure> book_figures() {
+  std::vector<BookFigure> out;
+  std::error_code ec;
+  for (const auto& d : book_dirs()) {
+    if (!fs::is_directory(d, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      BookFigure b;
+      b.id = f.stem().string();
+      b.file = f.string();
+      try {
+        YAML::Node n = YAML::LoadFile(b.file);
+        b.title = n["description"].as<std::string>("");
+      } catch (const std::exception&) {
+      }
+      out.push_back(b);
+    }
+    if (!out.empty()) break;  // the first folder that has figures
+  }
+  return out;
+}
+
+BookFigure find_book_figure(const std::string& name) {
+  std::error_code ec;
+  if (fs::is_regular_file(name, ec)) return {fs::path(name).stem().string(), name, ""};
+  const auto all = book_figures();
+  const std::string want = normalize(name);
+  std::vector<BookFigure> hits;
+  for (const auto& b : all) {
+    const std::string id = normalize(b.id);
+    if (id == want) return b;
+    // "fig6_18" matches "fig6_18_two_rooms", not "fig6_180".
+    if (id.rfind(want, 0) == 0 && id.size() > want.size() && id[want.size()] == '_') hits.push_back(b);
+  }
+  if (hits.size() == 1) return hits[0];
+  std::string known;
+  for (const auto& b : all) known += (known.empty() ? "" : ", ") + b.id;
+  if (hits.size() > 1)
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, "figure '" + name + "' is ambiguous (matches several of: " + known + ")");
+  if (all.empty())
+    throw tx::Error(TX_ERR_NOT_FOUND, "no book experiments found (looked for experiments/book in the install's "
+                                      "share folder, the current folder and the source tree)");
+  throw tx::Error(TX_ERR_NOT_FOUND, "unknown figure '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace texplore

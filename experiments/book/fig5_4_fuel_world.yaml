@@ -1,0 +1,31 @@
+# Book Fig. 5.4 (Section 5.1.2): average reward per episode on Low Variation
+# Fuel World, all methods given the book's 8 seed experiences.
+# The book: 50 trials, 300 episodes, 5-episode sliding window, 10 Hz real
+# time; TEXPLORE learns fastest, accrues the most cumulative reward and is
+# significantly better than all others on episodes 20-32, 36-45, 68-91 and
+# 96-110 (p < 0.05); epsilon-greedy (0.1) on TEXPLORE's model is one of them.
+# Here: 3 trials x 60 episodes in deterministic mode (fixed planning budget),
+# TEXPLORE and TEXPLORE + epsilon-greedy (BOSS, Bayesian DP, VARIANCE-BONUS
+# are not plugins yet).
+name: fig5_4_fuel_world
+description: "Fig. 5.4: Low Variation Fuel World, TEXPLORE and epsilon-greedy exploration"
+env: {name: fuel_world, params: {variation: low, stochastic: true, seeds: book}}
+agent:
+  model:
+    name: texplore_model
+    params:
+      learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2}}
+  planner: uct_planner
+  explorer: greedy
+architecture: {type: sequential, deterministic: true, rollouts_per_step: 100}
+experiment: {trials: 3, episodes: 60, seed: 54, output: results/fig5_4_fuel_world}
+plot:
+  window: 5
+  title: "Low Variation Fuel World (book Fig. 5.4)"
+  book_figure: "5.4"
+  book_result: "50 trials, 300 episodes, 5-episode window: TEXPLORE learns the policy fastest and has the most cumulative reward; significantly better than every other method on episodes 20-32, 36-45, 68-91 and 96-110 (p < 0.05), never significantly worse."
+sweep:
+  variants:
+    - name: texplore
+    - name: epsilon-greedy
+      set: {agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}}

@@ -1,0 +1,201 @@
+// Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; domains.md 4).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texplore/sdk.hpp"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity = 9.8, kCartMass = 1.0, kPoleMass = 0.1;
+constexpr double kTotalMass = kCartMass + kPoleMass;
+constexpr double kHalfLength = 0.5;  // the pole is 1 m long
+constexpr double kForce = 10.0;
+constexpr double kTau = 0.02;                        // 50 Hz Euler step
+constexpr double kThetaLimit = 12 * 0.01745329;      // 12 degrees, the code's constant
+constexpr double kXLimit = 2.4;
+constexpr double kMaxCartVel = 3.0;
+constexpr uint64_t kSeedStream = 0x5eed;
+
+struct State {
+  double x = 0, x_dot = 0, theta = 0, theta_dot = 0;
+};
+
+class CartPole : public tx::Env {
+ public:
+  explicit CartPole(const tx::Context& ctx)
+      : stochastic_(ctx.params().get_bool("stochastic")),
+        code_fail_reward_(ctx.params().get_string("fail_reward") == "code"),
+        seeds_(ctx.params().get_string("seeds")),
+        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
+        seed_(ctx.seed()) {
+    const tx::Params& p = ctx.params();
+    const std::vector<double> s = p.get_real_list("start");
+    if (!s.empty()) {
+      if (s.size() != 4)
+        p.fail("start", "expected [CART-POS, CART-VEL, POLE-POS, POLE-VEL] or [] for the default start");
+      if (std::fabs(s[0]) > kXLimit) p.fail("start", "|CART-POS| must be at most 2.4 (beyond is a failure)");
+      if (std::fabs(s[1]) > kMaxCartVel) p.fail("start", "CART-VEL must lie in [-3, 3]");
+      if (std::fabs(s[2]) > kThetaLimit)
+        p.fail("start", "|POLE-POS| must be at most 12 degrees (0.2094 rad; beyond is a failure)");
+      if (std::fabs(s[3]) > kPi) p.fail("start", "POLE-VEL must lie in [-pi, pi]");
+      fixed_start_ = true;
+      start_ = {s[0], s[1], s[2], s[3]};
+    }
+    double obs[4];
+    reset(ctx.seed(), obs);
+  }
+
+  static tx::Info info() {
+    return {
+        "cart_pole", "1.0.0",
+        "Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; domains.md 4): CART-POS, "
+        "CART-VEL, POLE-POS (rad), POLE-VEL, continuous; LEFT = -10 N, RIGHT = +10 N; g = 9.8, "
+        "cart 1.0 kg, pole 0.1 kg, half-length 0.5 m; Euler step tau = 0.02 s (50 Hz) in the "
+        "code's order (x and theta advance with the old velocities); theta wrapped into "
+        "[-pi, pi), CART-VEL clipped to [-3, 3], POLE-VEL to [-pi, pi]. Failure (terminal): "
+        "|theta| > 12 degrees or |x| > 2.4. Reward +1 per step; the 1000-step limit truncates "
+        "(not terminal). Where the book is silent the code is followed: force noise "
+        "10 U[-0.5, 0.5) N and the random start (x, x' ~ U[-0.5, 0.5), theta, theta' ~ "
+        "U[-0.0625, 0.0625)) when `stochastic: true` (the default; `false` = no noise and the "
+        "all-zero start), discount 0.99. [DISAGREE] The failing step pays +1 as the book says "
+        "(`fail_reward: code` pays 0 as the code does). [DISAGREE] No seeds, as the book says "
+        "(`seeds: code` gives the code's 4, which go through the env's own transition with its "
+        "noise, drawn from a stream of the object's seed). action_rate_hz 50.",
+        {tx::param::boolean("stochastic", "true",
+                            "Force noise 10 U[-0.5, 0.5) N added to the push and a random start "
+                            "state (the code runner's default; the book mentions neither). "
+                            "false = deterministic dynamics from the all-zero start."),
+         tx::param::string("fail_reward", "book",
+                           "Reward of the failing step: book = +1 (\"+1 each step until the "
+                           "episode terminates\"); code = 0.")
+             .one_of("book|code"),
+         tx::param::string("seeds", "book",
+                           "book = none (\"this task does not have a goal state\"); none = none; "
+                           "code = the code's 4: (-2.4, -0.1, 0, 0) LEFT and (2.4, 0.2, 0.1, 0.2) "
+                           "RIGHT (both fail), (0.4, 0.3, 0.2, 0.3) LEFT and (-0.3, 0.05, -0.2, "
+                           "-0.4) RIGHT.")
+             .one_of("book|code|none"),
+         tx::param::integer("max_steps", "1000",
+                            "Episode time limit in steps (book: 1000 steps of balancing); "
+                            "reaching it truncates the episode. 0 = no limit.")
+             .range(0, 100000000),
+         tx::param::real_list("start", "[]",
+                              "Fixed start state [CART-POS (m), CART-VEL (m/s), POLE-POS (rad), "
+                              "POLE-VEL (rad/s)] (not failed: |x| <= 2.4, |theta| <= 12 deg) "
+                              "instead of the default start; [] = default.")}};
+  }
+
+  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<CartPole>(*this); }
+
+  tx::EnvSpec spec() const override {
+    tx::EnvSpec s;
+    s.name = "cart_pole";
+    s.features = {{"CART-POS", -2.5, 2.5, false},
+                  {"CART-VEL", -kMaxCartVel, kMaxCartVel, false},
+                  {"POLE-POS", -kThetaLimit, kThetaLimit, false},
+                  {"POLE-VEL", -kPi, kPi, false}};
+    s.actions = {"LEFT", "RIGHT"};
+    s.reward_min = 0;
+    s.reward_max = 1;
+    s.discount = 0.99;  // not stated in the book; the code's default
+    s.episodic = true;
+    s.max_steps = max_steps_;
+    s.action_rate_hz = 50;
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) override {
+    rng_ = tx::Rng(seed);
+    if (fixed_start_) {
+      s_ = start_;
+    } else if (stochastic_) {
+      s_.x = rng_.uniform(-0.5, 0.5);
+      s_.x_dot = rng_.uniform(-0.5, 0.5);
+      s_.theta = rng_.uniform(-0.0625, 0.0625);
+      s_.theta_dot = rng_.uniform(-0.0625, 0.0625);
+    } else {
+      s_ = State{};
+    }
+    steps_ = 0;
+    over_ = false;
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) override {
+    if (over_) throw tx::StateError("cart_pole: the episode is over; call reset before stepping");
+    tx::StepResult r = apply(s_, action, rng_);
+    ++steps_;
+    if (!r.terminated && max_steps_ > 0 && steps_ >= max_steps_) r.truncated = true;
+    over_ = r.terminated || r.truncated;
+    write(observation);
+    return r;
+  }
+
+  std::vector<tx::Experience> seed_experiences() override {
+    if (seeds_ != "code") return {};
+    tx::Rng rng(seed_, kSeedStream);
+    return {make_seed({-2.4, -0.1, 0, 0}, 0, rng), make_seed({2.4, 0.2, 0.1, 0.2}, 1, rng),
+            make_seed({0.4, 0.3, 0.2, 0.3}, 0, rng), make_seed({-0.3, 0.05, -0.2, -0.4}, 1, rng)};
+  }
+
+ private:
+  // One Euler step of domains.md 4.2.
+  tx::StepResult apply(State& s, uint32_t action, tx::Rng& rng) const {
+    double f = action == 1 ? kForce : -kForce;
+    if (stochastic_) f += kForce * rng.uniform(-0.5, 0.5);
+    const double sin_t = std::sin(s.theta), cos_t = std::cos(s.theta);
+    const double tmp = (f + kPoleMass * kHalfLength * s.theta_dot * s.theta_dot * sin_t) / kTotalMass;
+    const double theta_acc = (kGravity * sin_t - cos_t * tmp) /
+                             (kHalfLength * (4.0 / 3.0 - kPoleMass * cos_t * cos_t / kTotalMass));
+    const double x_acc = tmp - kPoleMass * kHalfLength * theta_acc * cos_t / kTotalMass;
+    s.x += kTau * s.x_dot;
+    s.x_dot += kTau * x_acc;
+    s.theta += kTau * s.theta_dot;
+    s.theta_dot += kTau * theta_acc;
+    while (s.theta >= kPi) s.theta -= 2 * kPi;
+    while (s.theta < -kPi) s.theta += 2 * kPi;
+    s.x_dot = std::clamp(s.x_dot, -kMaxCartVel, kMaxCartVel);
+    s.theta_dot = std::clamp(s.theta_dot, -kPi, kPi);
+    tx::StepResult r;
+    r.terminated = std::fabs(s.theta) > kThetaLimit || std::fabs(s.x) > kXLimit;
+    r.reward = r.terminated && code_fail_reward_ ? 0 : 1;
+    return r;
+  }
+
+  tx::Experience make_seed(State s, uint32_t action, tx::Rng& rng) const {
+    tx::Experience e;
+    e.state = {s.x, s.x_dot, s.theta, s.theta_dot};
+    e.action = action;
+    const tx::StepResult r = apply(s, action, rng);
+    e.next_state = {s.x, s.x_dot, s.theta, s.theta_dot};
+    e.reward = r.reward;
+    e.terminal = r.terminated;
+    return e;
+  }
+
+  void write(double* o) const {
+    o[0] = s_.x;
+    o[1] = s_.x_dot;
+    o[2] = s_.theta;
+    o[3] = s_.theta_dot;
+  }
+
+  bool stochastic_, code_fail_reward_;
+  std::string seeds_;
+  uint32_t max_steps_;
+  uint64_t seed_;
+  bool fixed_start_ = false;
+  State start_;
+  tx::Rng rng_;
+  State s_;
+  uint32_t steps_ = 0;
+  bool over_ = false;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("cart_pole", CartPole)

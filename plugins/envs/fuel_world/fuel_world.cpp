@@ -1,0 +1,259 @@
+// Fuel World (book Section 5.1.2, Tables 5.1/5.2/B.2, Section 6.3.2;
+// domains.md 2).
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texplore/sdk.hpp"
+
+namespace {
+
+constexpr int kMaxRow = 20, kMaxCol = 30, kMaxFuel = 60;
+constexpr int kGoalRow = 11, kGoalCol = 24;
+constexpr int kRefuel = 20;
+constexpr double kDeathReward = -400;
+constexpr uint64_t kSeedStream = 0x5eed;
+
+// Internal directions, clockwise from north (the code's action order), so
+// the +-45 degree slips are the index neighbours mod 8. NORTH = ROW + 1.
+constexpr int kDRow[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+constexpr int kDCol[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+// External action index -> internal direction.
+constexpr int kBookOrder[8] = {0, 2, 4, 6, 1, 3, 5, 7};  // N, E, S, W, NE, SE, SW, NW
+constexpr int kCodeOrder[8] = {0, 1, 2, 3, 4, 5, 6, 7};  // N, NE, E, SE, S, SW, W, NW
+const char* const kDirNames[8] = {"NORTH", "NORTHEAST", "EAST", "SOUTHEAST",
+                                  "SOUTH", "SOUTHWEST", "WEST", "NORTHWEST"};
+
+struct Cell {
+  int row = 0, col = 0, fuel = 0;
+};
+
+class FuelWorld : public tx::Env {
+ public:
+  explicit FuelWorld(const tx::Context& ctx)
+      : high_(ctx.params().get_string("variation") == "high"),
+        stochastic_(ctx.params().get_bool("stochastic")),
+        order_(ctx.params().get_string("action_order") == "code" ? kCodeOrder : kBookOrder),
+        code_tank_(ctx.params().get_string("empty_tank") == "code"),
+        add_station_(ctx.params().get_string("station_cost") == "add"),
+        seeds_(ctx.params().get_string("seeds")),
+        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
+        seed_(ctx.seed()) {
+    const tx::Params& p = ctx.params();
+    const auto s = p.get_int_list("start");
+    if (!s.empty()) {
+      if (s.size() != 3) p.fail("start", "expected [ROW, COL, FUEL] or [] for the random start");
+      if (s[0] < 0 || s[0] > kMaxRow || s[1] < 0 || s[1] > kMaxCol)
+        p.fail("start", "ROW must lie in 0..20 and COL in 0..30");
+      if (s[0] == kGoalRow && s[1] == kGoalCol) p.fail("start", "the start may not be the goal (11, 24)");
+      const long long min_fuel = code_tank_ ? 0 : 1;
+      if (s[2] < min_fuel || s[2] > kMaxFuel)
+        p.fail("start", "FUEL must lie in " + std::to_string(min_fuel) +
+                            "..60 (below is the out-of-fuel terminal state)");
+      fixed_start_ = true;
+      start_ = {static_cast<int>(s[0]), static_cast<int>(s[1]), static_cast<int>(s[2])};
+    }
+    double obs[3];
+    reset(ctx.seed(), obs);
+  }
+
+  static tx::Info info() {
+    return {
+        "fuel_world", "1.0.0",
+        "Fuel World of the book's Section 5.1.2 (Tables 5.1/5.2/B.2; domains.md 2): a 21 x 31 "
+        "grid without interior walls (ROW 0..20, COL 0..30, NORTH = ROW+1) and a FUEL level "
+        "(0..60), all integer. Start ROW ~ U{7..12}, COL ~ U{0..4}, FUEL ~ U{14..18}; goal "
+        "(11,24) terminal. Each step: FUEL - 1; acting from a fuel-station row (ROW 0 or 20) "
+        "adds 20 (capped at 60); the executed direction is the chosen one with probability 0.8, "
+        "else one of its two 45-degree neighbours, 0.1 each; reward from the pre-move cell: "
+        "-400 when out of fuel, else the station cost R(x) = base - (x mod 5) a when acting "
+        "from a station row (ROW 20: base -18, a = 1 (low) or base -10, a = 5 (high); ROW 0: "
+        "-21/1 or -13/5: the code's values by ROW index, which equal the book's Table 5.2 "
+        "'bottom'/'top'), else -1 for an executed cardinal and -1.4 for an executed diagonal "
+        "move; a diagonal blocked on one axis slides along the border. As in the code the "
+        "station cost replaces the move cost (`station_cost: add` adds them, a reading of the "
+        "book's 'additional cost'). [DISAGREE] Out of fuel: by default the episode ends with "
+        "-400 when FUEL reaches 0, as the book says (FUEL bounds [0, 60]); `empty_tank: code` "
+        "lets the agent act at 0 and die at -1 (bounds [-1, 60]). [DISAGREE] Action order: the "
+        "book's N, E, S, W, NE, SE, SW, NW by default; `action_order: code` gives the code's "
+        "clockwise N, NE, E, SE, S, SW, W, NW. [DISAGREE] Reward bounds [-400, 0] as the code "
+        "reports them; the book's '+20' is the refuel amount, no reward is positive. Seeds: the "
+        "book's 8 (two each: at the goal, acting from ROW 0, acting from ROW 20, running out "
+        "of fuel), made by running the code's 4-seed block twice; `seeds: code` gives its 4. "
+        "They go through the env's own step, with its noise, drawn from a stream of the "
+        "object's seed, as in the code. `stochastic: false` is the deterministic variant of "
+        "the book's heat maps (Figs 5.5/5.6). Discount 0.99 and the 1000-step cap are the "
+        "code's (the book states neither); 10 Hz as in the book's runs.",
+        {tx::param::string("variation", "low",
+                           "Station cost variation (Table 5.2): low = ROW 20 base -18, a = 1 and "
+                           "ROW 0 base -21, a = 1; high = ROW 20 base -10, a = 5 and ROW 0 base "
+                           "-13, a = 5.")
+             .one_of("low|high"),
+         tx::param::boolean("stochastic", "true",
+                            "Action noise: 0.8 the chosen direction, 0.1 each 45-degree "
+                            "neighbour (book and code). false = deterministic moves, the "
+                            "variant of the book's heat maps."),
+         tx::param::string("action_order", "book",
+                           "book: 0..7 = NORTH, EAST, SOUTH, WEST, NORTHEAST, SOUTHEAST, "
+                           "SOUTHWEST, NORTHWEST (Table 5.1); code: NORTH, NORTHEAST, EAST, "
+                           "SOUTHEAST, SOUTH, SOUTHWEST, WEST, NORTHWEST.")
+             .one_of("book|code"),
+         tx::param::string("empty_tank", "book",
+                           "book: the step on which FUEL reaches 0 pays -400 and ends the "
+                           "episode; code: the agent may act at FUEL 0 and the step reaching -1 "
+                           "pays -400 and ends it.")
+             .one_of("book|code"),
+         tx::param::string("station_cost", "replace",
+                           "replace: acting from a station row pays R(x) instead of the move "
+                           "cost (the code, domains.md 2.3); add: R(x) plus the move cost.")
+             .one_of("replace|add"),
+         tx::param::string("seeds", "book",
+                           "book: 8 seeds (the code's 4 drawn twice); code: 4 seeds: at the goal "
+                           "(FUEL ~ U{2..40}, random action: r = 0, unchanged, terminal), from "
+                           "ROW 0 and from ROW 20 (COL ~ U{1..29}, FUEL ~ U{2..40}, random "
+                           "action), and running out of fuel (ROW ~ U{1..19}, COL ~ U{1..22}, "
+                           "FUEL at the last level, random action: r = -400, terminal); none.")
+             .one_of("book|code|none"),
+         tx::param::integer("max_steps", "1000",
+                            "Episode cap in steps (the code's MAXSTEPS; the book states none); "
+                            "reaching it truncates the episode. 0 = no cap.")
+             .range(0, 100000000),
+         tx::param::int_list("start", "[]",
+                             "Fixed start [ROW, COL, FUEL] instead of the random start (not the "
+                             "goal; FUEL 1..60, or 0..60 with empty_tank: code); default [] = "
+                             "random.")}};
+  }
+
+  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<FuelWorld>(*this); }
+
+  tx::EnvSpec spec() const override {
+    tx::EnvSpec s;
+    s.name = "fuel_world";
+    s.features = {{"ROW", 0, kMaxRow, true},
+                  {"COL", 0, kMaxCol, true},
+                  {"FUEL", code_tank_ ? -1.0 : 0.0, kMaxFuel, true}};
+    for (int a = 0; a < 8; ++a) s.actions.emplace_back(kDirNames[order_[a]]);
+    s.reward_min = kDeathReward;
+    s.reward_max = 0;
+    s.discount = 0.99;  // not stated in the book; the code's default
+    s.episodic = true;
+    s.max_steps = max_steps_;
+    s.action_rate_hz = 10;  // Section 5.1.2 ran at 10 Hz
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) override {
+    rng_ = tx::Rng(seed);
+    if (fixed_start_) {
+      c_ = start_;
+    } else {
+      c_.row = static_cast<int>(rng_.uniform_int(7, 12));
+      c_.col = static_cast<int>(rng_.uniform_int(0, 4));
+      c_.fuel = static_cast<int>(rng_.uniform_int(14, 18));
+    }
+    steps_ = 0;
+    over_ = false;
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) override {
+    if (over_) throw tx::StateError("fuel_world: the episode is over; call reset before stepping");
+    tx::StepResult r = apply(c_, order_[action], rng_);
+    ++steps_;
+    if (!r.terminated && max_steps_ > 0 && steps_ >= max_steps_) r.truncated = true;
+    over_ = r.terminated || r.truncated;
+    write(observation);
+    return r;
+  }
+
+  std::vector<tx::Experience> seed_experiences() override {
+    if (seeds_ == "none") return {};
+    tx::Rng rng(seed_, kSeedStream);
+    std::vector<tx::Experience> out;
+    // The code's seed block is a loop meant to run twice (the book's 8
+    // seeds) that runs once (its 4).
+    const int rounds = seeds_ == "code" ? 1 : 2;
+    for (int i = 0; i < rounds; ++i) {
+      const int last_fuel = code_tank_ ? 0 : 1;  // one step from running out
+      out.push_back(make_seed({kGoalRow, kGoalCol, static_cast<int>(rng.uniform_int(2, 40))}, rng));
+      out.push_back(make_seed({0, static_cast<int>(rng.uniform_int(1, 29)),
+                               static_cast<int>(rng.uniform_int(2, 40))}, rng));
+      out.push_back(make_seed({kMaxRow, static_cast<int>(rng.uniform_int(1, 29)),
+                               static_cast<int>(rng.uniform_int(2, 40))}, rng));
+      out.push_back(make_seed({static_cast<int>(rng.uniform_int(1, 19)),
+                               static_cast<int>(rng.uniform_int(1, 22)), last_fuel}, rng));
+    }
+    return out;
+  }
+
+ private:
+  bool dead(int fuel) const { return code_tank_ ? fuel < 0 : fuel <= 0; }
+  bool terminal(const Cell& c) const {
+    return (c.row == kGoalRow && c.col == kGoalCol) || dead(c.fuel);
+  }
+  // Equation 18; ROW 20 is the book's "bottom" row, ROW 0 its "top" row.
+  double station_cost(int row, int col) const {
+    const double base = row == kMaxRow ? (high_ ? -10 : -18) : (high_ ? -13 : -21);
+    const double a = high_ ? 5 : 1;
+    return base - (col % 5) * a;
+  }
+
+  // One step of domains.md 2.3, in the code's order of operations.
+  tx::StepResult apply(Cell& c, int dir, tx::Rng& rng) const {
+    tx::StepResult r;
+    if (terminal(c)) {  // only reachable for the goal seed: nothing happens
+      r.terminated = true;
+      return r;
+    }
+    const bool station = c.row == 0 || c.row == kMaxRow;
+    c.fuel -= 1;
+    if (station) c.fuel += kRefuel;
+    c.fuel = std::min(c.fuel, kMaxFuel);
+    if (stochastic_ && rng.bernoulli(0.2)) dir = (dir + (rng.bernoulli(0.5) ? 1 : 7)) % 8;
+    const double move_cost = dir % 2 == 0 ? -1.0 : -1.4;
+    if (dead(c.fuel)) r.reward = kDeathReward;
+    else if (station) r.reward = station_cost(c.row, c.col) + (add_station_ ? move_cost : 0.0);
+    else r.reward = move_cost;
+    // Each axis of a move is blocked separately by the border.
+    const int nr = c.row + kDRow[dir], nc = c.col + kDCol[dir];
+    if (nr >= 0 && nr <= kMaxRow) c.row = nr;
+    if (nc >= 0 && nc <= kMaxCol) c.col = nc;
+    r.terminated = terminal(c);
+    return r;
+  }
+
+  tx::Experience make_seed(Cell c, tx::Rng& rng) const {
+    tx::Experience e;
+    e.state = {double(c.row), double(c.col), double(c.fuel)};
+    e.action = static_cast<uint32_t>(rng.uniform_int(0, 7));
+    const tx::StepResult r = apply(c, order_[e.action], rng);
+    e.next_state = {double(c.row), double(c.col), double(c.fuel)};
+    e.reward = r.reward;
+    e.terminal = r.terminated;
+    return e;
+  }
+
+  void write(double* o) const {
+    o[0] = c_.row;
+    o[1] = c_.col;
+    o[2] = c_.fuel;
+  }
+
+  bool high_, stochastic_;
+  const int* order_;
+  bool code_tank_, add_station_;
+  std::string seeds_;
+  uint32_t max_steps_;
+  uint64_t seed_;
+  bool fixed_start_ = false;
+  Cell start_;
+  tx::Rng rng_;
+  Cell c_;
+  uint32_t steps_ = 0;
+  bool over_ = false;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("fuel_world", FuelWorld)

@@ -1,0 +1,206 @@
+// Mountain Car (book Sections 5.2.2 and 5.4.2, Table 5.3/B.3; domains.md 3).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texplore/sdk.hpp"
+
+namespace {
+
+constexpr double kMinPos = -1.2, kMaxPos = 0.6;
+constexpr double kMaxVel = 0.07;
+constexpr uint64_t kSeedStream = 0x5eed;
+
+struct Car {
+  double p = -0.5, v = 0;
+};
+
+class MountainCar : public tx::Env {
+ public:
+  explicit MountainCar(const tx::Context& ctx)
+      : stochastic_(ctx.params().get_bool("stochastic")),
+        new_velocity_(ctx.params().get_string("position_update") == "new_velocity"),
+        code_order_(ctx.params().get_string("action_order") == "code"),
+        seeds_(ctx.params().get_string("seeds")),
+        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
+        seed_(ctx.seed()) {
+    const tx::Params& p = ctx.params();
+    const std::vector<double> start = p.get_real_list("start");
+    if (!start.empty()) {
+      if (start.size() != 2) p.fail("start", "expected [POSITION, VELOCITY] or [] for the random start");
+      if (start[0] < kMinPos || start[0] >= kMaxPos)
+        p.fail("start", "POSITION must lie in [-1.2, 0.6) (0.6 is the terminal goal)");
+      if (start[1] < -kMaxVel || start[1] > kMaxVel) p.fail("start", "VELOCITY must lie in [-0.07, 0.07]");
+      fixed_start_ = true;
+      start_.p = start[0];
+      start_.v = start[1];
+    }
+    double obs[2];
+    reset(ctx.seed(), obs);
+  }
+
+  static tx::Info info() {
+    return {
+        "mountain_car", "1.0.0",
+        "Mountain Car (book Sections 5.2.2/5.4.2, Table 5.3/B.3; domains.md 3): POSITION in "
+        "[-1.2, 0.6], VELOCITY in [-0.07, 0.07], both continuous; push f = -1, +1 or 0; "
+        "v' = clip(v + 0.001 f - 0.0025 cos(3p), +-0.07); p' = p + v; at the left wall "
+        "(unclipped p' < -1.2 with v' < 0) v' = 0; p' clipped to [-1.2, 0.6]. Reward -1 per "
+        "step, 0 on the step reaching p >= 0.6 (terminal). Where the book is silent the 2015 "
+        "code is followed, as the [CHOICE] of domains.md 3.2 says: the position update uses "
+        "the OLD velocity (`position_update: new_velocity` gives HEAD's / Sutton and Barto's "
+        "form), every reset draws p ~ U[-1.2, 0.59), v ~ U[-0.07, 0.07) also without noise "
+        "(HEAD's deterministic start is `start: [0, 0]`), force noise U[-0.5, 0.5) is added "
+        "to f (`stochastic: false` removes it), discount 0.99 and the 1000-step cap. "
+        "[DISAGREE] Action order: the book's LEFT, RIGHT, NONE by default; `action_order: "
+        "code` gives the code's LEFT, NONE, RIGHT. [DISAGREE] Seeds: the book's one goal seed "
+        "by default ((0.58, 0.03) RIGHT, reaching the goal: r = 0, terminal); `seeds: code` "
+        "adds the code's three random-state seeds, one per action. Seeds go through the "
+        "env's own transition (with its noise, drawn from a stream of the object's seed), as "
+        "in the code. action_rate_hz 10 (the code's default rate; the book's Section 5.4.2 "
+        "also ran 25 and 100 Hz).",
+        {tx::param::boolean("stochastic", "true",
+                            "Add uniform noise U[-0.5, 0.5) to the push f each step (the code "
+                            "runner's default; the book does not mention noise). false = the "
+                            "deterministic domain."),
+         tx::param::string("position_update", "old_velocity",
+                           "old_velocity: p' = p + v (2015 code, the default); new_velocity: "
+                           "p' = p + v' (code HEAD, Sutton and Barto).")
+             .one_of("old_velocity|new_velocity"),
+         tx::param::string("action_order", "book",
+                           "book: 0 = LEFT, 1 = RIGHT, 2 = NONE (Table B.3); code: 0 = LEFT, "
+                           "1 = NONE, 2 = RIGHT.")
+             .one_of("book|code"),
+         tx::param::string("seeds", "book",
+                           "book: one seed of the car reaching the goal, from (0.58, 0.03) with "
+                           "RIGHT; code: that seed plus one seed per action (LEFT, NONE, RIGHT) "
+                           "from a random state (p ~ U[-1.2, 0.6), v ~ U[-0.07, 0.07)), r = -1; "
+                           "none: no seeds.")
+             .one_of("book|code|none"),
+         tx::param::integer("max_steps", "1000",
+                            "Episode cap in steps (the code's MAXSTEPS; the book states none); "
+                            "reaching it truncates the episode. 0 = no cap.")
+             .range(0, 100000000),
+         tx::param::real_list("start", "[]",
+                              "Fixed start state [POSITION, VELOCITY] (POSITION in [-1.2, 0.6), "
+                              "VELOCITY in [-0.07, 0.07]) instead of the random start; "
+                              "default [] = random. [0, 0] is the code HEAD's deterministic "
+                              "start.")}};
+  }
+
+  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<MountainCar>(*this); }
+
+  tx::EnvSpec spec() const override {
+    tx::EnvSpec s;
+    s.name = "mountain_car";
+    s.features = {{"POSITION", kMinPos, kMaxPos, false}, {"VELOCITY", -kMaxVel, kMaxVel, false}};
+    s.actions = code_order_ ? std::vector<std::string>{"LEFT", "NONE", "RIGHT"}
+                            : std::vector<std::string>{"LEFT", "RIGHT", "NONE"};
+    s.reward_min = -1;
+    s.reward_max = 0;
+    s.discount = 0.99;  // not stated in the book; the code's default
+    s.episodic = true;
+    s.max_steps = max_steps_;
+    s.action_rate_hz = 10;
+    return s;
+  }
+
+  void reset(uint64_t seed, double* observation) override {
+    rng_ = tx::Rng(seed);
+    if (fixed_start_) {
+      car_ = start_;
+    } else {
+      // 2015 code: always random, whatever the noise setting (domains.md 3.2).
+      car_.p = rng_.uniform(kMinPos, 0.59);
+      car_.v = rng_.uniform(-kMaxVel, kMaxVel);
+    }
+    steps_ = 0;
+    over_ = false;
+    write(observation);
+  }
+
+  tx::StepResult step(uint32_t action, double* observation) override {
+    if (over_) throw tx::StateError("mountain_car: the episode is over; call reset before stepping");
+    tx::StepResult r = apply(car_, push(action), rng_);
+    ++steps_;
+    if (!r.terminated && max_steps_ > 0 && steps_ >= max_steps_) r.truncated = true;
+    over_ = r.terminated || r.truncated;
+    write(observation);
+    return r;
+  }
+
+  std::vector<tx::Experience> seed_experiences() override {
+    if (seeds_ == "none") return {};
+    tx::Rng rng(seed_, kSeedStream);
+    std::vector<tx::Experience> out;
+    out.push_back(make_seed({0.58, 0.03}, index_of(+1), rng));
+    if (seeds_ == "code") {
+      for (int f : {-1, 0, 1}) {
+        Car c;
+        c.p = rng.uniform(kMinPos, kMaxPos);
+        c.v = rng.uniform(-kMaxVel, kMaxVel);
+        out.push_back(make_seed(c, index_of(f), rng));
+      }
+    }
+    return out;
+  }
+
+ private:
+  // Push value of an action index in the configured order.
+  double push(uint32_t action) const {
+    static constexpr double kBook[3] = {-1, 1, 0}, kCode[3] = {-1, 0, 1};
+    return code_order_ ? kCode[action] : kBook[action];
+  }
+  uint32_t index_of(int f) const {
+    for (uint32_t a = 0; a < 3; ++a)
+      if (push(a) == f) return a;
+    return 0;
+  }
+
+  // One step of domains.md 3.1, in the code's order of operations.
+  tx::StepResult apply(Car& c, double f, tx::Rng& rng) const {
+    if (stochastic_) f += rng.uniform(-0.5, 0.5);
+    double v = std::clamp(c.v + 0.001 * f - 0.0025 * std::cos(3 * c.p), -kMaxVel, kMaxVel);
+    double p = c.p + (new_velocity_ ? v : c.v);
+    if (p < kMinPos && v < 0) v = 0;  // inelastic left wall
+    c.p = std::clamp(p, kMinPos, kMaxPos);
+    c.v = v;
+    tx::StepResult r;
+    r.terminated = c.p >= kMaxPos;
+    r.reward = r.terminated ? 0 : -1;
+    return r;
+  }
+
+  tx::Experience make_seed(Car c, uint32_t action, tx::Rng& rng) const {
+    tx::Experience e;
+    e.state = {c.p, c.v};
+    e.action = action;
+    const tx::StepResult r = apply(c, push(action), rng);
+    e.next_state = {c.p, c.v};
+    e.reward = r.reward;
+    e.terminal = r.terminated;
+    return e;
+  }
+
+  void write(double* o) const {
+    o[0] = car_.p;
+    o[1] = car_.v;
+  }
+
+  bool stochastic_, new_velocity_, code_order_;
+  std::string seeds_;
+  uint32_t max_steps_;
+  uint64_t seed_;
+  bool fixed_start_ = false;
+  Car start_;
+  tx::Rng rng_;
+  Car car_;
+  uint32_t steps_ = 0;
+  bool over_ = false;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("mountain_car", MountainCar)

@@ -1,0 +1,16 @@
+# Experiments at scale: sweeps, parallel and resumed runs, faults, plots, MPI.
+set(TEXPLORE_EXP_FIXTURE_DIR ${CMAKE_BINARY_DIR}/test/experiments-fixtures)
+texplore_add_plugin(flaky_env SOURCES fixtures/flaky_env.cpp FIXTURE
+  OUTPUT_DIRECTORY ${TEXPLORE_EXP_FIXTURE_DIR})
+
+find_program(TEXPLORE_MPIRUN NAMES mpirun mpiexec)
+find_program(TEXPLORE_GNUPLOT NAMES gnuplot)
+texplore_add_test(test_experiments
+  SOURCES test_sweep.cpp test_experiment.cpp test_faults.cpp test_plot.cpp test_mpi.cpp
+  DEPENDS texplore flaky_env)
+target_compile_definitions(test_experiments PRIVATE
+  TEXPLORE_EXE="$<TARGET_FILE:texplore>"
+  TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TEXPLORE_EXP_FIXTURE_DIR="${TEXPLORE_EXP_FIXTURE_DIR}"
+  TEXPLORE_MPIRUN="$<IF:$<BOOL:${TEXPLORE_MPIRUN}>,${TEXPLORE_MPIRUN},>"
+  TEXPLORE_TEST_WITH_MPI=$<BOOL:${TEXPLORE_WITH_MPI}>)

@@ -1,0 +1,299 @@
+// The experiment engine in-process: parallel trials equal sequential ones,
+// the output layout, resume, trial files and the progress display.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <sstream>
+
+#include "helpers.hpp"
+#include "texplore/core/experiment.hpp"
+#include "texplore/core/results.hpp"
+#include "texplore/core/runtime.hpp"
+#include "texplore/sdk/error.hpp"
+
+namespace {
+
+using namespace texplore;
+using namespace txtest;
+
+std::string sweep_text(const fs::path& out, int trials = 3, int episodes = 6) {
+  return "name: small\n"
+         "env: two_rooms\n"
+         "agent:\n"
+         "  model: {name: tabular_model, params: {known_count: 2}}\n"
+         "  planner: value_iteration\n"
+         "experiment: {trials: " + std::to_string(trials) + ", episodes: " + std::to_string(episodes) +
+         ", seed: 11, threshold: -40, output: " + out.string() + "}\n"
+         "plot: {window: 2}\n"
+         "sweep:\n"
+         "  variants:\n"
+         "    - {name: det, env.params.stochastic: false}\n"
+         "    - {name: stoch, env.params.stochastic: true}\n";
+}
+
+struct Quiet {
+  std::ostringstream out, err;
+  ExperimentOptions options(unsigned jobs) {
+    ExperimentOptions o;
+    o.jobs = jobs;
+    o.quiet = true;
+    o.out = &out;
+    o.err = &err;
+    return o;
+  }
+};
+
+std::string section(const std::string& json, const std::string& from, const std::string& to) {
+  const size_t a = json.find(from), b = json.find(to, a);
+  return a == std::string::npos ? "" : json.substr(a, b - a);
+}
+
+using ExperimentParallel = TempDir;
+
+TEST_F(ExperimentParallel, ConcurrentTrialsEqualSequentialBitForBit) {
+  Quiet q1, q3;
+  const auto one = run_experiment(parse_sweep(sweep_text(dir_ / "one", 4, 8), "s.yaml"), q1.options(1));
+  const auto three = run_experiment(parse_sweep(sweep_text(dir_ / "three", 4, 8), "s.yaml"), q3.options(3));
+  EXPECT_EQ(one.exit_code(), 0) << q1.err.str();
+  EXPECT_EQ(three.exit_code(), 0) << q3.err.str();
+  EXPECT_EQ(one.saved, 8u);
+  EXPECT_EQ(three.ran, 8u);
+  const std::string a = experiment_fingerprint(dir_ / "one"), b = experiment_fingerprint(dir_ / "three");
+  EXPECT_GT(a.size(), 200u);
+  EXPECT_EQ(a, b);
+  for (const char* run : {"det", "stoch"}) {
+    const std::string sa = read(dir_ / "one" / run / "summary.json"), sb = read(dir_ / "three" / run / "summary.json");
+    EXPECT_EQ(section(sa, "\"return_per_episode\"", "\"time_to_threshold\""),
+              section(sb, "\"return_per_episode\"", "\"time_to_threshold\""));
+  }
+}
+
+using ExperimentOutputs = TempDir;
+
+TEST_F(ExperimentOutputs, SweepLayoutIndexResolvedConfigsTrialsAndSummaries) {
+  Quiet q;
+  const auto res = run_experiment(parse_sweep(sweep_text(dir_ / "out"), "s.yaml"), q.options(2));
+  ASSERT_EQ(res.exit_code(), 0) << q.err.str();
+  const YAML::Node index = YAML::LoadFile((dir_ / "out" / "index.json").string());
+  EXPECT_EQ(index["name"].as<std::string>(), "small");
+  EXPECT_EQ(index["trials"].as<int>(), 6);
+  EXPECT_EQ(index["saved"].as<int>(), 6);
+  ASSERT_EQ(index["runs"].size(), 2u);
+  EXPECT_EQ(index["runs"][1]["dir"].as<std::string>(), "stoch");
+  EXPECT_EQ(index["runs"][1]["settings"][0]["path"].as<std::string>(), "env.params.stochastic");
+  EXPECT_EQ(index["runs"][1]["spec"]["features"][1]["name"].as<std::string>(), "COL");
+  for (const char* run : {"det", "stoch"}) {
+    const fs::path d = dir_ / "out" / run;
+    const std::string resolved = read(d / "config.resolved.yaml");
+    EXPECT_NE(resolved.find("max_sweeps:"), std::string::npos) << "planner defaults filled in";
+    EXPECT_NE(resolved.find(std::string("stochastic: ") + (run[0] == 'd' ? "false" : "true")), std::string::npos);
+    const Config back = parse_config(resolved, "r.yaml");
+    EXPECT_EQ(back.experiment.output, d.string());
+    for (int t = 0; t < 3; ++t) EXPECT_TRUE(fs::exists(d / "trials" / trial_file_name(t))) << t;
+    std::ifstream csv(d / "episodes.csv");
+    int lines = 0;
+    for (std::string l; std::getline(csv, l);) ++lines;
+    EXPECT_EQ(lines, 1 + 3 * 6);
+    const std::string summary = read(d / "summary.json");
+    EXPECT_NE(summary.find("\"cumulative_mean\""), std::string::npos);
+    EXPECT_NE(summary.find("\"threshold\": -40"), std::string::npos);
+    EXPECT_NE(summary.find("\"time_to_threshold\": {\"window\": 2"), std::string::npos) << summary;
+  }
+  EXPECT_TRUE(q.out.str().find("plot with: texplore plot") != std::string::npos) << q.out.str();
+}
+
+TEST_F(ExperimentOutputs, ResolvedConfigIsExactAndAFixedPoint) {
+  const Config c = parse_config(
+      "env: {name: two_rooms, params: {stochastic: false}}\n"
+      "agent: {model: tabular_model, planner: value_iteration}\n"
+      "architecture: {planning_time: 0.0123456789012345, planning_slice: 0.003}\n"
+      "experiment: {threshold: -12.5, record_visits: true, output: 'a b'}\n"
+      "plot: {window: 5, title: 'Fig: \"x\"', heatmap: {x: COL, y: ROW, episodes: 20}, book_figure: '5.5'}\n",
+      "c.yaml");
+  Runtime rt;
+  const std::string once = resolved_config_yaml(c, &rt);
+  const Config back = parse_config(once, "r.yaml");
+  EXPECT_EQ(back.architecture.planning_time, 0.0123456789012345);
+  EXPECT_EQ(back.experiment.threshold, -12.5);
+  EXPECT_TRUE(back.experiment.record_visits);
+  EXPECT_EQ(back.experiment.output, "a b");
+  EXPECT_EQ(back.plot.title, "Fig: \"x\"");
+  EXPECT_EQ(back.plot.heatmap_x, "COL");
+  EXPECT_EQ(back.plot.heatmap_episodes, 20u);
+  EXPECT_EQ(resolved_config_yaml(back, &rt), once);
+}
+
+TEST(TrialFiles, RoundTripKeepsEveryDigit) {
+  TrialRecord rec;
+  rec.worker = "rank 1 of 2 on \"host\"";
+  rec.result.trial = 7;
+  rec.result.seed = 18446744073709551557ull;
+  rec.result.failed = true;
+  rec.result.error = "line 1\nline, 2";
+  for (uint32_t e = 0; e < 3; ++e) {
+    EpisodeRecord r;
+    r.trial = 7;
+    r.episode = e;
+    r.episode_return = 0.1 + 0.2 * e - 1e-17;
+    r.steps = 10 + e;
+    r.terminated = e % 2;
+    r.wall_time_s = 1.0 / 3.0;
+    r.latency_p99_us = 12.345678901234567;
+    r.rollouts = 1000000000000ull;
+    rec.result.episodes.push_back(r);
+  }
+  rec.visits = {{{{1, 2}, 3}}, {}, {{{-1, 0}, 1}, {{4, 5}, 2}}};
+  const std::string text = trial_file_text(rec);
+  const TrialRecord back = parse_trial_file(text, "t.csv");
+  EXPECT_EQ(trial_file_text(back), text);
+  EXPECT_EQ(back.result.seed, rec.result.seed);
+  EXPECT_EQ(back.result.error, rec.result.error);
+  EXPECT_EQ(back.worker, rec.worker);
+  EXPECT_EQ(back.result.episodes[2].episode_return, rec.result.episodes[2].episode_return);
+  EXPECT_EQ(back.result.episodes[1].latency_p99_us, rec.result.episodes[1].latency_p99_us);
+  ASSERT_EQ(back.visits.size(), 3u);
+  EXPECT_EQ(back.visits[2][1].state, (std::vector<int64_t>{4, 5}));
+  EXPECT_EQ(back.visits[2][1].count, 2u);
+}
+
+TEST(TrialFiles, DamagedFilesAreRefused) {
+  TrialRecord rec;
+  rec.result.trial = 1;
+  EpisodeRecord r;
+  r.trial = 1;
+  rec.result.episodes = {r, r};
+  const std::string text = trial_file_text(rec);
+  auto error = [](const std::string& t) {
+    try {
+      parse_trial_file(t, "t.csv");
+    } catch (const tx::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(text.substr(0, text.size() - 4)).find("truncated"), std::string::npos);
+  EXPECT_NE(error(text.substr(0, text.size() / 2)).find("t.csv:"), std::string::npos);
+  EXPECT_NE(error("garbage\n").find("not a texplore trial file"), std::string::npos);
+  std::string fewer = text;
+  fewer.replace(fewer.find("episodes 2"), 10, "episodes 3");
+  EXPECT_NE(error(fewer).find("declares 3 episodes but has 2"), std::string::npos);
+}
+
+using Resume = TempDir;
+
+TEST_F(Resume, RunsOnlyTheMissingTrialsAndLosesNothing) {
+  Quiet q;
+  ASSERT_EQ(run_experiment(parse_sweep(sweep_text(dir_ / "full"), "s.yaml"), q.options(2)).exit_code(), 0);
+  ASSERT_EQ(run_experiment(parse_sweep(sweep_text(dir_ / "part"), "s.yaml"), q.options(2)).exit_code(), 0);
+  // As if interrupted: two trials never finished, and the derived files are stale.
+  fs::remove(dir_ / "part" / "det" / "trials" / trial_file_name(1));
+  fs::remove(dir_ / "part" / "stoch" / "trials" / trial_file_name(2));
+  const std::string kept = read(dir_ / "part" / "det" / "trials" / trial_file_name(0));
+  EXPECT_EQ(inspect_experiment((dir_ / "part").string()).saved, 4u);
+
+  // A fresh run must not silently replace the unfinished experiment.
+  try {
+    run_experiment(parse_sweep(sweep_text(dir_ / "part"), "s.yaml"), q.options(2));
+    FAIL() << "replaced an unfinished experiment";
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("texplore run --resume " + (dir_ / "part").string()), std::string::npos)
+        << e.what();
+  }
+
+  Quiet r;
+  const auto res = resume_experiment((dir_ / "part").string(), r.options(2));
+  EXPECT_EQ(res.exit_code(), 0) << r.err.str();
+  EXPECT_EQ(res.ran, 2u);
+  EXPECT_EQ(res.saved, 6u);
+  EXPECT_NE(r.out.str().find("2 trials of 2 runs (4 already saved)"), std::string::npos) << r.out.str();
+  EXPECT_EQ(read(dir_ / "part" / "det" / "trials" / trial_file_name(0)), kept) << "a saved trial is never rewritten";
+  EXPECT_EQ(experiment_fingerprint(dir_ / "part"), experiment_fingerprint(dir_ / "full"));
+
+  // Nothing left: resuming again runs nothing and changes nothing.
+  Quiet again;
+  const auto none = resume_experiment((dir_ / "part").string(), again.options(2));
+  EXPECT_EQ(none.ran, 0u);
+  EXPECT_EQ(experiment_fingerprint(dir_ / "part"), experiment_fingerprint(dir_ / "full"));
+}
+
+TEST_F(Resume, ADamagedTrialFileIsRunAgain) {
+  Quiet q;
+  ASSERT_EQ(run_experiment(parse_sweep(sweep_text(dir_ / "out"), "s.yaml"), q.options(2)).exit_code(), 0);
+  const std::string before = experiment_fingerprint(dir_ / "out");
+  const fs::path f = dir_ / "out" / "stoch" / "trials" / trial_file_name(0);
+  const std::string text = read(f);
+  write(f, text.substr(0, text.size() / 2));
+  Quiet r;
+  const auto res = resume_experiment((dir_ / "out").string(), r.options(1));
+  EXPECT_EQ(res.ran, 1u);
+  EXPECT_NE(r.err.str().find("(the trial will run again)"), std::string::npos) << r.err.str();
+  EXPECT_NO_THROW(parse_trial_file(read(f), f.string()));
+  EXPECT_EQ(experiment_fingerprint(dir_ / "out"), before);
+}
+
+TEST_F(Resume, AFolderWithoutIndexIsRefused) {
+  Quiet q;
+  try {
+    resume_experiment(dir_.string(), q.options(1));
+    FAIL();
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no index.json here"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Progress, LiveStatusLineShowsRunsTrialsEpisodesEtaAndReturn) {
+  std::ostringstream out, err;
+  Progress p(Progress::Mode::live, out, err);
+  p.begin({{"a", 2, 4, 0}, {"b", 1, 4, 0}});
+  p.trial_started(0, 0);
+  EpisodeRecord r;
+  r.trial = 0;
+  r.episode_return = -12;
+  p.episode(0, r);
+  r.episode = 1;
+  r.episode_return = -8;
+  p.episode(0, r);
+  const std::string s = p.status_line();
+  EXPECT_NE(s.find("runs 0/2 | trials 0/3 (1 running) | episodes 2/12 | ETA "), std::string::npos) << s;
+  EXPECT_NE(s.find("a: latest mean return -8 (1 trial)"), std::string::npos) << s;
+  TrialResult t;
+  t.trial = 0;
+  t.episodes.assign(4, r);
+  p.trial_finished(0, t, false);
+  EXPECT_NE(out.str().find("\r\033[K"), std::string::npos) << "redraws in place";
+  EXPECT_NE(out.str().find("[a] trial 1/2 done: 4 episodes"), std::string::npos) << out.str();
+  t.failed = true;
+  t.error = "boom";
+  p.trial_finished(0, t, false);
+  EXPECT_NE(p.status_line().find("runs 1/2 | trials 2/3 (1 failed)"), std::string::npos) << p.status_line();
+  EXPECT_NE(err.str().find("[a] trial 1 failed after 4 episodes: boom"), std::string::npos) << err.str();
+  p.end();
+}
+
+TEST(Progress, PlainIsOneLinePerEpisodeQuietOnePerTrial) {
+  for (auto mode : {Progress::Mode::plain, Progress::Mode::quiet}) {
+    std::ostringstream out, err;
+    Progress p(mode, out, err);
+    p.begin({{"a", 1, 2, 0}});
+    EpisodeRecord r;
+    p.episode(0, r);
+    p.episode(0, r);
+    TrialResult t;
+    t.episodes.assign(2, r);
+    p.trial_finished(0, t, false);
+    p.end();
+    const std::string s = out.str();
+    EXPECT_EQ(s.find('\r'), std::string::npos);
+    const size_t lines = static_cast<size_t>(std::count(s.begin(), s.end(), '\n'));
+    EXPECT_EQ(lines, mode == Progress::Mode::plain ? 3u : 1u) << s;
+    EXPECT_NE(s.find("trial 1/1 done: 2 episodes"), std::string::npos) << s;
+  }
+}
+
+TEST(Progress, Durations) {
+  EXPECT_EQ(format_duration(12.4), "12s");
+  EXPECT_EQ(format_duration(185), "3m05s");
+  EXPECT_EQ(format_duration(3720), "1h02m");
+}
+
+}  // namespace

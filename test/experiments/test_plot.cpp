@@ -1,0 +1,157 @@
+// texplore plot and reproduce: images (PNG, SVG) and the HTML report exist
+// and are real, heat maps come from recorded visits, and every book figure's
+// file is valid.
+#include <gtest/gtest.h>
+
+#include "helpers.hpp"
+#include "texplore/core/results.hpp"
+
+namespace {
+
+using namespace txtest;
+
+std::string small_sweep(const fs::path& out) {
+  return "name: plotme\n"
+         "env: two_rooms\n"
+         "agent:\n"
+         "  model: {name: tabular_model, params: {known_count: 2}}\n"
+         "  planner: value_iteration\n"
+         "experiment: {trials: 3, episodes: 8, output: " + out.string() + ", threshold: -50}\n"
+         "plot: {window: 3, title: Two rooms test, book_figure: '6.18', book_result: 'TEXPLORE-EE best'}\n"
+         "sweep:\n  grid: {agent.model.params.known_count: [1, 2]}\n";
+}
+
+bool is_png(const fs::path& p) {
+  const std::string s = read(p);
+  return s.size() > 8 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+void skip_without_gnuplot() {
+  if (!have_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+}
+
+using Plot = TempDir;
+
+TEST_F(Plot, LearningAndCumulativeCurvesAsPngSvgAndAnHtmlReport) {
+  skip_without_gnuplot();
+  ASSERT_EQ(cli("sweep --quiet " + file("s.yaml", small_sweep(dir_ / "out"))).status, 0);
+  const CliRun r = cli("plot " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path p = dir_ / "out" / "plots";
+  for (const char* base : {"learning_curve", "cumulative"}) {
+    EXPECT_TRUE(is_png(p / (std::string(base) + ".png"))) << base;
+    EXPECT_GT(fs::file_size(p / (std::string(base) + ".png")), 10000u) << base;
+    const std::string svg = read(p / (std::string(base) + ".svg"));
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("</svg>"), std::string::npos);
+    EXPECT_NE(svg.find("known_count=2 (3 trials)"), std::string::npos) << "legend names the runs";
+    EXPECT_GT(svg.size(), 5000u);
+  }
+  const std::string data = read(p / "data" / "run-01.dat");
+  EXPECT_NE(data.find("3-episode sliding window"), std::string::npos);
+  EXPECT_EQ(std::count(data.begin(), data.end(), '\n'), 2 + 8);
+  const std::string html = read(dir_ / "out" / "report.html");
+  EXPECT_NE(html.find("<img src=\"plots/learning_curve.svg\""), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"plots/cumulative.svg\""), std::string::npos);
+  EXPECT_NE(html.find("Two rooms test"), std::string::npos);
+  EXPECT_NE(html.find("Book figure 6.18:</b> TEXPLORE-EE best"), std::string::npos);
+  EXPECT_NE(html.find("agent.model.params.known_count = 2"), std::string::npos);
+  EXPECT_NE(html.find("max_sweeps:"), std::string::npos) << "the resolved config is shown";
+  EXPECT_NE(r.output.find("report: " + (dir_ / "out").string() + "/report.html"), std::string::npos);
+}
+
+TEST_F(Plot, HeatMapsFromRecordedVisits) {
+  skip_without_gnuplot();
+  ASSERT_EQ(cli("run --quiet --trials 2 --episodes 4 --output " + (dir_ / "out").string() + " " +
+                     file("e.yaml", "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"
+                                    "plot: {heatmap: {episodes: 2}}\n"))
+                .status,
+            0);
+  // Visits as the runner records them with experiment.record_visits.
+  for (int t = 0; t < 2; ++t) {
+    const fs::path f = dir_ / "out" / "trials" / texplore::trial_file_name(t);
+    auto rec = texplore::parse_trial_file(read(f), f.string());
+    rec.visits.assign(rec.result.episodes.size(), {});
+    for (size_t e = 0; e < rec.visits.size(); ++e)
+      for (int64_t col = 0; col <= 10; ++col) rec.visits[e].push_back({{static_cast<int64_t>(e % 5), col}, 1 + e});
+    write(f, texplore::trial_file_text(rec));
+  }
+  const CliRun r = cli("plot " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("4 heat map images"), std::string::npos) << r.output;
+  for (const char* phase : {"first", "last"}) {
+    const fs::path png = dir_ / "out" / "plots" / (std::string("heatmap-00-") + phase + ".png");
+    EXPECT_TRUE(is_png(png)) << png;
+    EXPECT_GT(fs::file_size(png), 3000u);
+    EXPECT_NE(read(dir_ / "out" / "plots" / (std::string("heatmap-00-") + phase + ".svg")).find("COL x ROW"),
+              std::string::npos);
+  }
+  // Last 2 episodes (2, 3) of each trial: row 2 and row 3, 3 and 4 visits per cell.
+  const std::string last = read(dir_ / "out" / "plots" / "data" / "heatmap-00-last.dat");
+  EXPECT_NE(last.find("\n0 2 3\n"), std::string::npos) << last;
+  EXPECT_NE(last.find("\n0 3 4\n"), std::string::npos) << last;
+  EXPECT_NE(last.find("\n0 0 0\n"), std::string::npos) << last;
+  EXPECT_NE(read(dir_ / "out" / "report.html").find("plots/heatmap-00-first.svg"), std::string::npos);
+}
+
+TEST_F(Plot, FolderWrittenBeforeTrialFilesStillPlots) {
+  skip_without_gnuplot();
+  write(dir_ / "old" / "episodes.csv",
+        texplore::episodes_csv_header() + "0,0,-10,10,1,0.1,1,2,3,100,10,0\n0,1,-5,5,1,0.1,1,2,3,100,10,0\n"
+                                          "1,0,-12,12,1,0.1,1,2,3,100,10,0\n1,1,-4,4,1,0.1,1,2,3,100,10,0\n");
+  const CliRun r = cli("plot " + (dir_ / "old").string() + " --format png");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(is_png(dir_ / "old" / "plots" / "learning_curve.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "old" / "plots" / "learning_curve.svg"));
+  EXPECT_NE(read(dir_ / "old" / "plots" / "data" / "run-00.dat").find("\n2 -4.5 "), std::string::npos);
+}
+
+TEST_F(Plot, NoResultsOrNoGnuplotAreClearErrors) {
+  CliRun r = cli("plot " + (dir_ / "nope").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(one_line(r.output)) << r.output;
+  EXPECT_NE(r.output.find("no such folder"), std::string::npos) << r.output;
+  r = cli("plot " + dir_.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no results to plot"), std::string::npos) << r.output;
+  ASSERT_EQ(cli("run --quiet --trials 1 --episodes 2 --output " + (dir_ / "out").string() + " " +
+                     file("e.yaml", "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"))
+                .status,
+            0);
+  r = cli("plot " + (dir_ / "out").string() + " --gnuplot /nonexistent/gnuplot");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(one_line(r.output)) << r.output;
+  EXPECT_NE(r.output.find("gnuplot not found"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "plots" / "plots.gp")) << "data and script are kept";
+}
+
+using Book = TempDir;
+
+TEST_F(Book, EveryFigureFileIsValidAndComposes) {
+  const fs::path book = fs::path(TEXPLORE_SOURCE_DIR) / "experiments" / "book";
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(book)) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    const CliRun r = cli("check " + e.path().string());
+    EXPECT_EQ(r.status, 0) << e.path() << "\n" << r.output;
+    const std::string text = read(e.path());
+    EXPECT_NE(text.find("book_figure:"), std::string::npos) << e.path() << ": names its figure";
+    EXPECT_NE(text.find("The book:"), std::string::npos) << e.path() << ": states the book's trial count";
+  }
+  EXPECT_GE(n, 4u);
+}
+
+TEST_F(Book, ReproduceListsFiguresAndRunsOneEndToEnd) {
+  const CliRun list = cli("reproduce --list");
+  ASSERT_EQ(list.status, 0) << list.output;
+  EXPECT_NE(list.output.find("fig6_18_two_rooms"), std::string::npos) << list.output;
+  EXPECT_EQ(cli("reproduce 9.99").status, 1);
+  skip_without_gnuplot();
+  const CliRun r = cli("reproduce 5.23 --quiet --trials 1 --episodes 2 --output " + (dir_ / "fig").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "fig" / "report.html"));
+  EXPECT_TRUE(is_png(dir_ / "fig" / "plots" / "cumulative.png"));
+}
+
+}  // namespace
