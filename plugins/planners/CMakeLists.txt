@@ -1,1 +1,3 @@
 # One line per plugin folder.
+add_subdirectory(value_iteration)
+add_subdirectory(uct_planner)

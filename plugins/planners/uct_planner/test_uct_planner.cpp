@@ -1,0 +1,413 @@
+// Behaviour of uct_planner through the real ABI: the optimal first action on
+// a small known MDP, UCT-RESET, terminal handling, λ-returns, k-action
+// histories in the table, budgets, and concurrent plan() calls.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "texplore/conformance.hpp"
+#include "texplore/core/runtime.hpp"
+#include "texplore/sdk.hpp"
+
+namespace {
+
+constexpr uint32_t NORTH = 0, SOUTH = 1, EAST = 2, WEST = 3;  // two_rooms' order
+
+tx::Experience exp1(std::vector<double> s, uint32_t a, std::vector<double> next, double r,
+                    bool term, std::vector<uint32_t> h = {}) {
+  tx::Experience e;
+  e.state = std::move(s);
+  e.history = std::move(h);
+  e.action = a;
+  e.next_state = std::move(next);
+  e.reward = r;
+  e.terminal = term;
+  return e;
+}
+
+class UctTest : public ::testing::Test {
+ protected:
+  bool have(const char* name) { return rt_.find(name) != nullptr; }
+
+  tx::Object make(tx_kind kind, const char* name, const tx::EnvSpec& spec, const std::string& params,
+                  uint32_t k = 0, uint64_t seed = 1) {
+    mirrors_.push_back(std::make_unique<tx::EnvSpecMirror>(spec));
+    texplore::CreateRequest req;
+    req.params_yaml = params;
+    req.seed = seed;
+    req.env = mirrors_.back()->c();
+    req.history_length = k;
+    return rt_.create(kind, name, req);
+  }
+  tx::Object planner(const tx::EnvSpec& spec, const std::string& params, uint32_t k = 0) {
+    return make(TX_KIND_PLANNER, "uct_planner", spec, params, k);
+  }
+  // An exact model: the lead's tabular model, without R-MAX optimism, so
+  // that unvisited state-actions are unknown rather than rewarding.
+  tx::Object model(const tx::EnvSpec& spec, uint32_t k = 0,
+                   const std::string& yaml = "{optimistic: false, nbins: 0}") {
+    return make(TX_KIND_MODEL, "tabular_model", spec, yaml, k);
+  }
+
+  // Every transition of the deterministic Two Room (all walkable non-goal
+  // cells x 4 actions), read from the env plugin itself.
+  std::vector<tx::Experience> two_rooms_transitions(tx::EnvSpec& spec) {
+    std::vector<tx::Experience> out;
+    for (int r = 0; r < 5; ++r)
+      for (int c = 0; c < 11; ++c) {
+        if (c == 5 && r != 2) continue;
+        if (r == 1 && c == 1) continue;
+        texplore::CreateRequest req;
+        req.params_yaml = "{stochastic: false, start: [" + std::to_string(r) + ", " +
+                          std::to_string(c) + "]}";
+        tx::Object env = rt_.create(TX_KIND_ENV, "two_rooms", req);
+        tx::EnvRef e(env);
+        spec = e.spec();
+        for (uint32_t a = 0; a < 4; ++a) {
+          double s[2], next[2];
+          e.reset(1, s);
+          const tx::StepResult res = e.step(a, next);
+          out.push_back(exp1({s[0], s[1]}, a, {next[0], next[1]}, res.reward, res.terminated));
+        }
+      }
+    return out;
+  }
+
+  texplore::Runtime rt_;
+  std::vector<std::unique_ptr<tx::EnvSpecMirror>> mirrors_;
+};
+
+#define REQUIRE_PLUGIN(name) \
+  if (!have(name)) GTEST_SKIP() << "plugin '" << name << "' not built yet"
+
+tx::EnvSpec one_state_spec(uint32_t actions, double discount = 0.5) {
+  tx::EnvSpec s;
+  s.name = "one_state";
+  s.features = {{"x", 0, 2, true}};
+  for (uint32_t a = 0; a < actions; ++a) s.actions.push_back("a" + std::to_string(a));
+  s.reward_min = 0;
+  s.reward_max = 1;
+  s.discount = discount;
+  return s;
+}
+
+// The book's UCT(λ) on an exact model of the deterministic Two Room: from
+// (2, 6), east of the doorway, WEST is the only optimal first action (5 steps
+// to the goal: value -(1 + .99 + .99^2 + .99^3 + .99^4) = -4.90).
+void expect_optimal_two_rooms_policy(const tx::Object& m, const tx::Object& p, bool exact) {
+  tx::PlannerRef P(p);
+  tx::Rng rng(7);
+  const double s[2] = {2, 6};
+  EXPECT_EQ(P.plan(m.c(), nullptr, s, nullptr, 0, 4000, 0, rng), 4000u);
+  double q[4];
+  P.action_values(s, nullptr, 0, q);
+  const uint32_t best = static_cast<uint32_t>(std::max_element(q, q + 4) - q);
+  EXPECT_EQ(best, WEST) << q[0] << " " << q[1] << " " << q[2] << " " << q[3];
+  EXPECT_NEAR(q[WEST], -4.90, 1.0);
+  for (uint32_t a : {NORTH, SOUTH, EAST}) EXPECT_LT(q[a], q[WEST] - 0.3);
+  if (!exact) return;
+  // Next to the goal, SOUTH enters it: value 0 for a step of reward 0.
+  const double near[2] = {2, 1};
+  P.plan(m.c(), nullptr, near, nullptr, 0, 500, 0, rng);
+  P.action_values(near, nullptr, 0, q);
+  EXPECT_EQ(static_cast<uint32_t>(std::max_element(q, q + 4) - q), SOUTH);
+  EXPECT_NEAR(q[SOUTH], 0.0, 1e-9);
+}
+
+TEST_F(UctTest, FindsOptimalFirstActionOnTwoRooms) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("tabular_model");
+  tx::EnvSpec spec;
+  const auto data = two_rooms_transitions(spec);
+  ASSERT_EQ(data.size(), 50u * 4u);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update(data);
+  expect_optimal_two_rooms_policy(m, planner(spec, "{max_depth: 40, nbins: 0}"), true);
+}
+
+// The same on TEXPLORE's own model, learnt by C4.5 trees from every
+// transition. The trees need not be exact next to the goal (a leaf may keep
+// two cells whose rewards differ), so only the first action is checked.
+TEST_F(UctTest, FindsOptimalFirstActionOnLearnedTexploreModel) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("c45_tree");
+  tx::EnvSpec spec;
+  const auto data = two_rooms_transitions(spec);
+  tx::Object m = make(TX_KIND_MODEL, "texplore_model", spec, "{learner: c45_tree}");
+  tx::ModelRef(m).update(data);
+  expect_optimal_two_rooms_policy(m, planner(spec, "{max_depth: 40, nbins: 0}"), false);
+}
+
+// UCT-RESET: after many rollouts the counts are high and a running-average
+// update barely moves; after model_changed() the counts are reset_count and
+// the values follow a changed model within a few rollouts.
+TEST_F(UctTest, ResetLowersCounts) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object a = model(spec), b = model(spec);
+  tx::ModelRef(a).update({exp1({0}, 0, {0}, 0, true), exp1({0}, 1, {0}, 0, true)});
+  tx::ModelRef(b).update({exp1({0}, 0, {0}, 1, true), exp1({0}, 1, {0}, 0, true)});
+  tx::Object p = planner(spec, "{reset_count: 2}");
+  const double s[1] = {0};
+  tx::Rng rng(3);
+  tx::PlannerRef(p).plan(a.c(), nullptr, s, nullptr, 0, 2000, 0, rng);
+  tx::Object reset = p;  // deep copy through the host, counts included
+  tx::PlannerRef(reset).model_changed();
+  double q_keep[2], q_reset[2];
+  tx::PlannerRef(p).action_values(s, nullptr, 0, q_keep);
+  tx::PlannerRef(reset).action_values(s, nullptr, 0, q_reset);
+  EXPECT_EQ(q_keep[0], q_reset[0]);  // a reset keeps the values
+  EXPECT_EQ(q_keep[0], 0.0);
+  tx::Rng r1(9), r2(9);
+  tx::PlannerRef(p).plan(b.c(), nullptr, s, nullptr, 0, 20, 0, r1);
+  tx::PlannerRef(reset).plan(b.c(), nullptr, s, nullptr, 0, 20, 0, r2);
+  tx::PlannerRef(p).action_values(s, nullptr, 0, q_keep);
+  tx::PlannerRef(reset).action_values(s, nullptr, 0, q_reset);
+  EXPECT_LT(q_keep[0], 0.05);   // about 10 / 1010
+  EXPECT_GT(q_reset[0], 0.5);   // about 10 / 12
+  EXPECT_EQ(q_keep[1], 0.0);
+  EXPECT_EQ(q_reset[1], 0.0);
+}
+
+// A predicted terminal ends the rollout with nothing after it: with alpha 1
+// the value of the terminating action is its reward exactly.
+TEST_F(UctTest, TerminalEndsRollout) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object b = model(spec);
+  tx::ModelRef(b).update({exp1({0}, 0, {0}, 1, true), exp1({0}, 1, {0}, 0, false)});
+  tx::Object p = planner(spec, "{alpha: 1, max_depth: 50}");
+  const double s[1] = {0};
+  tx::Rng rng(1);
+  tx::PlannerRef(p).plan(b.c(), nullptr, s, nullptr, 0, 300, 0, rng);
+  double q[2];
+  tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+  EXPECT_DOUBLE_EQ(q[0], 1.0);
+  // Action 1 loops in place with reward 0; its value is γ times the λ-return
+  // from the same state, which lies between 0 and γ * 1.
+  EXPECT_GT(q[1], 0.0);
+  EXPECT_LE(q[1], 0.5 + 1e-12);
+}
+
+// Alg. A.2 line 39 on a two-step chain: state 0 -> state 1 (r = 0), then at
+// state 1 action 0 ends with r = 1, action 1 ends with r = 0. With alpha 1
+// the root's value is γ times the last λ-return from state 1: either
+// λ·1 + (1-λ)·1 (action 0 taken) or λ·0 + (1-λ)·max Q(1) = (1-λ).
+TEST_F(UctTest, LambdaReturn) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update({exp1({0}, 0, {1}, 0, false), exp1({0}, 1, {1}, 0, false),
+                          exp1({1}, 0, {1}, 1, true), exp1({1}, 1, {1}, 0, true)});
+  for (double lambda : {0.0, 0.5, 1.0}) {
+    tx::Object p = planner(spec, "{alpha: 1, lambda: " + std::to_string(lambda) + "}");
+    const double s0[1] = {0}, s1[1] = {1};
+    tx::Rng rng(5);
+    tx::PlannerRef(p).plan(m.c(), nullptr, s0, nullptr, 0, 200, 0, rng);
+    double q0[2], q1[2];
+    tx::PlannerRef(p).action_values(s1, nullptr, 0, q1);
+    EXPECT_DOUBLE_EQ(q1[0], 1.0);
+    EXPECT_DOUBLE_EQ(q1[1], 0.0);
+    tx::PlannerRef(p).action_values(s0, nullptr, 0, q0);
+    for (double v : q0) {
+      const bool ok = std::fabs(v - 0.5) < 1e-12 || std::fabs(v - 0.5 * (1 - lambda)) < 1e-12;
+      EXPECT_TRUE(ok) << "lambda " << lambda << ": " << v;
+    }
+  }
+}
+
+// The table is keyed by (DISCRETIZE(s), h): values planned with one history
+// are not those of another, nor of the short history.
+TEST_F(UctTest, HistoryIsPartOfTheState) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec, 1);
+  tx::ModelRef(m).update({exp1({0}, 0, {0}, 1, true, {0}), exp1({0}, 1, {0}, 0, true, {0}),
+                          exp1({0}, 0, {0}, 1, true, {1}), exp1({0}, 1, {0}, 0, true, {1})});
+  tx::Object p = planner(spec, "{alpha: 1}", 1);
+  const double s[1] = {0};
+  const uint32_t h0[1] = {0}, h1[1] = {1};
+  tx::Rng rng(2);
+  tx::PlannerRef(p).plan(m.c(), nullptr, s, h1, 1, 50, 0, rng);
+  double q[2];
+  tx::PlannerRef(p).action_values(s, h1, 1, q);
+  EXPECT_EQ(q[0], 1.0);
+  tx::PlannerRef(p).action_values(s, h0, 1, q);
+  EXPECT_EQ(q[0], 0.0);
+  tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+  EXPECT_EQ(q[0], 0.0);
+}
+
+// Alg. A.2 lines 31-34: the action just taken becomes the most recent entry
+// of the history and the oldest one falls off (k = 2).
+TEST_F(UctTest, RolloutsPushActionsOntoTheHistory) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec, 2);
+  std::vector<tx::Experience> data;
+  for (uint32_t a = 0; a < 2; ++a) {
+    data.push_back(exp1({0}, a, {1}, 0, false, {1, 0}));
+    data.push_back(exp1({1}, 0, {1}, 1, true, {a, 1}));  // after (0, [1, 0]) and action a
+    data.push_back(exp1({1}, 1, {1}, 0, true, {a, 1}));
+  }
+  tx::ModelRef(m).update(data);
+  tx::Object p = planner(spec, "{alpha: 1}", 2);
+  const double s0[1] = {0}, s1[1] = {1};
+  const uint32_t h[2] = {1, 0};
+  tx::Rng rng(4);
+  tx::PlannerRef(p).plan(m.c(), nullptr, s0, h, 2, 100, 0, rng);
+  double q[2];
+  for (uint32_t a = 0; a < 2; ++a) {
+    const uint32_t after[2] = {a, 1};
+    tx::PlannerRef(p).action_values(s1, after, 2, q);
+    EXPECT_EQ(q[0], 1.0) << "history [" << a << ", 1]";
+  }
+  tx::PlannerRef(p).action_values(s1, h, 2, q);
+  EXPECT_EQ(q[0], 0.0);
+}
+
+// DISCRETIZE: states in the same bin share values, states in other bins do not.
+TEST_F(UctTest, ContinuousStatesShareBins) {
+  REQUIRE_PLUGIN("tabular_model");
+  tx::EnvSpec spec = one_state_spec(2);
+  spec.features = {{"x", 0, 1, false}};
+  tx::Object m = model(spec, 0, "{optimistic: false, nbins: 10}");
+  tx::ModelRef(m).update({exp1({0.52}, 0, {0.52}, 1, true), exp1({0.52}, 1, {0.52}, 0, true)});
+  tx::Object p = planner(spec, "{alpha: 1, nbins: 10}");
+  const double s[1] = {0.52}, same_bin[1] = {0.58}, other_bin[1] = {0.61};
+  tx::Rng rng(2);
+  tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 30, 0, rng);
+  double q[2];
+  tx::PlannerRef(p).action_values(same_bin, nullptr, 0, q);
+  EXPECT_EQ(q[0], 1.0);
+  tx::PlannerRef(p).action_values(other_bin, nullptr, 0, q);
+  EXPECT_EQ(q[0], 0.0);
+}
+
+TEST_F(UctTest, UnknownModelLeavesValuesAtZero) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec);  // never trained
+  tx::Object p = planner(spec, "{}");
+  const double s[1] = {0};
+  tx::Rng rng(2);
+  EXPECT_EQ(tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 25, 0, rng), 25u);
+  double q[2] = {5, 5};
+  tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+  EXPECT_EQ(q[0], 0.0);
+  EXPECT_EQ(q[1], 0.0);
+}
+
+// Budgets on the host clock; the virtual clock makes this deterministic.
+TEST_F(UctTest, DeadlineBudget) {
+  REQUIRE_PLUGIN("tabular_model");
+  rt_.use_virtual_clock(true);
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update({exp1({0}, 0, {0}, 1, true), exp1({0}, 1, {0}, 0, true)});
+  tx::Object p = planner(spec, "{}");
+  const double s[1] = {0};
+  tx::Rng rng(2);
+  const uint64_t now = rt_.now_ns();
+  EXPECT_EQ(tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 0, now, rng), 0u);
+  EXPECT_EQ(tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 7, now + 1000, rng), 7u);
+  EXPECT_THROW(tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 0, 0, rng), tx::Error);
+}
+
+// Parallel rollouts (RTMBA's planning threads) on one planner while the act
+// thread reads values and the model thread resets counts.
+TEST_F(UctTest, ConcurrentPlanIsSafeAndSensible) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("tabular_model");
+  tx::EnvSpec spec;
+  const auto data = two_rooms_transitions(spec);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update(data);
+  tx::Object p = planner(spec, "{max_depth: 40, nbins: 0}");
+  const double s[2] = {2, 6};
+  std::atomic<bool> stop{false};
+  std::atomic<int> finished{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&, t] {
+      tx::Rng rng(100 + t);
+      for (int round = 0; round < 4; ++round)
+        tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 600, 0, rng);
+      ++finished;
+    });
+  std::thread actor([&] {
+    double q[4];
+    while (!stop.load()) {
+      tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+      for (double v : q) ASSERT_TRUE(std::isfinite(v));
+      std::this_thread::yield();
+    }
+  });
+  std::thread learner([&] {
+    for (int i = 0; i < 3 && finished.load() < 2; ++i) {
+      tx::PlannerRef(p).model_changed();
+      std::this_thread::yield();
+    }
+  });
+  for (auto& th : threads) th.join();
+  learner.join();
+  stop = true;
+  actor.join();
+  double q[4];
+  tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+  EXPECT_EQ(static_cast<uint32_t>(std::max_element(q, q + 4) - q), WEST)
+      << q[0] << " " << q[1] << " " << q[2] << " " << q[3];
+  for (double v : q) {
+    EXPECT_LE(v, 0.0);
+    EXPECT_GE(v, -100.0);
+  }
+}
+
+// An explorer without a planning bonus (greedy) leaves the rollouts exactly
+// as without an explorer. (Explorers with a bonus are tested with them.)
+TEST_F(UctTest, ExplorerWithoutBonusChangesNothing) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("tabular_model");
+  REQUIRE_PLUGIN("greedy");
+  tx::EnvSpec spec;
+  const auto data = two_rooms_transitions(spec);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update(data);
+  tx::Object ex = make(TX_KIND_EXPLORER, "greedy", spec, "{}");
+  tx::Object a = planner(spec, "{max_depth: 40, nbins: 0}");
+  tx::Object b = planner(spec, "{max_depth: 40, nbins: 0}");
+  const double s[2] = {2, 6};
+  tx::Rng r1(5), r2(5);
+  tx::PlannerRef(a).plan(m.c(), nullptr, s, nullptr, 0, 300, 0, r1);
+  tx::PlannerRef(b).plan(m.c(), ex.c(), s, nullptr, 0, 300, 0, r2);
+  double qa[4], qb[4];
+  tx::PlannerRef(a).action_values(s, nullptr, 0, qa);
+  tx::PlannerRef(b).action_values(s, nullptr, 0, qb);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(qa[i], qb[i]);
+}
+
+TEST_F(UctTest, RejectsBadParameters) {
+  tx::EnvSpec spec = one_state_spec(2);
+  spec.features = {{"x", 0, 1, false}, {"n", 0, 3, true}};
+  EXPECT_NO_THROW(planner(spec, "{nbins: [5, 0]}"));
+  EXPECT_NO_THROW(planner(spec, "{nbins: 7}"));
+  EXPECT_THROW(planner(spec, "{nbins: [5, 0, 3]}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{nbins: [0, 4]}"), tx::Error);  // 0 on a continuous feature
+  EXPECT_THROW(planner(spec, "{nbins: 0}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{gamma: -0.5}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{lambda: 2}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{reset_count: 0}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{max_depth: 0}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{unknown: 1}"), tx::Error);
+}
+
+}  // namespace
+
+TEXPLORE_PLANNER_CONFORMANCE(UctPlannerConformance, "uct_planner", "{max_depth: 30, nbins: 0}",
+                             "tabular_model", "{nbins: 0}", "two_rooms", "{}");

@@ -1,0 +1,311 @@
+// UCT(λ) with k-action histories (book Alg. 3.2, 3.3, in full Alg. A.2):
+// rollouts through the model's real-valued states, one value table over
+// discretised state-histories shared by every depth, λ-returns, UCB1 action
+// choice, and UCT-RESET when the model changes. plan() may run on many
+// threads at once on one planner: the table is a sharded hash map, each shard
+// behind its own mutex, held only to read or write one entry.
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "texplore/sdk.hpp"
+
+namespace {
+
+// DISCRETIZE(s) followed by the history (its length first, so that a short
+// history at the start of life is its own state-history).
+using Key = std::vector<int32_t>;
+
+struct KeyHash {
+  size_t operator()(const Key& k) const noexcept {
+    uint64_t h = 0x9E3779B97F4A7C15ull ^ k.size();
+    for (int32_t v : k) {
+      uint64_t x = h + static_cast<uint32_t>(v);
+      h = tx::splitmix64(x);
+    }
+    return static_cast<size_t>(h);
+  }
+};
+
+// Q(s,h,.), c(s,h,.) and c(s,h) of Alg. A.2 for one state-history.
+struct Entry {
+  std::vector<double> q, count;  // count starts at 1 (Alg. A.2 line 3)
+  double visits = 0;             // c(s, h), starts at 0 (line 4)
+};
+
+constexpr size_t kShards = 256;
+
+struct Shard {
+  mutable std::mutex mutex;
+  std::unordered_map<Key, Entry, KeyHash> map;
+};
+
+class UctPlanner final : public tx::Planner {
+ public:
+  static tx::Info info() {
+    tx::Info i;
+    i.name = "uct_planner";
+    i.version = "1.0.0";
+    i.description =
+        "UCT(λ) (book Alg. 3.2/3.3, complete as Alg. A.2): rollouts from (s, h) through the "
+        "model's real-valued states, values Q(s_disc, h, a), counts c(s_disc, h, a) "
+        "(initially 1) and c(s_disc, h) (initially 0) kept in one table for all depths, actions "
+        "chosen by Q + 2 (rmax - rmin)/(1 - gamma) sqrt(log c(s,h) / c(s,h,a)) with random "
+        "ties (Alg. 3.2 line 29; rmin/rmax are the env's one-step reward bounds), values "
+        "updated towards the λ-return of Alg. A.2 line 39, and UCT-RESET lowering every count "
+        "to reset_count (c(s,h) to reset_count * |A|) whenever model_changed() is called. "
+        "Choices where the book is silent: (1) the learning rate is alpha = 1/c(s,h,a) after "
+        "the increment (a running average in which the initial count of 1 and a reset count "
+        "act as that many pseudo-samples of the old value, which is how the book describes "
+        "reset confidence), or a fixed alpha when alpha > 0; (2) while log c(s,h) <= 0 the "
+        "bonus is 0 (pure greedy with random ties); with gamma = 1 the return range is "
+        "(rmax - rmin) * max_depth; (3) DISCRETIZE is the SDK's tx::Discretizer, shared with "
+        "tabular_model and value_iteration: a continuous feature is cut into nbins equal bins "
+        "of the env's [min, max] (values outside go to the end bins); an integer feature keeps "
+        "one cell per integer value when it has at most nbins values or its entry is 0; (4) a predicted terminal "
+        "ends the rollout and contributes 0 after it, and so does reaching max_depth (line 25); "
+        "an unknown model prediction (the model cannot predict yet) ends the rollout there as if "
+        "max_depth had been reached, and the step that could not be predicted is not updated; "
+        "(5) plan() does not call UCT-RESET itself (Alg. A.2 line 7 belongs to the sequential "
+        "architecture); the caller calls model_changed() when it swaps in a new model "
+        "(Alg. A.1 line 18); (6) an explorer with a planning bonus gets the model's stats for "
+        "every simulated (s, h, a), and its bonus is added to the sampled reward; whether an "
+        "explorer has one is probed once per plan() call (a probe answer of exactly 0 counts as "
+        "no bonus); (7) the table grows without bound (one entry per visited "
+        "state-history).";
+    i.params = {
+        tx::param::integer("max_depth", "200",
+                           "maxDepth of Alg. A.2: the longest rollout, in steps (code default "
+                           "200; the book gives none).")
+            .range(1, 1000000),
+        tx::param::real("lambda", "0.05",
+                        "λ of the λ-returns (Alg. A.2 line 39); 0 bootstraps from max Q, 1 is "
+                        "the Monte-Carlo return (book Section 5.1.1: 0.05).")
+            .range(0, 1),
+        tx::param::real("gamma", "-1",
+                        "Discount factor; -1 (default) uses the environment's discount.")
+            .range(-1, 1),
+        tx::param::integer("reset_count", "2",
+                           "resetCount of UCT-RESET: counts c(s,h,a) above it are lowered to it, "
+                           "c(s,h) to reset_count * |A| (the book: 'a small non-zero value').")
+            .at_least(1),
+        tx::param::real("alpha", "0",
+                        "Learning rate of the value update (Alg. A.2 line 38); 0 (default) "
+                        "means 1/c(s,h,a), a running average.")
+            .range(0, 1),
+        tx::param::int_list("nbins", "[10]",
+                            "nBins of DISCRETIZE: one value for every feature or one per feature. "
+                            "Integer features with at most that many values keep one cell per "
+                            "value; 0 = one cell per integer value (integer features only).")
+            .at_least(0),
+    };
+    return i;
+  }
+
+  explicit UctPlanner(const tx::Context& ctx)
+      : env_(ctx.env()),
+        n_(env_.num_features()),
+        A_(env_.num_actions()),
+        k_(ctx.history_length()),
+        shards_(std::make_unique<std::array<Shard, kShards>>()) {
+    const tx::Params& p = ctx.params();
+    host_ = ctx.host();
+    max_depth_ = static_cast<uint32_t>(p.get_int("max_depth"));
+    lambda_ = p.get_real("lambda");
+    gamma_ = p.get_real("gamma");
+    if (gamma_ < 0) {
+      if (gamma_ != -1.0) p.fail("gamma", "expected -1 (the env's discount) or a value in [0, 1]");
+      gamma_ = env_.discount;
+      if (gamma_ < 0 || gamma_ > 1)
+        p.fail("gamma", "the environment's discount " + std::to_string(gamma_) +
+                            " is outside [0, 1]; give gamma explicitly");
+    }
+    reset_count_ = static_cast<double>(p.get_int("reset_count"));
+    alpha_ = p.get_real("alpha");
+    if (A_ == 0) throw tx::InvalidArgument(ctx.instance_name() + ": the environment has no actions");
+    try {
+      disc_ = tx::Discretizer(env_.features, p.get_int_list("nbins"));
+    } catch (const tx::InvalidArgument& e) {
+      p.fail("nbins", e.what());
+    }
+    const double range = env_.reward_max - env_.reward_min;
+    const double horizon = gamma_ < 1.0 ? 1.0 / (1.0 - gamma_) : static_cast<double>(max_depth_);
+    ucb_c_ = 2.0 * std::max(0.0, range) * horizon;  // Alg. 3.2 line 29
+  }
+
+  UctPlanner(const UctPlanner& o)
+      : env_(o.env_),
+        n_(o.n_),
+        A_(o.A_),
+        k_(o.k_),
+        host_(o.host_),
+        max_depth_(o.max_depth_),
+        lambda_(o.lambda_),
+        gamma_(o.gamma_),
+        reset_count_(o.reset_count_),
+        alpha_(o.alpha_),
+        ucb_c_(o.ucb_c_),
+        disc_(o.disc_),
+        shards_(std::make_unique<std::array<Shard, kShards>>()) {
+    for (size_t i = 0; i < kShards; ++i) {
+      std::lock_guard<std::mutex> lock((*o.shards_)[i].mutex);
+      (*shards_)[i].map = (*o.shards_)[i].map;
+    }
+  }
+
+  std::unique_ptr<tx::Planner> clone() const override { return std::make_unique<UctPlanner>(*this); }
+
+  uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* state,
+                const uint32_t* history, uint32_t history_length, const tx::Budget& budget,
+                tx::Rng& rng) override {
+    bool bonus = false;
+    if (explorer.valid() && explorer.has_bonus()) {
+      tx::ModelStats probe;
+      probe.members = 5;
+      probe.variance = probe.disagreement = probe.novelty = 1.0;
+      probe.visits = 0;
+      bonus = explorer.planning_bonus(probe) != 0.0;
+    }
+    uint64_t done = 0;
+    Rollout ro;
+    while (budget.max_rollouts == 0 || done < budget.max_rollouts) {
+      if (budget.deadline_ns != 0 && host_.now_ns() >= budget.deadline_ns) break;
+      search(model, bonus ? &explorer : nullptr, state, history, history_length, rng, ro);
+      ++done;
+    }
+    return done;
+  }
+
+  void action_values(const double* state, const uint32_t* history, uint32_t history_length,
+                     double* values) const override {
+    thread_local Key key;
+    make_key(state, history, history_length, key);
+    Shard& sh = shard_of(key);
+    std::lock_guard<std::mutex> lock(sh.mutex);
+    auto it = sh.map.find(key);
+    if (it == sh.map.end()) std::fill_n(values, A_, 0.0);
+    else std::copy_n(it->second.q.data(), A_, values);
+  }
+
+  // UCT-RESET (Alg. A.2 lines 12-23).
+  void model_changed() override {
+    const double cap_s = reset_count_ * static_cast<double>(A_);
+    for (Shard& sh : *shards_) {
+      std::lock_guard<std::mutex> lock(sh.mutex);
+      for (auto& kv : sh.map) {
+        Entry& e = kv.second;
+        e.visits = std::min(e.visits, cap_s);
+        for (double& c : e.count) c = std::min(c, reset_count_);
+      }
+    }
+  }
+
+ private:
+  struct Step {
+    Entry* entry;
+    Shard* shard;
+    uint32_t action;
+    double reward;
+  };
+  // Per-call scratch, reused across the rollouts of one plan() call.
+  struct Rollout {
+    std::vector<Step> steps;
+    std::vector<double> s, next, scores, q;
+    std::vector<uint32_t> h;
+    Key key;
+  };
+
+  Shard& shard_of(const Key& key) const { return (*shards_)[KeyHash{}(key) % kShards]; }
+
+  void make_key(const double* s, const uint32_t* h, uint32_t hl, Key& key) const {
+    key.resize(n_ + 1 + hl);
+    for (uint32_t i = 0; i < n_; ++i) key[i] = static_cast<int32_t>(disc_.cell(i, s[i]));
+    key[n_] = static_cast<int32_t>(hl);
+    for (uint32_t j = 0; j < hl; ++j) key[n_ + 1 + j] = static_cast<int32_t>(h[j]);
+  }
+
+  // Finds or creates the entry; entries are never erased, so the pointer
+  // stays valid (unordered_map nodes do not move on rehash).
+  Entry* entry_for(const Key& key, Shard*& shard_out) {
+    Shard& sh = shard_of(key);
+    shard_out = &sh;
+    std::lock_guard<std::mutex> lock(sh.mutex);
+    auto it = sh.map.find(key);
+    if (it == sh.map.end()) {
+      Entry e;
+      e.q.assign(A_, 0.0);
+      e.count.assign(A_, 1.0);
+      it = sh.map.emplace(key, std::move(e)).first;
+    }
+    return &it->second;
+  }
+
+  // One UCT-SEARCH (Alg. A.2 lines 24-40), unrolled: walk forward choosing
+  // actions and sampling the model, then apply the updates from the deepest
+  // step back to the root, carrying the λ-return.
+  void search(const tx::ModelRef& model, const tx::ExplorerRef* explorer, const double* state,
+              const uint32_t* history, uint32_t history_length, tx::Rng& rng, Rollout& ro) {
+    ro.steps.clear();
+    ro.s.assign(state, state + n_);
+    ro.next.resize(n_);
+    ro.h.assign(history, history + history_length);
+    ro.scores.resize(A_);
+    for (uint32_t d = 0; d < max_depth_; ++d) {
+      make_key(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), ro.key);
+      Shard* sh = nullptr;
+      Entry* e = entry_for(ro.key, sh);
+      {
+        std::lock_guard<std::mutex> lock(sh->mutex);
+        const double lv = e->visits > 1.0 ? std::log(e->visits) : 0.0;
+        for (uint32_t a = 0; a < A_; ++a)  // Alg. A.2 line 29
+          ro.scores[a] = e->q[a] + ucb_c_ * std::sqrt(lv / e->count[a]);
+      }
+      const uint32_t a = tx::argmax_random_tie(ro.scores.data(), A_, rng);
+      double r = 0;
+      bool terminal = false;
+      if (!model.sample(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), a, rng,
+                        ro.next.data(), r, terminal))
+        break;  // unknown prediction: end as at max_depth
+      if (explorer)
+        r += explorer->planning_bonus(
+            model.stats(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), a));
+      ro.steps.push_back({e, sh, a, r});
+      if (k_ > 0) {  // Alg. A.2 lines 31-34
+        ro.h.insert(ro.h.begin(), a);
+        if (ro.h.size() > k_) ro.h.pop_back();
+      }
+      if (terminal) break;
+      ro.s.swap(ro.next);
+    }
+    double ret = 0;  // value after the last step: 0 at terminal, max_depth or unknown
+    for (size_t i = ro.steps.size(); i-- > 0;) {
+      const Step& st = ro.steps[i];
+      const double sample_return = st.reward + gamma_ * ret;  // line 35
+      std::lock_guard<std::mutex> lock(st.shard->mutex);
+      Entry& e = *st.entry;
+      e.visits += 1;  // lines 36-37
+      e.count[st.action] += 1;
+      const double alpha = alpha_ > 0 ? alpha_ : 1.0 / e.count[st.action];
+      e.q[st.action] += alpha * (sample_return - e.q[st.action]);  // line 38
+      const double best = *std::max_element(e.q.begin(), e.q.end());
+      ret = lambda_ * sample_return + (1.0 - lambda_) * best;  // line 39
+    }
+  }
+
+  tx::EnvSpec env_;
+  uint32_t n_, A_, k_;
+  tx::Host host_;
+  uint32_t max_depth_ = 200;
+  double lambda_ = 0.05, gamma_ = 0.99, reset_count_ = 2, alpha_ = 0, ucb_c_ = 0;
+  tx::Discretizer disc_;
+  std::unique_ptr<std::array<Shard, kShards>> shards_;
+};
+
+}  // namespace
+
+TEXPLORE_PLUGIN("uct_planner", UctPlanner)
