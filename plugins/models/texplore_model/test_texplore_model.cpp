@@ -104,8 +104,8 @@ TEST_F(ModelTest, RelativePredictionGeneralisesToUnseenStates) {
       const double s[2] = {static_cast<double>(queries.uniform_int(60, 90)),
                            static_cast<double>(queries.uniform_int(60, 90))};
       const uint32_t a = queries.index(2);
-      double next[2], r;
-      bool t;
+      double next[2] = {}, r = 0;
+      bool t = false;
       EXPECT_TRUE(tx::ModelRef(m).sample(s, nullptr, 0, a, rng, next, r, t));
       ok += next[0] == s[0] + dx[a] && next[1] == s[1] + dy[a];
       EXPECT_EQ(r, -1);
@@ -150,7 +150,7 @@ TEST_F(ModelTest, HistoryInputsMakeDelayedDomainPredictable) {
           for (int rep = 0; rep < 25; ++rep) {
             const double s[1] = {static_cast<double>(400 + 7 * rep)};
             const uint32_t hist[2] = {h1, h2};
-            double next[1], r;
+            double next[1] = {}, r = 0;
             bool term;
             EXPECT_TRUE(tx::ModelRef(m).sample(s, hist, k, a, rng, next, r, term));
             ok += next[0] == s[0] + (h2 == 1 ? 1.0 : -1.0);
@@ -179,8 +179,8 @@ TEST_F(ModelTest, ShortHistoryUsesNoActionSymbol) {
   tx::ModelRef(m).update(data);
   const double s[1] = {50};
   const uint32_t h0[1] = {0}, h1[1] = {1};
-  double next[1], r;
-  bool t;
+  double next[1] = {}, r = 0;
+  bool t = false;
   ASSERT_TRUE(tx::ModelRef(m).sample(s, nullptr, 0, 0, rng, next, r, t));
   EXPECT_EQ(next[0], 50);
   ASSERT_TRUE(tx::ModelRef(m).sample(s, h0, 1, 0, rng, next, r, t));
@@ -212,8 +212,8 @@ TEST_F(ModelTest, SynchronicArcsCoupleDependentFeatures) {
     const int N = 400;
     const double s[2] = {50, 50};
     for (int i = 0; i < N; ++i) {
-      double next[2], r;
-      bool t;
+      double next[2] = {}, r = 0;
+      bool t = false;
       EXPECT_TRUE(M.sample(s, nullptr, 0, 0, rng, next, r, t));
       same += (next[0] - s[0]) == (next[1] - s[1]);
     }
@@ -275,8 +275,8 @@ TEST_F(ModelTest, ClipToBounds) {
   tx::ModelRef(free).update(data);
   tx::Rng rng(1);
   const double s[1] = {9.5};
-  double next[1], r;
-  bool t;
+  double next[1] = {}, r = 0;
+  bool t = false;
   ASSERT_TRUE(tx::ModelRef(clip).sample(s, nullptr, 0, 0, rng, next, r, t));
   EXPECT_EQ(next[0], 10.0);
   ASSERT_TRUE(tx::ModelRef(free).sample(s, nullptr, 0, 0, rng, next, r, t));
@@ -296,8 +296,8 @@ TEST_F(ModelTest, TerminalLearned) {
     tx::ModelRef(m).update(data);
     tx::Rng rng(1);
     const double s[1] = {3};
-    double next[1], r;
-    bool t;
+    double next[1] = {}, r = 0;
+    bool t = false;
     ASSERT_TRUE(tx::ModelRef(m).sample(s, nullptr, 0, 0, rng, next, r, t));
     EXPECT_FALSE(t) << mode;
     EXPECT_EQ(r, -1);
@@ -393,8 +393,8 @@ TEST_F(ModelTest, CopyIsIndependent) {
   tx::ModelRef(c).update({exp1({5}, {}, 0, {6})});
   tx::Rng rng(1);
   const double s[1] = {5};
-  double next[1], r;
-  bool t;
+  double next[1] = {}, r = 0;
+  bool t = false;
   EXPECT_FALSE(tx::ModelRef(m).sample(s, nullptr, 0, 0, rng, next, r, t));
   EXPECT_TRUE(tx::ModelRef(c).sample(s, nullptr, 0, 0, rng, next, r, t));
   tx::Object c2 = c;
@@ -421,7 +421,7 @@ TEST_F(ModelTest, ConcurrentQueries) {
       tx::Rng rng(100 + t);
       for (int i = 0; i < 300; ++i) {
         const double s[2] = {static_cast<double>(i % 90), static_cast<double>(i % 90)};
-        double next[2], r;
+        double next[2] = {}, r = 0;
         bool term;
         ok[t] += tx::ModelRef(m).sample(s, nullptr, 0, i % 2, rng, next, r, term);
         tx::ModelRef(m).stats(s, nullptr, 0, i % 2);
