@@ -23,7 +23,7 @@ ctest --test-dir build-ci --output-on-failure -j"$jobs" --timeout 600
 asan_tests=(test_core test_loader test_abi_layout test_conformance_reference test_texplore_model
             test_uct_planner test_random_forest test_m5_tree test_c45_tree test_two_rooms test_mountain_car)
 tsan_tests=(test_core test_conformance_reference test_texplore_model test_uct_planner test_random_forest
-            test_vehicle_velocity)
+            test_vehicle_velocity test_experiments)
 if [[ $sanitizers == 1 ]]; then
   step "build (ASan+UBSan)"
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTEXPLORE_WERROR=ON \

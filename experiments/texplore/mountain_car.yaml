@@ -14,7 +14,9 @@ agent:
     name: texplore_model
     params:
       learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2, tree: m5_tree}}
-  planner: {name: uct_planner, params: {lambda: 0.05, max_depth: 100, nbins: [20]}}
+  # reset_count 2 and alpha_pseudo_count 1 (a running average) are the settings
+  # docs/results.md reports; the planner's defaults are now the 2015 code's (10, 10).
+  planner: {name: uct_planner, params: {lambda: 0.05, max_depth: 100, nbins: [20], reset_count: 2, alpha_pseudo_count: 1}}
   explorer: greedy
 architecture: {type: sequential, deterministic: true, rollouts_per_step: 100}
 experiment: {trials: 10, episodes: 10, seed: 522, output: results/mountain_car_texplore}

@@ -153,7 +153,7 @@ TEST_F(UctTest, ResetLowersCounts) {
   tx::Object a = model(spec), b = model(spec);
   tx::ModelRef(a).update({exp1({0}, 0, {0}, 0, true), exp1({0}, 1, {0}, 0, true)});
   tx::ModelRef(b).update({exp1({0}, 0, {0}, 1, true), exp1({0}, 1, {0}, 0, true)});
-  tx::Object p = planner(spec, "{reset_count: 2}");
+  tx::Object p = planner(spec, "{reset_count: 2, alpha_pseudo_count: 1}");
   const double s[1] = {0};
   tx::Rng rng(3);
   tx::PlannerRef(p).plan(a.c(), nullptr, s, nullptr, 0, 2000, 0, rng);
@@ -169,8 +169,10 @@ TEST_F(UctTest, ResetLowersCounts) {
   tx::PlannerRef(reset).plan(b.c(), nullptr, s, nullptr, 0, 20, 0, r2);
   tx::PlannerRef(p).action_values(s, nullptr, 0, q_keep);
   tx::PlannerRef(reset).action_values(s, nullptr, 0, q_reset);
-  EXPECT_LT(q_keep[0], 0.05);   // about 10 / 1010
-  EXPECT_GT(q_reset[0], 0.5);   // about 10 / 12
+  // A running average (alpha_pseudo_count 1): about 10 / 1010 without the
+  // reset, about 10 / 12 after it.
+  EXPECT_LT(q_keep[0], 0.05);
+  EXPECT_GT(q_reset[0], 0.5);
   EXPECT_EQ(q_keep[1], 0.0);
   EXPECT_EQ(q_reset[1], 0.0);
 }
@@ -219,6 +221,58 @@ TEST_F(UctTest, LambdaReturn) {
       const bool ok = std::fabs(v - 0.5) < 1e-12 || std::fabs(v - 0.5 * (1 - lambda)) < 1e-12;
       EXPECT_TRUE(ok) << "lambda " << lambda << ": " << v;
     }
+  }
+}
+
+// The learning-rate schedule m / (c + m) (c before the visit), and the
+// code's first-visit-only variant, on a one-action self-loop with reward 1
+// (γ = 0.5, λ = 1, max_depth 3): the sampled returns are 1, 1.5 and 1.75,
+// applied deepest first.
+TEST_F(UctTest, LearningRateScheduleAndFirstVisitOnly) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(1);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update({exp1({0}, 0, {0}, 1, false)});
+  const double s[1] = {0};
+  auto value = [&](const std::string& params) {
+    tx::Object p = planner(spec, params);
+    tx::Rng rng(1);
+    tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 1, 0, rng);
+    double q[1];
+    tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+    return q[0];
+  };
+  // m = 1: alphas 1/2, 1/3, 1/4.
+  const double every = ((0.5 + (1.5 - 0.5) / 3.0) * 3.0 / 4.0) + 1.75 / 4.0;
+  EXPECT_NEAR(value("{lambda: 1, max_depth: 3, alpha_pseudo_count: 1}"), every, 1e-12);
+  // First occurrence only: the root's single update, alpha 1/2.
+  EXPECT_NEAR(value("{lambda: 1, max_depth: 3, alpha_pseudo_count: 1, first_visit_only: true}"),
+              0.875, 1e-12);
+  // The code's m = 10: alphas 10/11, 10/12, 10/13.
+  double q = 0, c = 1;
+  for (double ret : {1.0, 1.5, 1.75}) {
+    q += 10.0 / (c + 10.0) * (ret - q);
+    c += 1;
+  }
+  EXPECT_NEAR(value("{lambda: 1, max_depth: 3}"), q, 1e-12);
+}
+
+// At max_depth the book's value is 0; the code's variant bootstraps from
+// max_a Q there. Action 1 ends with reward 1, action 0 loops with reward 0.
+TEST_F(UctTest, MaxDepthValue) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec);
+  tx::ModelRef(m).update({exp1({0}, 0, {0}, 0, false), exp1({0}, 1, {0}, 1, true)});
+  const double s[1] = {0};
+  for (const char* mode : {"zero", "max_q"}) {
+    tx::Object p = planner(spec, std::string("{alpha: 1, max_depth: 1, max_depth_value: ") + mode + "}");
+    tx::Rng rng(3);
+    tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 100, 0, rng);
+    double q[2];
+    tx::PlannerRef(p).action_values(s, nullptr, 0, q);
+    EXPECT_EQ(q[1], 1.0) << mode;
+    EXPECT_EQ(q[0], std::string(mode) == "zero" ? 0.0 : 0.5) << mode;
   }
 }
 
@@ -403,6 +457,8 @@ TEST_F(UctTest, RejectsBadParameters) {
   EXPECT_THROW(planner(spec, "{gamma: -0.5}"), tx::Error);
   EXPECT_THROW(planner(spec, "{lambda: 2}"), tx::Error);
   EXPECT_THROW(planner(spec, "{reset_count: 0}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{alpha_pseudo_count: 0}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{max_depth_value: one}"), tx::Error);
   EXPECT_THROW(planner(spec, "{max_depth: 0}"), tx::Error);
   EXPECT_THROW(planner(spec, "{unknown: 1}"), tx::Error);
 }

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "texplore/sdk.hpp"
@@ -59,16 +60,25 @@ class UctPlanner final : public tx::Planner {
         "ties (Alg. 3.2 line 29; rmin/rmax are the env's one-step reward bounds), values "
         "updated towards the λ-return of Alg. A.2 line 39, and UCT-RESET lowering every count "
         "to reset_count (c(s,h) to reset_count * |A|) whenever model_changed() is called. "
-        "Choices where the book is silent: (1) the learning rate is alpha = 1/c(s,h,a) after "
-        "the increment (a running average in which the initial count of 1 and a reset count "
-        "act as that many pseudo-samples of the old value, which is how the book describes "
-        "reset confidence), or a fixed alpha when alpha > 0; (2) while log c(s,h) <= 0 the "
+        "Where the book is silent the 2015 code's facts are used (domains.md 15.1 lists "
+        "maxDepth, resetCount and the learning rate as not given by the book): max_depth 200, "
+        "reset_count 10 (the code's MIN_VISITS), and the learning rate alpha = m / (c(s,h,a) + "
+        "m) with c counted before this visit and m = alpha_pseudo_count = 10 (the code's "
+        "10 / (c + 10)); m = 1 gives a plain running average; a fixed alpha > 0 replaces the "
+        "schedule. Two code variants that differ from the book's pseudo-code are offered as "
+        "parameters, off by default: max_depth_value: max_q (the code bootstraps from max_a "
+        "Q at the depth limit instead of the book's 0) and first_visit_only (the code updates "
+        "a state-history only at its first occurrence in a rollout, so that a rollout that "
+        "stays in one cell does not update it once per step). Other choices: (1) the initial "
+        "Q is 0 exactly (the code adds U(0, 0.01) noise; ties are broken at random instead, "
+        "tx::argmax_random_tie); (2) while log c(s,h) <= 0 the "
         "bonus is 0 (pure greedy with random ties); with gamma = 1 the return range is "
         "(rmax - rmin) * max_depth; (3) DISCRETIZE is the SDK's tx::Discretizer, shared with "
         "tabular_model and value_iteration: a continuous feature is cut into nbins equal bins "
         "of the env's [min, max] (values outside go to the end bins); an integer feature keeps "
         "one cell per integer value when it has at most nbins values or its entry is 0; (4) a predicted terminal "
-        "ends the rollout and contributes 0 after it, and so does reaching max_depth (line 25); "
+        "ends the rollout and contributes 0 after it, and so does reaching max_depth (line 26) "
+        "unless max_depth_value is max_q; "
         "an unknown model prediction (the model cannot predict yet) ends the rollout there as if "
         "max_depth had been reached, and the step that could not be predicted is not updated; "
         "(5) plan() does not call UCT-RESET itself (Alg. A.2 line 7 belongs to the sequential "
@@ -90,14 +100,28 @@ class UctPlanner final : public tx::Planner {
         tx::param::real("gamma", "-1",
                         "Discount factor; -1 (default) uses the environment's discount.")
             .range(-1, 1),
-        tx::param::integer("reset_count", "2",
+        tx::param::integer("reset_count", "10",
                            "resetCount of UCT-RESET: counts c(s,h,a) above it are lowered to it, "
-                           "c(s,h) to reset_count * |A| (the book: 'a small non-zero value').")
+                           "c(s,h) to reset_count * |A| (the book: 'a small non-zero value'; "
+                           "the code: 10). Count.")
             .at_least(1),
         tx::param::real("alpha", "0",
-                        "Learning rate of the value update (Alg. A.2 line 38); 0 (default) "
-                        "means 1/c(s,h,a), a running average.")
+                        "Fixed learning rate of the value update (Alg. A.2 line 38); 0 "
+                        "(default) uses the schedule alpha_pseudo_count / (c(s,h,a) + "
+                        "alpha_pseudo_count).")
             .range(0, 1),
+        tx::param::real("alpha_pseudo_count", "10",
+                        "m of the learning-rate schedule m / (c(s,h,a) + m), c counted before "
+                        "the visit: 10 is the code's rate, 1 a running average. Count, > 0.")
+            .at_least(0.001),
+        tx::param::string("max_depth_value", "zero",
+                          "Value of the state reached at max_depth: zero (book Alg. A.2 line 26) "
+                          "or max_q (the code: max_a Q of that state-history, 0 if unseen).")
+            .one_of("zero|max_q"),
+        tx::param::boolean("first_visit_only", "false",
+                           "Update a state-history only at its first occurrence in a rollout "
+                           "(the code); false updates every occurrence, as the book's "
+                           "recursion does."),
         tx::param::int_list("nbins", "[10]",
                             "nBins of DISCRETIZE: one value for every feature or one per feature. "
                             "Integer features with at most that many values keep one cell per "
@@ -127,6 +151,9 @@ class UctPlanner final : public tx::Planner {
     }
     reset_count_ = static_cast<double>(p.get_int("reset_count"));
     alpha_ = p.get_real("alpha");
+    alpha_m_ = p.get_real("alpha_pseudo_count");
+    bootstrap_max_q_ = p.get_string("max_depth_value") == "max_q";
+    first_visit_only_ = p.get_bool("first_visit_only");
     if (A_ == 0) throw tx::InvalidArgument(ctx.instance_name() + ": the environment has no actions");
     try {
       disc_ = tx::Discretizer(env_.features, p.get_int_list("nbins"));
@@ -149,7 +176,10 @@ class UctPlanner final : public tx::Planner {
         gamma_(o.gamma_),
         reset_count_(o.reset_count_),
         alpha_(o.alpha_),
+        alpha_m_(o.alpha_m_),
         ucb_c_(o.ucb_c_),
+        bootstrap_max_q_(o.bootstrap_max_q_),
+        first_visit_only_(o.first_visit_only_),
         disc_(o.disc_),
         shards_(std::make_unique<std::array<Shard, kShards>>()) {
     for (size_t i = 0; i < kShards; ++i) {
@@ -211,12 +241,14 @@ class UctPlanner final : public tx::Planner {
     Shard* shard;
     uint32_t action;
     double reward;
+    bool first;  // first occurrence of this state-history in the rollout
   };
   // Per-call scratch, reused across the rollouts of one plan() call.
   struct Rollout {
     std::vector<Step> steps;
-    std::vector<double> s, next, scores, q;
+    std::vector<double> s, next, scores;
     std::vector<uint32_t> h;
+    std::unordered_set<const Entry*> seen;
     Key key;
   };
 
@@ -255,6 +287,8 @@ class UctPlanner final : public tx::Planner {
     ro.next.resize(n_);
     ro.h.assign(history, history + history_length);
     ro.scores.resize(A_);
+    if (first_visit_only_) ro.seen.clear();
+    bool at_depth_limit = true;
     for (uint32_t d = 0; d < max_depth_; ++d) {
       make_key(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), ro.key);
       Shard* sh = nullptr;
@@ -269,28 +303,48 @@ class UctPlanner final : public tx::Planner {
       double r = 0;
       bool terminal = false;
       if (!model.sample(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), a, rng,
-                        ro.next.data(), r, terminal))
-        break;  // unknown prediction: end as at max_depth
+                        ro.next.data(), r, terminal)) {
+        at_depth_limit = false;  // unknown prediction: the rollout ends here, value 0
+        break;
+      }
       if (explorer)
         r += explorer->planning_bonus(
             model.stats(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), a));
-      ro.steps.push_back({e, sh, a, r});
+      const bool first = !first_visit_only_ || ro.seen.insert(e).second;
+      ro.steps.push_back({e, sh, a, r, first});
       if (k_ > 0) {  // Alg. A.2 lines 31-34
         ro.h.insert(ro.h.begin(), a);
         if (ro.h.size() > k_) ro.h.pop_back();
       }
-      if (terminal) break;
+      if (terminal) {
+        at_depth_limit = false;
+        break;
+      }
       ro.s.swap(ro.next);
     }
-    double ret = 0;  // value after the last step: 0 at terminal, max_depth or unknown
+    // Value after the last step: 0 after a terminal or an unknown prediction;
+    // at max_depth 0 (line 26) or, as the code does, max_a Q there.
+    double ret = 0;
+    if (at_depth_limit && bootstrap_max_q_) {
+      make_key(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), ro.key);
+      Shard& sh = shard_of(ro.key);
+      std::lock_guard<std::mutex> lock(sh.mutex);
+      auto it = sh.map.find(ro.key);
+      if (it != sh.map.end()) ret = *std::max_element(it->second.q.begin(), it->second.q.end());
+    }
     for (size_t i = ro.steps.size(); i-- > 0;) {
       const Step& st = ro.steps[i];
       const double sample_return = st.reward + gamma_ * ret;  // line 35
+      if (!st.first) {  // a repeat within this rollout: left to its first occurrence
+        ret = sample_return;
+        continue;
+      }
       std::lock_guard<std::mutex> lock(st.shard->mutex);
       Entry& e = *st.entry;
+      const double before = e.count[st.action];
       e.visits += 1;  // lines 36-37
       e.count[st.action] += 1;
-      const double alpha = alpha_ > 0 ? alpha_ : 1.0 / e.count[st.action];
+      const double alpha = alpha_ > 0 ? alpha_ : alpha_m_ / (before + alpha_m_);
       e.q[st.action] += alpha * (sample_return - e.q[st.action]);  // line 38
       const double best = *std::max_element(e.q.begin(), e.q.end());
       ret = lambda_ * sample_return + (1.0 - lambda_) * best;  // line 39
@@ -301,7 +355,8 @@ class UctPlanner final : public tx::Planner {
   uint32_t n_, A_, k_;
   tx::Host host_;
   uint32_t max_depth_ = 200;
-  double lambda_ = 0.05, gamma_ = 0.99, reset_count_ = 2, alpha_ = 0, ucb_c_ = 0;
+  double lambda_ = 0.05, gamma_ = 0.99, reset_count_ = 10, alpha_ = 0, alpha_m_ = 10, ucb_c_ = 0;
+  bool bootstrap_max_q_ = false, first_visit_only_ = false;
   tx::Discretizer disc_;
   std::unique_ptr<std::array<Shard, kShards>> shards_;
 };

@@ -210,7 +210,8 @@ typedef struct tx_model_stats {
   uint32_t struct_size; /* set by the caller */
   uint32_t members;     /* ensemble size (1 for a single model) */
   double variance;      /* sum over features of the members' variance */
-  double disagreement;  /* mean pairwise KL divergence, book Eq. 19 */
+  double disagreement;  /* KL divergence summed over features and ordered
+                         * member pairs, book Eq. 19 */
   double novelty;       /* normalised L1 distance to nearest training input */
   double visits;        /* training examples seen for this input (if known) */
 } tx_model_stats;
