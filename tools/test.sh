@@ -39,7 +39,7 @@ if [[ $sanitizers == 1 ]]; then
     -DTEXPLORE_SANITIZE=thread -DTEXPLORE_BUILD_BENCH=OFF >/dev/null
   cmake --build build-tsan -j"$jobs" --target texplore "${tsan_tests[@]}"
   step "concurrent tests under TSan"
-  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tools/tsan.supp" \
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 \
       -L "^($(IFS='|'; echo "${tsan_tests[*]}"))\$" -R 'Rtmba|RealTime|Realtime|Concurren|Parallel|Thread'
 fi

@@ -211,8 +211,15 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   tbb::task_arena arena(threads + 1, 1);
   tbb::task_group slices;
   const uint64_t slice_ns = static_cast<uint64_t>(arch.planning_slice * 1e9);
+  // Slice chains still alive. Each chain's last slice releases it; the final
+  // acquire below orders every slice's last access to `slice` before its
+  // destruction in a way TSan can see (it does not see inside libtbb).
+  std::atomic<int> live_chains{threads};
   std::function<void(uint64_t)> slice = [&](uint64_t stream) {
-    if (bg.stop.load()) return;
+    if (bg.stop.load()) {
+      live_chains.fetch_sub(1, std::memory_order_release);
+      return;
+    }
     try {
       thread_local std::vector<double> ps;
       thread_local std::vector<uint32_t> ph;
@@ -224,6 +231,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
                                       ctx.runtime.now_ns() + slice_ns, rng);
     } catch (const std::exception& e) {
       bg.fail(std::string("planning: ") + e.what());
+      live_chains.fetch_sub(1, std::memory_order_release);
       return;
     }
     slices.run([&slice, stream] { slice(stream + 1000003); });
@@ -310,6 +318,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   bg.updates.wake();
   model_thread.join();
   arena.execute([&] { slices.wait(); });
+  while (live_chains.load(std::memory_order_acquire) > 0) std::this_thread::yield();
   if (!bg.error.empty()) throw tx::Error(TX_ERR_INTERNAL, bg.error);
 }
 

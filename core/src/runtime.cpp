@@ -31,12 +31,26 @@ const char* kind_name(tx_kind kind) {
   return "unknown";
 }
 
+// Serialises loading and unloading across every Runtime in the process:
+// concurrent trials each have a Runtime, and a library's static objects are
+// built by its entry call and destroyed by dlclose. The dynamic loader's own
+// lock orders these already; this mutex also makes that order visible to
+// ThreadSanitizer.
+std::mutex& dl_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 // A loaded plugin library. Unloaded when the last shared_ptr goes: the
 // registry's, or that of the last object created from it.
 class Library {
  public:
   Library(std::string file, boost::dll::shared_library lib, const tx_library* desc)
       : file_(std::move(file)), lib_(std::move(lib)), desc_(desc) {}
+  ~Library() {
+    std::lock_guard<std::mutex> lock(dl_mutex());
+    lib_.unload();
+  }
   const std::string& file() const { return file_; }
   const tx_library* descriptor() const { return desc_; }
 
@@ -318,6 +332,7 @@ void Runtime::load_file(const std::string& file) {
   const std::string canonical = fs::canonical(file, ec).string();
   if (impl_->by_file.count(canonical)) return;
 
+  std::unique_lock<std::mutex> dl_lock(dl_mutex());
   boost::dll::shared_library lib;
   try {
     lib.load(boost::dll::fs::path(canonical),
@@ -352,6 +367,7 @@ void Runtime::load_file(const std::string& file) {
   if (desc->struct_size < offsetof(tx_library, factory_stride) + sizeof(uint32_t))
     throw tx::Error(TX_ERR_ABI, file + ": library descriptor too small for ABI 1.0");
 
+  dl_lock.unlock();
   auto library = std::make_shared<Library>(canonical, std::move(lib), desc);
   std::vector<Entry> found;
   for (uint32_t i = 0; i < desc->num_factories; ++i) {
