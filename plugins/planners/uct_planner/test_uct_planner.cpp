@@ -31,6 +31,24 @@ tx::Experience exp1(std::vector<double> s, uint32_t a, std::vector<double> next,
   return e;
 }
 
+tx::EnvSpec one_state_spec(uint32_t actions, double discount = 0.5) {
+  tx::EnvSpec s;
+  s.name = "one_state";
+  s.features = {{"x", 0, 2, true}};
+  for (uint32_t a = 0; a < actions; ++a) s.actions.push_back("a" + std::to_string(a));
+  s.reward_min = 0;
+  s.reward_max = 1;
+  s.discount = discount;
+  return s;
+}
+
+// One state, two actions, every step terminal: model `before` pays 0 for
+// both actions, `after` pays 1 for action 0; `planner` has planned on
+// `before` with 2000 rollouts, so its counts are high.
+struct ChangedModel {
+  tx::Object before, after, planner;
+};
+
 class UctTest : public ::testing::Test {
  protected:
   bool have(const char* name) { return rt_.find(name) != nullptr; }
@@ -44,6 +62,16 @@ class UctTest : public ::testing::Test {
     req.env = mirrors_.back()->c();
     req.history_length = k;
     return rt_.create(kind, name, req);
+  }
+  ChangedModel changed_model_after_long_planning() {
+    const auto spec = one_state_spec(2);
+    ChangedModel c{model(spec), model(spec), planner(spec, "{reset_count: 2, alpha_pseudo_count: 1}")};
+    tx::ModelRef(c.before).update({exp1({0}, 0, {0}, 0, true), exp1({0}, 1, {0}, 0, true)});
+    tx::ModelRef(c.after).update({exp1({0}, 0, {0}, 1, true), exp1({0}, 1, {0}, 0, true)});
+    const double s[1] = {0};
+    tx::Rng rng(3);
+    tx::PlannerRef(c.planner).plan(c.before.c(), nullptr, s, nullptr, 0, 2000, 0, rng);
+    return c;
   }
   tx::Object planner(const tx::EnvSpec& spec, const std::string& params, uint32_t k = 0) {
     return make(TX_KIND_PLANNER, "uct_planner", spec, params, k);
@@ -85,17 +113,6 @@ class UctTest : public ::testing::Test {
 
 #define REQUIRE_PLUGIN(name) \
   if (!have(name)) GTEST_SKIP() << "plugin '" << name << "' not built yet"
-
-tx::EnvSpec one_state_spec(uint32_t actions, double discount = 0.5) {
-  tx::EnvSpec s;
-  s.name = "one_state";
-  s.features = {{"x", 0, 2, true}};
-  for (uint32_t a = 0; a < actions; ++a) s.actions.push_back("a" + std::to_string(a));
-  s.reward_min = 0;
-  s.reward_max = 1;
-  s.discount = discount;
-  return s;
-}
 
 // The book's UCT(λ) on an exact model of the deterministic Two Room: from
 // (2, 6), east of the doorway, WEST is the only optimal first action (5 steps
@@ -149,14 +166,10 @@ TEST_F(UctTest, FindsOptimalFirstActionOnLearnedTexploreModel) {
 // the values follow a changed model within a few rollouts.
 TEST_F(UctTest, ResetLowersCounts) {
   REQUIRE_PLUGIN("tabular_model");
-  const auto spec = one_state_spec(2);
-  tx::Object a = model(spec), b = model(spec);
-  tx::ModelRef(a).update({exp1({0}, 0, {0}, 0, true), exp1({0}, 1, {0}, 0, true)});
-  tx::ModelRef(b).update({exp1({0}, 0, {0}, 1, true), exp1({0}, 1, {0}, 0, true)});
-  tx::Object p = planner(spec, "{reset_count: 2, alpha_pseudo_count: 1}");
+  ChangedModel c = changed_model_after_long_planning();
+  tx::Object& p = c.planner;
+  tx::Object& b = c.after;
   const double s[1] = {0};
-  tx::Rng rng(3);
-  tx::PlannerRef(p).plan(a.c(), nullptr, s, nullptr, 0, 2000, 0, rng);
   tx::Object reset = p;  // deep copy through the host, counts included
   tx::PlannerRef(reset).model_changed();
   double q_keep[2], q_reset[2];
@@ -175,6 +188,33 @@ TEST_F(UctTest, ResetLowersCounts) {
   EXPECT_GT(q_reset[0], 0.5);
   EXPECT_EQ(q_keep[1], 0.0);
   EXPECT_EQ(q_reset[1], 0.0);
+}
+
+// UCT-RESET is applied lazily, when an entry is next used: a reset that is
+// still pending travels with a copy, and resetting twice equals resetting once.
+TEST_F(UctTest, PendingResetSurvivesCopyAndRepeatsAreIdempotent) {
+  REQUIRE_PLUGIN("tabular_model");
+  ChangedModel c = changed_model_after_long_planning();
+  tx::Object& once = c.planner;
+  tx::Object& b = c.after;
+  const double s[1] = {0};
+  tx::Object twice = once;
+  tx::PlannerRef(once).model_changed();
+  tx::PlannerRef(twice).model_changed();
+  tx::PlannerRef(twice).model_changed();
+  tx::Object copied = once;  // copied with its reset not yet applied to any entry
+  double q_once[2], q_twice[2], q_copied[2];
+  tx::Rng r1(9), r2(9), r3(9);
+  tx::PlannerRef(once).plan(b.c(), nullptr, s, nullptr, 0, 20, 0, r1);
+  tx::PlannerRef(twice).plan(b.c(), nullptr, s, nullptr, 0, 20, 0, r2);
+  tx::PlannerRef(copied).plan(b.c(), nullptr, s, nullptr, 0, 20, 0, r3);
+  tx::PlannerRef(once).action_values(s, nullptr, 0, q_once);
+  tx::PlannerRef(twice).action_values(s, nullptr, 0, q_twice);
+  tx::PlannerRef(copied).action_values(s, nullptr, 0, q_copied);
+  EXPECT_GT(q_once[0], 0.5);  // the reset took effect (about 10 / 12)
+  EXPECT_EQ(q_once[0], q_twice[0]);
+  EXPECT_EQ(q_once[0], q_copied[0]);
+  EXPECT_EQ(q_once[1], q_copied[1]);
 }
 
 // A predicted terminal ends the rollout with nothing after it: with alpha 1

@@ -3,7 +3,12 @@
 // discretised state-histories shared by every depth, λ-returns, UCB1 action
 // choice, and UCT-RESET when the model changes. plan() may run on many
 // threads at once on one planner: the table is a sharded hash map, each shard
-// behind its own mutex, held only to read or write one entry.
+// behind its own mutex, held only to read or write one entry. UCT-RESET is
+// lazy: model_changed() only advances an epoch, and an entry's counts are
+// lowered the next time its counts are read, so a model swap costs O(1)
+// instead of a walk over the whole table under its locks (the walk delayed
+// the act thread's value lookups on large tables). Lowering to a cap is
+// idempotent, so applying several missed resets at once equals applying each.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -37,6 +42,7 @@ struct KeyHash {
 struct Entry {
   std::vector<double> q, count;  // count starts at 1 (Alg. A.2 line 3)
   double visits = 0;             // c(s, h), starts at 0 (line 4)
+  uint64_t reset_epoch = 0;      // the last UCT-RESET applied to the counts
 };
 
 constexpr size_t kShards = 256;
@@ -181,7 +187,8 @@ class UctPlanner final : public tx::Planner {
         bootstrap_max_q_(o.bootstrap_max_q_),
         first_visit_only_(o.first_visit_only_),
         disc_(o.disc_),
-        shards_(std::make_unique<std::array<Shard, kShards>>()) {
+        shards_(std::make_unique<std::array<Shard, kShards>>()),
+        reset_epoch_(o.reset_epoch_.load()) {
     for (size_t i = 0; i < kShards; ++i) {
       std::lock_guard<std::mutex> lock((*o.shards_)[i].mutex);
       (*shards_)[i].map = (*o.shards_)[i].map;
@@ -222,18 +229,8 @@ class UctPlanner final : public tx::Planner {
     else std::copy_n(it->second.q.data(), A_, values);
   }
 
-  // UCT-RESET (Alg. A.2 lines 12-23).
-  void model_changed() override {
-    const double cap_s = reset_count_ * static_cast<double>(A_);
-    for (Shard& sh : *shards_) {
-      std::lock_guard<std::mutex> lock(sh.mutex);
-      for (auto& kv : sh.map) {
-        Entry& e = kv.second;
-        e.visits = std::min(e.visits, cap_s);
-        for (double& c : e.count) c = std::min(c, reset_count_);
-      }
-    }
-  }
+  // UCT-RESET (Alg. A.2 lines 12-23), applied to each entry by apply_reset().
+  void model_changed() override { reset_epoch_.fetch_add(1, std::memory_order_acq_rel); }
 
  private:
   struct Step {
@@ -254,6 +251,16 @@ class UctPlanner final : public tx::Planner {
 
   Shard& shard_of(const Key& key) const { return (*shards_)[KeyHash{}(key) % kShards]; }
 
+  // Brings one entry's counts up to date with UCT-RESET; the caller holds the
+  // entry's shard lock.
+  void apply_reset(Entry& e) const {
+    const uint64_t epoch = reset_epoch_.load(std::memory_order_acquire);
+    if (e.reset_epoch == epoch) return;
+    e.reset_epoch = epoch;
+    e.visits = std::min(e.visits, reset_count_ * static_cast<double>(A_));
+    for (double& c : e.count) c = std::min(c, reset_count_);
+  }
+
   void make_key(const double* s, const uint32_t* h, uint32_t hl, Key& key) const {
     key.resize(n_ + 1 + hl);
     for (uint32_t i = 0; i < n_; ++i) key[i] = static_cast<int32_t>(disc_.cell(i, s[i]));
@@ -272,6 +279,7 @@ class UctPlanner final : public tx::Planner {
       Entry e;
       e.q.assign(A_, 0.0);
       e.count.assign(A_, 1.0);
+      e.reset_epoch = reset_epoch_.load(std::memory_order_acquire);
       it = sh.map.emplace(key, std::move(e)).first;
     }
     return &it->second;
@@ -295,6 +303,7 @@ class UctPlanner final : public tx::Planner {
       Entry* e = entry_for(ro.key, sh);
       {
         std::lock_guard<std::mutex> lock(sh->mutex);
+        apply_reset(*e);
         const double lv = e->visits > 1.0 ? std::log(e->visits) : 0.0;
         for (uint32_t a = 0; a < A_; ++a)  // Alg. A.2 line 29
           ro.scores[a] = e->q[a] + ucb_c_ * std::sqrt(lv / e->count[a]);
@@ -341,6 +350,7 @@ class UctPlanner final : public tx::Planner {
       }
       std::lock_guard<std::mutex> lock(st.shard->mutex);
       Entry& e = *st.entry;
+      apply_reset(e);
       const double before = e.count[st.action];
       e.visits += 1;  // lines 36-37
       e.count[st.action] += 1;
@@ -359,6 +369,7 @@ class UctPlanner final : public tx::Planner {
   bool bootstrap_max_q_ = false, first_visit_only_ = false;
   tx::Discretizer disc_;
   std::unique_ptr<std::array<Shard, kShards>> shards_;
+  std::atomic<uint64_t> reset_epoch_{0};
 };
 
 }  // namespace
