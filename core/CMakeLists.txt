@@ -10,7 +10,9 @@ add_library(texplore_core STATIC
   src/sweep.cpp
   src/progress.cpp
   src/experiment.cpp
+  src/result_folder.cpp
   src/plot.cpp
+  src/summarize.cpp
   src/mpi.cpp
 )
 add_library(TexploreSDK::core ALIAS texplore_core)

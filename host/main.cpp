@@ -19,6 +19,7 @@
 #include "texplore/core/results.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
+#include "texplore/core/summarize.hpp"
 #include "texplore/core/sweep.hpp"
 #include "texplore/sdk/error.hpp"
 
@@ -37,6 +38,7 @@ const char* kMainHelp =
     "  run --resume DIR     continue an interrupted experiment\n"
     "  sweep FILE.yaml      run every run of the file's sweep: block (also under mpirun)\n"
     "  plot DIR             draw learning curves, cumulative reward and heat maps + report.html\n"
+    "  summarize DIR        mean return per run over a range of episodes, with 95% CIs\n"
     "  reproduce FIGURE     run one of the book's figures (experiments/book) and plot it\n"
     "  check FILE.yaml      validate the file, load and create every plugin, run nothing\n"
     "  plugins              list every plugin found (kind, name, version, file)\n"
@@ -114,6 +116,16 @@ const char* kPlotHelp =
     "and report.html, which puts them beside each run's configuration. The data\n"
     "and the gnuplot script stay in plots/ for redrawing.\n"
     "  --window N   sliding window in episodes (default: the file's plot.window)\n";
+
+const char* kSummarizeHelp =
+    "usage: texplore summarize DIR [--episodes RANGE]\n"
+    "\n"
+    "Prints a Markdown table with one row per run of an experiment folder: each\n"
+    "trial's mean return and steps over the episodes in RANGE, then the mean of\n"
+    "those over the trials with its 95% confidence interval (Student t). Trials\n"
+    "that stop before the range ends are left out and counted.\n"
+    "  --episodes RANGE   A-B (episodes A to B, from 1), A- (A to the end), A (one\n"
+    "                     episode) or last:N (the last N); default 1- (all)\n";
 
 const char* kReproduceHelp =
     "usage: texplore reproduce FIGURE [options]\n"
@@ -415,6 +427,22 @@ int cmd_plot(const Args& a) {
   return 0;
 }
 
+int cmd_summarize(const Args& a) {
+  if (a.help) {
+    std::cout << kSummarizeHelp;
+    return 0;
+  }
+  if (a.positional.size() != 1) throw UsageError("expected one experiment folder");
+  const std::string range = a.options.count("--episodes") ? a.options.at("--episodes") : "1-";
+  try {
+    parse_episode_range(range);
+  } catch (const tx::Error& e) {
+    throw UsageError(e.what());
+  }
+  std::cout << summary_table(summarize_experiment(a.positional[0], range));
+  return 0;
+}
+
 int cmd_reproduce(const Args& a) {
   if (a.help) {
     std::cout << kReproduceHelp;
@@ -482,6 +510,7 @@ int main(int argc, char** argv) {
     if (cmd == "sweep") return cmd_sweep(parse_args(argc, argv, 2, kRunOptions));
     if (cmd == "reproduce") return cmd_reproduce(parse_args(argc, argv, 2, kRunOptions));
     if (cmd == "plot") return cmd_plot(parse_args(argc, argv, 2, {"--window", "--format", "--gnuplot"}));
+    if (cmd == "summarize") return cmd_summarize(parse_args(argc, argv, 2, {"--episodes"}));
     if (cmd == "check") return cmd_check(parse_args(argc, argv, 2, {}));
     if (cmd == "plugins") return cmd_plugins(parse_args(argc, argv, 2, {}));
     if (cmd == "describe") return cmd_describe(parse_args(argc, argv, 2, {}));

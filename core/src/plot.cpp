@@ -18,6 +18,7 @@
 
 #include "texplore/core/experiment.hpp"
 #include "texplore/core/results.hpp"
+#include "result_folder.hpp"
 #include "texplore/sdk/error.hpp"
 
 namespace fs = std::filesystem;
@@ -25,106 +26,9 @@ namespace fs = std::filesystem;
 namespace texplore {
 namespace {
 
-struct FeatureInfo {
-  std::string name;
-  double min = 0, max = 0;
-  bool integer = false;
-};
-
-struct PlotRun {
-  std::string name, rel, dir;
-  std::vector<std::pair<std::string, std::string>> settings;
-  std::string resolved;  // config text
-  Config config;
-  bool have_config = false;
-  std::vector<FeatureInfo> features;
-  std::vector<TrialRecord> trials;
-};
-
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-std::string read_if(const std::string& f) {
-  std::error_code ec;
-  if (!fs::exists(f, ec)) return "";
-  return read_text_file(f, "file");
-}
-
-void load_trials(PlotRun& run) {
-  std::error_code ec;
-  const fs::path tdir = fs::path(run.dir) / "trials";
-  if (fs::is_directory(tdir, ec)) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(tdir, ec)) {
-      const std::string n = e.path().filename().string();
-      if (n.rfind("trial-", 0) == 0 && e.path().extension() == ".csv") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      try {
-        run.trials.push_back(parse_trial_file(read_text_file(f.string(), "trial file"), f.string()));
-      } catch (const std::exception&) {
-        // A damaged trial is left out of the figures; resume runs it again.
-      }
-    }
-  }
-  if (run.trials.empty()) {
-    const std::string csv = read_if(run.dir + "/episodes.csv");
-    if (!csv.empty())
-      for (auto& t : parse_episodes_csv(csv, run.dir + "/episodes.csv")) {
-        TrialRecord r;
-        r.result = std::move(t);
-        run.trials.push_back(std::move(r));
-      }
-  }
-}
-
-std::vector<PlotRun> load_runs(const std::string& dir) {
-  std::vector<PlotRun> runs;
-  const std::string index = dir + "/index.json";
-  std::error_code ec;
-  if (fs::exists(index, ec)) {
-    YAML::Node j;
-    try {
-      j = YAML::LoadFile(index);
-      for (const auto& r : j["runs"]) {
-        PlotRun run;
-        run.name = r["name"].as<std::string>();
-        run.rel = r["dir"].as<std::string>();
-        run.dir = run.rel == "." ? dir : dir + "/" + run.rel;
-        for (const auto& s : r["settings"])
-          run.settings.emplace_back(s["path"].as<std::string>(), s["value"].as<std::string>());
-        if (r["spec"] && r["spec"]["features"])
-          for (const auto& f : r["spec"]["features"])
-            run.features.push_back({f["name"].as<std::string>(), f["min"].as<double>(0), f["max"].as<double>(0),
-                                    f["integer"].as<bool>(false)});
-        runs.push_back(std::move(run));
-      }
-    } catch (const YAML::Exception& e) {
-      throw tx::Error(TX_ERR_STATE, index + ": unreadable: " + e.msg);
-    }
-  } else {
-    PlotRun run;
-    run.name = fs::path(dir).filename().string();
-    run.rel = ".";
-    run.dir = dir;
-    runs.push_back(std::move(run));
-  }
-  for (auto& run : runs) {
-    run.resolved = read_if(run.dir + "/config.resolved.yaml");
-    if (!run.resolved.empty()) {
-      try {
-        run.config = parse_config(run.resolved, run.dir + "/config.resolved.yaml");
-        run.have_config = true;
-      } catch (const std::exception&) {
-        // Plotting does not need the config; the report shows its text.
-      }
-    }
-    load_trials(run);
-  }
-  return runs;
 }
 
 struct Curve {
@@ -132,7 +36,7 @@ struct Curve {
   std::vector<size_t> n;
 };
 
-Curve curves(const PlotRun& run, uint32_t window) {
+Curve curves(const ResultRun& run, uint32_t window) {
   Curve c;
   size_t episodes = 0;
   for (const auto& t : run.trials) episodes = std::max(episodes, t.result.episodes.size());
@@ -193,7 +97,7 @@ struct Heatmap {
   std::string xname, yname;
 };
 
-int index_of(const std::vector<FeatureInfo>& f, const std::string& name) {
+int index_of(const std::vector<tx::Feature>& f, const std::string& name) {
   for (size_t i = 0; i < f.size(); ++i)
     if (lower(f[i].name) == lower(name)) return static_cast<int>(i);
   return -1;
@@ -201,7 +105,7 @@ int index_of(const std::vector<FeatureInfo>& f, const std::string& name) {
 
 // Picks the heat map axes: the configured names, else col/x across and
 // row/y down, else the first two integer features.
-bool heat_axes(const PlotRun& run, int& xi, int& yi) {
+bool heat_axes(const ResultRun& run, int& xi, int& yi) {
   const auto& f = run.features;
   xi = yi = -1;
   if (run.have_config && !run.config.plot.heatmap_x.empty()) xi = index_of(f, run.config.plot.heatmap_x);
@@ -211,7 +115,7 @@ bool heat_axes(const PlotRun& run, int& xi, int& yi) {
   for (const char* n : {"row", "y"})
     if (yi < 0) yi = index_of(f, n);
   for (size_t i = 0; i < f.size() && (xi < 0 || yi < 0); ++i) {
-    if (!f[i].integer || static_cast<int>(i) == xi || static_cast<int>(i) == yi) continue;
+    if (!f[i].is_integer || static_cast<int>(i) == xi || static_cast<int>(i) == yi) continue;
     if (xi < 0) xi = static_cast<int>(i);
     else yi = static_cast<int>(i);
   }
@@ -254,7 +158,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no such folder");
-  std::vector<PlotRun> runs = load_runs(dir);
+  std::vector<ResultRun> runs = load_result_runs(dir);
   size_t with_data = 0;
   for (const auto& r : runs) with_data += r.trials.empty() ? 0 : 1;
   if (with_data == 0)
@@ -266,7 +170,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   if (ec) throw tx::Error(TX_ERR_STATE, pdir + ": cannot create folder: " + ec.message());
   PlotOutcome out;
 
-  const PlotRun* first = nullptr;
+  const ResultRun* first = nullptr;
   for (const auto& r : runs)
     if (r.have_config && !first) first = &r;
   const uint32_t window = o.window ? o.window : first ? first->config.plot.window : 1;
@@ -308,7 +212,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   // ---- heat maps -------------------------------------------------------------
   std::vector<Heatmap> heatmaps;
   for (size_t i = 0; i < runs.size(); ++i) {
-    const PlotRun& run = runs[i];
+    const ResultRun& run = runs[i];
     bool has_visits = false;
     for (const auto& t : run.trials) has_visits = has_visits || !t.visits.empty();
     int xi = -1, yi = -1;
@@ -449,7 +353,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   h << "<h2>Runs</h2>\n<table><tr><th>run</th><th>trials</th><th>failed</th><th>episodes</th>"
        "<th>first 10 mean</th><th>last 10 mean</th><th>cumulative return (95% CI)</th></tr>\n";
   for (size_t i = 0; i < runs.size(); ++i) {
-    const PlotRun& r = runs[i];
+    const ResultRun& r = runs[i];
     std::vector<TrialResult> results;
     size_t failed = 0, episodes = 0;
     for (const auto& t : r.trials) {
@@ -485,7 +389,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   }
   h << "</table>\n";
   auto config_side = [&](size_t i) {
-    const PlotRun& r = runs[i];
+    const ResultRun& r = runs[i];
     std::ostringstream s;
     s << "<div class=\"side\"><h3>" << html(r.name) << "</h3>";
     if (!r.settings.empty()) {

@@ -6,7 +6,7 @@ texplore_add_plugin(flaky_env SOURCES fixtures/flaky_env.cpp FIXTURE
 find_program(TEXPLORE_MPIRUN NAMES mpirun mpiexec)
 find_program(TEXPLORE_GNUPLOT NAMES gnuplot)
 texplore_add_test(test_experiments
-  SOURCES test_sweep.cpp test_experiment.cpp test_faults.cpp test_plot.cpp test_mpi.cpp
+  SOURCES test_sweep.cpp test_experiment.cpp test_faults.cpp test_plot.cpp test_summarize.cpp test_mpi.cpp
   DEPENDS texplore flaky_env)
 target_compile_definitions(test_experiments PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"

@@ -1,0 +1,39 @@
+// `texplore summarize`: the numbers a results table needs from an experiment
+// folder. For each run, every trial's mean return (and steps) over a range of
+// episodes, then the mean and 95% confidence interval of those trial means
+// (Student t), so that a row such as "mean of episodes 3-10" is one command.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "texplore/core/results.hpp"
+
+namespace texplore {
+
+// Episodes first..last, counted from 1, inclusive; last == 0 means to the
+// last episode the run has.
+struct EpisodeRange {
+  uint32_t first = 1, last = 0;
+};
+// Parses "A-B", "A-" (to the end), "A" (one episode) or "last:N" (the last N
+// episodes). Throws tx::Error (invalid argument) naming the text otherwise.
+EpisodeRange parse_episode_range(const std::string& text);
+
+struct RunSummary {
+  std::string name;
+  uint32_t first = 0, last = 0;  // the episodes used, from 1
+  size_t trials = 0;             // trials that have every episode of the range
+  size_t skipped = 0;            // trials with fewer episodes (left out)
+  MeanCI episode_return, steps;  // across trials, of each trial's mean over the range
+};
+
+// Throws tx::Error naming the folder when it holds no results, or when no
+// run has an episode in the range.
+std::vector<RunSummary> summarize_experiment(const std::string& dir, const std::string& range_text);
+
+// A Markdown table, one row per run.
+std::string summary_table(const std::vector<RunSummary>& runs);
+
+}  // namespace texplore

@@ -1,0 +1,118 @@
+#include "texplore/core/summarize.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "result_folder.hpp"
+#include "texplore/sdk/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace texplore {
+namespace {
+
+uint32_t parse_count(const std::string& s, const std::string& whole) {
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos)
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT,
+                    "--episodes '" + whole + "': expected A-B, A-, A or last:N with whole numbers >= 1");
+  const unsigned long v = std::stoul(s);
+  if (v == 0)
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, "--episodes '" + whole + "': episodes are counted from 1");
+  return static_cast<uint32_t>(v);
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+EpisodeRange parse_episode_range(const std::string& text) {
+  EpisodeRange r;
+  if (text.rfind("last:", 0) == 0) {
+    // Encoded as first = 0: resolved per run once its length is known.
+    r.first = 0;
+    r.last = parse_count(text.substr(5), text);
+    return r;
+  }
+  const size_t dash = text.find('-');
+  if (dash == std::string::npos) {
+    r.first = r.last = parse_count(text, text);
+    return r;
+  }
+  r.first = parse_count(text.substr(0, dash), text);
+  r.last = dash + 1 == text.size() ? 0 : parse_count(text.substr(dash + 1), text);
+  if (r.last != 0 && r.last < r.first)
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, "--episodes '" + text + "': the range ends before it starts");
+  return r;
+}
+
+std::vector<RunSummary> summarize_experiment(const std::string& dir_in, const std::string& range_text) {
+  const EpisodeRange range = parse_episode_range(range_text);
+  std::string dir = dir_in;
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no such folder");
+  std::vector<RunSummary> out;
+  size_t longest = 0;
+  for (const ResultRun& run : load_result_runs(dir)) {
+    if (run.trials.empty()) continue;
+    size_t episodes = 0;
+    for (const auto& t : run.trials) episodes = std::max(episodes, t.result.episodes.size());
+    longest = std::max(longest, episodes);
+    RunSummary s;
+    s.name = run.name;
+    if (range.first == 0) {  // last:N
+      s.last = static_cast<uint32_t>(episodes);
+      s.first = range.last >= episodes ? 1 : static_cast<uint32_t>(episodes - range.last + 1);
+    } else {
+      s.first = range.first;
+      s.last = range.last == 0 ? static_cast<uint32_t>(episodes) : range.last;
+    }
+    if (s.first > episodes || s.first > s.last) continue;
+    std::vector<double> ret, steps;
+    for (const auto& t : run.trials) {
+      const auto& e = t.result.episodes;
+      if (e.size() < s.last) {
+        ++s.skipped;
+        continue;
+      }
+      double r = 0, n = 0;
+      for (uint32_t i = s.first - 1; i < s.last; ++i) r += e[i].episode_return, n += e[i].steps;
+      const double count = static_cast<double>(s.last - s.first + 1);
+      ret.push_back(r / count);
+      steps.push_back(n / count);
+    }
+    s.trials = ret.size();
+    s.episode_return = mean_ci(ret);
+    s.steps = mean_ci(steps);
+    out.push_back(s);
+  }
+  if (longest == 0)
+    throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no results (no trials saved yet; run 'texplore run' or "
+                                            "'texplore sweep' first)");
+  if (out.empty())
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, dir + ": --episodes '" + range_text + "': the runs have at most " +
+                                                 std::to_string(longest) + " episodes");
+  return out;
+}
+
+std::string summary_table(const std::vector<RunSummary>& runs) {
+  std::ostringstream os;
+  os << "| run | episodes | trials | mean return | 95% CI | mean steps | 95% CI |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const RunSummary& s : runs) {
+    os << "| " << s.name << " | " << s.first;
+    if (s.last != s.first) os << "–" << s.last;
+    os << " | " << s.trials;
+    if (s.skipped) os << " (" << s.skipped << " shorter left out)";
+    os << " | " << fixed(s.episode_return.mean, 2) << " | ± " << fixed(s.episode_return.half_width, 2) << " | "
+       << fixed(s.steps.mean, 1) << " | ± " << fixed(s.steps.half_width, 1) << " |\n";
+  }
+  return os.str();
+}
+
+}  // namespace texplore
