@@ -5,6 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "../common/episode_clock.hpp"
+#include "../common/episodic_spec.hpp"
+#include "../common/fixed_start.hpp"
+#include "../common/max_steps_param.hpp"
+#include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -18,7 +23,6 @@ constexpr double kTau = 0.02;                        // 50 Hz Euler step
 constexpr double kThetaLimit = 12 * 0.01745329;      // 12 degrees, the code's constant
 constexpr double kXLimit = 2.4;
 constexpr double kMaxCartVel = 3.0;
-constexpr uint64_t kSeedStream = 0x5eed;
 
 struct State {
   double x = 0, x_dot = 0, theta = 0, theta_dot = 0;
@@ -30,13 +34,12 @@ class CartPole : public tx::Env {
       : stochastic_(ctx.params().get_bool("stochastic")),
         code_fail_reward_(ctx.params().get_string("fail_reward") == "code"),
         seeds_(ctx.params().get_string("seeds")),
-        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
-        seed_(ctx.seed()) {
+        seed_(ctx.seed()),
+        clock_(txenv::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
-    const std::vector<double> s = p.get_real_list("start");
+    const std::vector<double> s = txenv::read_real_start(
+        p, 4, "expected [CART-POS, CART-VEL, POLE-POS, POLE-VEL] or [] for the default start");
     if (!s.empty()) {
-      if (s.size() != 4)
-        p.fail("start", "expected [CART-POS, CART-VEL, POLE-POS, POLE-VEL] or [] for the default start");
       if (std::fabs(s[0]) > kXLimit) p.fail("start", "|CART-POS| must be at most 2.4 (beyond is a failure)");
       if (std::fabs(s[1]) > kMaxCartVel) p.fail("start", "CART-VEL must lie in [-3, 3]");
       if (std::fabs(s[2]) > kThetaLimit)
@@ -79,21 +82,18 @@ class CartPole : public tx::Env {
                            "RIGHT (both fail), (0.4, 0.3, 0.2, 0.3) LEFT and (-0.3, 0.05, -0.2, "
                            "-0.4) RIGHT.")
              .one_of("book|code|none"),
-         tx::param::integer("max_steps", "1000",
-                            "Episode time limit in steps (book: 1000 steps of balancing); "
-                            "reaching it truncates the episode. 0 = no limit.")
-             .range(0, 100000000),
-         tx::param::real_list("start", "[]",
-                              "Fixed start state [CART-POS (m), CART-VEL (m/s), POLE-POS (rad), "
-                              "POLE-VEL (rad/s)] (not failed: |x| <= 2.4, |theta| <= 12 deg) "
-                              "instead of the default start; [] = default.")}};
+         txenv::max_steps_param("1000",
+                                "Episode time limit in steps (book: 1000 steps of balancing); "
+                                "reaching it truncates the episode. 0 = no limit."),
+         txenv::real_start_param("Fixed start state [CART-POS (m), CART-VEL (m/s), POLE-POS (rad), "
+                                 "POLE-VEL (rad/s)] (not failed: |x| <= 2.4, |theta| <= 12 deg) "
+                                 "instead of the default start; [] = default.")}};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<CartPole>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "cart_pole";
+    tx::EnvSpec s = txenv::episodic_spec("cart_pole", clock_);
     s.features = {{"CART-POS", -2.5, 2.5, false},
                   {"CART-VEL", -kMaxCartVel, kMaxCartVel, false},
                   {"POLE-POS", -kThetaLimit, kThetaLimit, false},
@@ -102,8 +102,6 @@ class CartPole : public tx::Env {
     s.reward_min = 0;
     s.reward_max = 1;
     s.discount = 0.99;  // not stated in the book; the code's default
-    s.episodic = true;
-    s.max_steps = max_steps_;
     s.action_rate_hz = 50;
     return s;
   }
@@ -120,24 +118,21 @@ class CartPole : public tx::Env {
     } else {
       s_ = State{};
     }
-    steps_ = 0;
-    over_ = false;
+    clock_.start();
     write(observation);
   }
 
   tx::StepResult step(uint32_t action, double* observation) override {
-    if (over_) throw tx::StateError("cart_pole: the episode is over; call reset before stepping");
+    clock_.check_can_step("cart_pole");
     tx::StepResult r = apply(s_, action, rng_);
-    ++steps_;
-    if (!r.terminated && max_steps_ > 0 && steps_ >= max_steps_) r.truncated = true;
-    over_ = r.terminated || r.truncated;
+    clock_.count(r);
     write(observation);
     return r;
   }
 
   std::vector<tx::Experience> seed_experiences() override {
     if (seeds_ != "code") return {};
-    tx::Rng rng(seed_, kSeedStream);
+    tx::Rng rng = txenv::seed_rng(seed_);
     return {make_seed({-2.4, -0.1, 0, 0}, 0, rng), make_seed({2.4, 0.2, 0.1, 0.2}, 1, rng),
             make_seed({0.4, 0.3, 0.2, 0.3}, 0, rng), make_seed({-0.3, 0.05, -0.2, -0.4}, 1, rng)};
   }
@@ -167,14 +162,10 @@ class CartPole : public tx::Env {
   }
 
   tx::Experience make_seed(State s, uint32_t action, tx::Rng& rng) const {
-    tx::Experience e;
-    e.state = {s.x, s.x_dot, s.theta, s.theta_dot};
-    e.action = action;
-    const tx::StepResult r = apply(s, action, rng);
-    e.next_state = {s.x, s.x_dot, s.theta, s.theta_dot};
-    e.reward = r.reward;
-    e.terminal = r.terminated;
-    return e;
+    return txenv::experience_through(
+        s, action,
+        [](const State& c) { return std::vector<double>{c.x, c.x_dot, c.theta, c.theta_dot}; },
+        [&](State& c) { return apply(c, action, rng); });
   }
 
   void write(double* o) const {
@@ -186,14 +177,12 @@ class CartPole : public tx::Env {
 
   bool stochastic_, code_fail_reward_;
   std::string seeds_;
-  uint32_t max_steps_;
   uint64_t seed_;
+  txenv::EpisodeClock clock_;
   bool fixed_start_ = false;
   State start_;
   tx::Rng rng_;
   State s_;
-  uint32_t steps_ = 0;
-  bool over_ = false;
 };
 
 }  // namespace

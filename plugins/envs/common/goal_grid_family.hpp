@@ -10,7 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "episodic_spec.hpp"
+#include "goal_step.hpp"
 #include "grid.hpp"
+#include "max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -33,10 +36,9 @@ inline std::vector<tx::ParamDef> family_params(Variant v) {
       tx::param::boolean("stochastic", "true",
                          "Movement noise: 0.8 intended, 0.1 each perpendicular (Section 6.3.2). "
                          "false = every move as intended."),
-      tx::param::integer("max_steps", "1000",
-                         "Episode cap in steps; reaching it truncates. 0 = no cap. Table 6.5 "
-                         "values near -976 suggest 1000 [CHOICE].")
-          .range(0, 100000000),
+      max_steps_param("1000",
+                      "Episode cap in steps; reaching it truncates. 0 = no cap. Table 6.5 "
+                      "values near -976 suggest 1000 [CHOICE]."),
   };
   if (v == Variant::arbitrary)
     p.push_back(tx::param::integer("mapping_seed", "-1",
@@ -54,7 +56,7 @@ class Family : public tx::Env {
         width_(static_cast<int>(ctx.params().get_int("width"))),
         height_(static_cast<int>(ctx.params().get_int("height"))),
         stochastic_(ctx.params().get_bool("stochastic")),
-        clock_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
+        clock_(read_max_steps(ctx.params())),
         walls_(height_, width_) {
     if (v == Variant::arbitrary) {
       // The fixed map pi: GOAL-ID -> cell (a Fisher-Yates shuffle), so the id
@@ -72,8 +74,7 @@ class Family : public tx::Env {
   }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = name_;
+    tx::EnvSpec s = episodic_spec(name_, clock_);
     s.features = {{"X", 0, double(width_ - 1), true}, {"Y", 0, double(height_ - 1), true}};
     if (variant_ == Variant::sensor) {
       s.features.push_back({"SENSE-N", 0, double(height_ - 1), true});
@@ -87,8 +88,6 @@ class Family : public tx::Env {
     s.reward_min = kStepReward;
     s.reward_max = kGoalReward;
     s.discount = 0.99;
-    s.episodic = true;
-    s.max_steps = clock_.cap();
     return s;
   }
 
@@ -117,13 +116,7 @@ class Family : public tx::Env {
     grid::Dir d = kActions[action];
     if (stochastic_) d = grid::noisy(d, rng_);
     walls_.move(y_, x_, d);
-    tx::StepResult r;
-    if (y_ == gy_ && x_ == gx_) {
-      r.reward = kGoalReward;
-      r.terminated = true;
-    } else {
-      r.reward = kStepReward;
-    }
+    tx::StepResult r = goal_step(y_ == gy_ && x_ == gx_, kGoalReward, kStepReward);
     clock_.count(r);
     write(observation);
     return r;

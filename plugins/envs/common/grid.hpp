@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "episode_clock.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -89,30 +90,9 @@ class Walls {
   std::vector<uint8_t> ns_, ew_;
 };
 
-// Step counting for an episodic env with a cap: step() reports truncation
-// when the cap is reached without a terminal state, and refuses steps after
-// an episode ended (the caller must reset).
-class EpisodeClock {
- public:
-  explicit EpisodeClock(uint32_t cap = 0) : cap_(cap) {}
-  void start() { steps_ = 0, over_ = false; }
-  void check_can_step(const char* env) const {
-    if (over_)
-      throw tx::StateError(std::string(env) + ": the episode is over; call reset before stepping");
-  }
-  // Counts one step; sets r.truncated when the cap is hit.
-  void count(tx::StepResult& r) {
-    ++steps_;
-    if (!r.terminated && cap_ > 0 && steps_ >= cap_) r.truncated = true;
-    over_ = r.terminated || r.truncated;
-  }
-  uint32_t steps() const { return steps_; }
-  uint32_t cap() const { return cap_; }
-
- private:
-  uint32_t cap_ = 0, steps_ = 0;
-  bool over_ = false;
-};
+// EpisodeClock lives in episode_clock.hpp (the continuous envs use it too);
+// this keeps the grid worlds' grid::EpisodeClock spelling working.
+using txenv::EpisodeClock;
 
 }  // namespace grid
 }  // namespace txenv

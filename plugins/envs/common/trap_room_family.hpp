@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "episodic_spec.hpp"
 #include "grid.hpp"
+#include "max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -41,10 +43,9 @@ inline std::vector<tx::ParamDef> family_params() {
       tx::param::boolean("seeds", "true",
                          "Give the book's single seed experience (from (3,3) EAST into the goal, "
                          "r = 0, terminal). false = no seeds."),
-      tx::param::integer("max_steps", "1000",
-                         "Episode cap in steps (the code's MAXSTEPS); reaching it truncates the "
-                         "episode. 0 = no cap.")
-          .range(0, 100000000),
+      max_steps_param("1000",
+                      "Episode cap in steps (the code's MAXSTEPS); reaching it truncates the "
+                      "episode. 0 = no cap."),
   };
 }
 
@@ -54,21 +55,18 @@ class Family : public tx::Env {
       : variant_(variant), name_(name),
         stochastic_(ctx.params().get_bool("stochastic")),
         give_seeds_(ctx.params().get_bool("seeds")),
-        clock_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {
+        clock_(read_max_steps(ctx.params())) {
     double obs[2];
     reset(ctx.seed(), obs);
   }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = name_;
+    tx::EnvSpec s = episodic_spec(name_, clock_);
     s.features = {{"ROW", 0, kRows - 1, true}, {"COL", 0, kCols - 1, true}};
     s.actions = {"NORTH", "EAST", "SOUTH", "WEST"};
     s.reward_min = variant_ == Variant::no_trap ? kStepReward : kTrapReward;
     s.reward_max = kGoalReward;
     s.discount = 0.998;  // Section 5.5
-    s.episodic = true;
-    s.max_steps = clock_.cap();
     return s;
   }
 

@@ -18,10 +18,16 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "episodic_spec.hpp"
+#include "fixed_start.hpp"
+#include "goal_step.hpp"
 #include "grid.hpp"
+#include "max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -76,9 +82,8 @@ struct Options {
 // Reads `start: [ROW, COL]` (empty = uniform over the right room), refusing
 // cells no agent can stand on and the goal cells.
 inline void read_start(const tx::Params& p, Options& o) {
-  const auto v = p.get_int_list("start");
+  const auto v = read_int_start(p, 2, "expected [ROW, COL] (2 integers) or [] for the random start");
   if (v.empty()) return;
-  if (v.size() != 2) p.fail("start", "expected [ROW, COL] (2 integers) or [] for the random start");
   if (!walkable(static_cast<int>(v[0]), static_cast<int>(v[1])))
     p.fail("start", "cell (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) +
                         ") is not a walkable cell (rows 0..4, columns 0..10, column 5 only at "
@@ -90,12 +95,22 @@ inline void read_start(const tx::Params& p, Options& o) {
   o.start_col = static_cast<int>(v[1]);
 }
 
+// The options every member reads the same way (name, stochastic,
+// max_steps). The member then sets its own and calls read_start last, since
+// the start is checked against the goals that member has.
+inline Options common_options(const tx::Params& p, const char* name) {
+  Options o;
+  o.name = name;
+  o.stochastic = p.get_bool("stochastic");
+  o.max_steps = read_max_steps(p);
+  return o;
+}
+
 inline tx::ParamDef start_param() {
-  return tx::param::int_list("start", "[]",
-                             "Fixed start cell [ROW, COL] (a walkable, non-goal cell) instead of "
-                             "the book's uniform start over the right room (ROW ~ U{0..4}, "
-                             "COL ~ U{6..10}); default [] = the book's random start. For tests "
-                             "and demonstrations.");
+  return int_start_param("Fixed start cell [ROW, COL] (a walkable, non-goal cell) instead of "
+                         "the book's uniform start over the right room (ROW ~ U{0..4}, "
+                         "COL ~ U{6..10}); default [] = the book's random start. For tests "
+                         "and demonstrations.");
 }
 inline tx::ParamDef stochastic_param() {
   return tx::param::boolean("stochastic", "true",
@@ -104,27 +119,23 @@ inline tx::ParamDef stochastic_param() {
                             "50/50). false = every move as intended.");
 }
 inline tx::ParamDef max_steps_param() {
-  return tx::param::integer("max_steps", "1000",
-                            "Episode cap in steps (the code's MAXSTEPS; the book states none); "
-                            "reaching it truncates the episode (not terminal). 0 = no cap.")
-      .range(0, 100000000);
+  return txenv::max_steps_param("1000",
+                                "Episode cap in steps (the code's MAXSTEPS; the book states none); "
+                                "reaching it truncates the episode (not terminal). 0 = no cap.");
 }
 
 class World {
  public:
-  explicit World(Options o) : o_(std::move(o)), walls_(make_walls()) {}
+  explicit World(Options o) : o_(std::move(o)), walls_(make_walls()), clock_(o_.max_steps) {}
 
   tx::EnvSpec spec() const {
-    tx::EnvSpec s;
-    s.name = o_.name;
+    tx::EnvSpec s = episodic_spec(o_.name, clock_);
     // Reported bounds as in the code: ROW max 5, one above the reachable 4.
     s.features = {{"ROW", 0, 5, true}, {"COL", 0, 10, true}};
     s.actions = action_names();
     s.reward_min = -1;
     s.reward_max = 0;
     s.discount = 0.99;  // not stated in the book; the code's default
-    s.episodic = true;
-    s.max_steps = o_.max_steps;
     s.action_rate_hz = 0;  // the book runs these untimed
     return s;
   }
@@ -146,7 +157,6 @@ class World {
     // Section 5.3: the queue starts with d placeholders; pending actions of
     // the previous episode are discarded.
     pending_.assign(o_.delay, kPlaceholder);
-    clock_ = grid::EpisodeClock(o_.max_steps);
     clock_.start();
     write(observation);
   }
@@ -167,12 +177,7 @@ class World {
       grid::Dir d = static_cast<grid::Dir>(executed);
       if (o_.stochastic) d = grid::noisy(d, rng_);
       walls_.move(row_, col_, d);
-      if (at_active_goal()) {
-        r.reward = 0;
-        r.terminated = true;
-      } else {
-        r.reward = -1;
-      }
+      r = goal_step(at_active_goal(), 0, -1);
     }
     clock_.count(r);
     write(observation);
@@ -220,6 +225,37 @@ class World {
   Goal goal_ = Goal::G;
   int row_ = 0, col_ = kCols - 1;
   std::vector<int> pending_;
+};
+
+// The tx::Env face of a World, shared by the member plugins: they differ
+// only in their schema, options and seed list (Derived supplies info() and
+// seed_experiences()) and forward everything else to the World.
+template <class Derived>
+class WorldEnv : public tx::Env {
+ public:
+  WorldEnv(const tx::Context& ctx, Options o)
+      : world_(std::move(o)), seeds_(ctx.params().get_string("seeds")) {
+    double obs[2];
+    world_.reset(ctx.seed(), obs);
+  }
+
+  std::unique_ptr<tx::Env> clone() const override {
+    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+  }
+  tx::EnvSpec spec() const override { return world_.spec(); }
+  void reset(uint64_t seed, double* observation) override { world_.reset(seed, observation); }
+  tx::StepResult step(uint32_t action, double* observation) override {
+    return world_.step(action, observation);
+  }
+
+ protected:
+  const World& world() const { return world_; }
+  // The `seeds` parameter's value (every member has one; meanings differ).
+  const std::string& seeds() const { return seeds_; }
+
+ private:
+  World world_;
+  std::string seeds_;
 };
 
 }  // namespace two_room

@@ -12,23 +12,16 @@ namespace tr = txenv::two_room;
 
 tr::Options read_options(const tx::Context& ctx) {
   const tx::Params& p = ctx.params();
-  tr::Options o;
-  o.name = "delayed_gridworld";
-  o.stochastic = p.get_bool("stochastic");
+  tr::Options o = tr::common_options(p, "delayed_gridworld");
   o.delay = static_cast<uint32_t>(p.get_int("delay"));
   o.placeholder_reward = p.get_string("placeholder_reward") == "code" ? 0.0 : -1.0;
-  o.max_steps = static_cast<uint32_t>(p.get_int("max_steps"));
   tr::read_start(p, o);
   return o;
 }
 
-class DelayedGridworld : public tx::Env {
+class DelayedGridworld : public tr::WorldEnv<DelayedGridworld> {
  public:
-  explicit DelayedGridworld(const tx::Context& ctx)
-      : world_(read_options(ctx)), seeds_(ctx.params().get_string("seeds")) {
-    double obs[2];
-    world_.reset(ctx.seed(), obs);
-  }
+  explicit DelayedGridworld(const tx::Context& ctx) : WorldEnv(ctx, read_options(ctx)) {}
 
   static tx::Info info() {
     return {
@@ -65,22 +58,10 @@ class DelayedGridworld : public tx::Env {
          tr::max_steps_param(), tr::start_param()}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override {
-    return std::make_unique<DelayedGridworld>(*this);
-  }
-  tx::EnvSpec spec() const override { return world_.spec(); }
-  void reset(uint64_t seed, double* observation) override { world_.reset(seed, observation); }
-  tx::StepResult step(uint32_t action, double* observation) override {
-    return world_.step(action, observation);
-  }
   std::vector<tx::Experience> seed_experiences() override {
-    if (seeds_ == "none") return {};
-    return {world_.goal_seed(), world_.door_seed()};
+    if (seeds() == "none") return {};
+    return {world().goal_seed(), world().door_seed()};
   }
-
- private:
-  tr::World world_;
-  std::string seeds_;
 };
 
 }  // namespace

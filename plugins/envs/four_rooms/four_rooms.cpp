@@ -5,7 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "../common/episodic_spec.hpp"
+#include "../common/goal_step.hpp"
 #include "../common/grid.hpp"
+#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -33,7 +36,7 @@ class FourRooms : public tx::Env {
   explicit FourRooms(const tx::Context& ctx)
       : walls_(four_rooms_walls()),
         stochastic_(ctx.params().get_bool("stochastic")),
-        clock_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {
+        clock_(txenv::read_max_steps(ctx.params())) {
     double obs[2];
     reset(ctx.seed(), obs);
   }
@@ -54,24 +57,20 @@ class FourRooms : public tx::Env {
                 tx::param::boolean("stochastic", "true",
                                    "Movement noise: 0.8 intended, 0.1 each perpendicular. false "
                                    "= every move as intended."),
-                tx::param::integer("max_steps", "1000",
-                                   "Episode cap in steps; reaching it truncates. 0 = no cap.")
-                    .range(0, 100000000),
+                txenv::max_steps_param("1000",
+                                       "Episode cap in steps; reaching it truncates. 0 = no cap."),
             }};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<FourRooms>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "four_rooms";
+    tx::EnvSpec s = txenv::episodic_spec("four_rooms", clock_);
     s.features = {{"ROW", 0, kSize - 1, true}, {"COL", 0, kSize - 1, true}};
     s.actions = {"NORTH", "SOUTH", "EAST", "WEST"};
     s.reward_min = -1;
     s.reward_max = 0;
     s.discount = 0.99;
-    s.episodic = true;
-    s.max_steps = clock_.cap();
     return s;
   }
 
@@ -88,13 +87,7 @@ class FourRooms : public tx::Env {
     grid::Dir d = static_cast<grid::Dir>(action);
     if (stochastic_) d = grid::noisy(d, rng_);
     walls_.move(row_, col_, d);
-    tx::StepResult r;
-    if (row_ == kGoalRow && col_ == kGoalCol) {
-      r.reward = 0;
-      r.terminated = true;
-    } else {
-      r.reward = -1;
-    }
+    tx::StepResult r = txenv::goal_step(row_ == kGoalRow && col_ == kGoalCol, 0, -1);
     clock_.count(r);
     write(observation);
     return r;

@@ -5,6 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "../common/episode_clock.hpp"
+#include "../common/episodic_spec.hpp"
+#include "../common/fixed_start.hpp"
+#include "../common/max_steps_param.hpp"
+#include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -13,7 +18,6 @@ constexpr int kMaxRow = 20, kMaxCol = 30, kMaxFuel = 60;
 constexpr int kGoalRow = 11, kGoalCol = 24;
 constexpr int kRefuel = 20;
 constexpr double kDeathReward = -400;
-constexpr uint64_t kSeedStream = 0x5eed;
 
 // Internal directions, clockwise from north (the code's action order), so
 // the +-45 degree slips are the index neighbours mod 8. NORTH = ROW + 1.
@@ -38,12 +42,11 @@ class FuelWorld : public tx::Env {
         code_tank_(ctx.params().get_string("empty_tank") == "code"),
         add_station_(ctx.params().get_string("station_cost") == "add"),
         seeds_(ctx.params().get_string("seeds")),
-        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
-        seed_(ctx.seed()) {
+        seed_(ctx.seed()),
+        clock_(txenv::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
-    const auto s = p.get_int_list("start");
+    const auto s = txenv::read_int_start(p, 3, "expected [ROW, COL, FUEL] or [] for the random start");
     if (!s.empty()) {
-      if (s.size() != 3) p.fail("start", "expected [ROW, COL, FUEL] or [] for the random start");
       if (s[0] < 0 || s[0] > kMaxRow || s[1] < 0 || s[1] > kMaxCol)
         p.fail("start", "ROW must lie in 0..20 and COL in 0..30");
       if (s[0] == kGoalRow && s[1] == kGoalCol) p.fail("start", "the start may not be the goal (11, 24)");
@@ -115,21 +118,18 @@ class FuelWorld : public tx::Env {
                            "action), and running out of fuel (ROW ~ U{1..19}, COL ~ U{1..22}, "
                            "FUEL at the last level, random action: r = -400, terminal); none.")
              .one_of("book|code|none"),
-         tx::param::integer("max_steps", "1000",
-                            "Episode cap in steps (the code's MAXSTEPS; the book states none); "
-                            "reaching it truncates the episode. 0 = no cap.")
-             .range(0, 100000000),
-         tx::param::int_list("start", "[]",
-                             "Fixed start [ROW, COL, FUEL] instead of the random start (not the "
-                             "goal; FUEL 1..60, or 0..60 with empty_tank: code); default [] = "
-                             "random.")}};
+         txenv::max_steps_param("1000",
+                                "Episode cap in steps (the code's MAXSTEPS; the book states none); "
+                                "reaching it truncates the episode. 0 = no cap."),
+         txenv::int_start_param("Fixed start [ROW, COL, FUEL] instead of the random start (not the "
+                                "goal; FUEL 1..60, or 0..60 with empty_tank: code); default [] = "
+                                "random.")}};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<FuelWorld>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "fuel_world";
+    tx::EnvSpec s = txenv::episodic_spec("fuel_world", clock_);
     s.features = {{"ROW", 0, kMaxRow, true},
                   {"COL", 0, kMaxCol, true},
                   {"FUEL", code_tank_ ? -1.0 : 0.0, kMaxFuel, true}};
@@ -137,8 +137,6 @@ class FuelWorld : public tx::Env {
     s.reward_min = kDeathReward;
     s.reward_max = 0;
     s.discount = 0.99;  // not stated in the book; the code's default
-    s.episodic = true;
-    s.max_steps = max_steps_;
     s.action_rate_hz = 10;  // Section 5.1.2 ran at 10 Hz
     return s;
   }
@@ -152,24 +150,21 @@ class FuelWorld : public tx::Env {
       c_.col = static_cast<int>(rng_.uniform_int(0, 4));
       c_.fuel = static_cast<int>(rng_.uniform_int(14, 18));
     }
-    steps_ = 0;
-    over_ = false;
+    clock_.start();
     write(observation);
   }
 
   tx::StepResult step(uint32_t action, double* observation) override {
-    if (over_) throw tx::StateError("fuel_world: the episode is over; call reset before stepping");
+    clock_.check_can_step("fuel_world");
     tx::StepResult r = apply(c_, order_[action], rng_);
-    ++steps_;
-    if (!r.terminated && max_steps_ > 0 && steps_ >= max_steps_) r.truncated = true;
-    over_ = r.terminated || r.truncated;
+    clock_.count(r);
     write(observation);
     return r;
   }
 
   std::vector<tx::Experience> seed_experiences() override {
     if (seeds_ == "none") return {};
-    tx::Rng rng(seed_, kSeedStream);
+    tx::Rng rng = txenv::seed_rng(seed_);
     std::vector<tx::Experience> out;
     // The code's seed block is a loop meant to run twice (the book's 8
     // seeds) that runs once (its 4).
@@ -223,15 +218,13 @@ class FuelWorld : public tx::Env {
     return r;
   }
 
+  // A random action from `c` (the action is drawn before the step's noise).
   tx::Experience make_seed(Cell c, tx::Rng& rng) const {
-    tx::Experience e;
-    e.state = {double(c.row), double(c.col), double(c.fuel)};
-    e.action = static_cast<uint32_t>(rng.uniform_int(0, 7));
-    const tx::StepResult r = apply(c, order_[e.action], rng);
-    e.next_state = {double(c.row), double(c.col), double(c.fuel)};
-    e.reward = r.reward;
-    e.terminal = r.terminated;
-    return e;
+    const uint32_t action = static_cast<uint32_t>(rng.uniform_int(0, 7));
+    return txenv::experience_through(
+        c, action,
+        [](const Cell& x) { return std::vector<double>{double(x.row), double(x.col), double(x.fuel)}; },
+        [&](Cell& x) { return apply(x, order_[action], rng); });
   }
 
   void write(double* o) const {
@@ -244,14 +237,12 @@ class FuelWorld : public tx::Env {
   const int* order_;
   bool code_tank_, add_station_;
   std::string seeds_;
-  uint32_t max_steps_;
   uint64_t seed_;
+  txenv::EpisodeClock clock_;
   bool fixed_start_ = false;
   Cell start_;
   tx::Rng rng_;
   Cell c_;
-  uint32_t steps_ = 0;
-  bool over_ = false;
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../common/grid.hpp"
+#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -51,7 +52,7 @@ class LightWorld : public tx::Env {
         book_order_(ctx.params().get_string("ordering") == "book"),
         book_sensors_(ctx.params().get_string("sensors") == "book"),
         stochastic_(ctx.params().get_bool("stochastic")),
-        clock_(episodic_ ? static_cast<uint32_t>(ctx.params().get_int("max_steps")) : 0) {
+        clock_(episodic_ ? txenv::read_max_steps(ctx.params()) : 0) {
     if (!episodic_ && ctx.params().has("max_steps"))
       ctx.params().fail("max_steps",
                         "applies only to variant: episodic (the continuing Light World has no "
@@ -103,10 +104,9 @@ class LightWorld : public tx::Env {
             tx::param::boolean("stochastic", "true",
                                "Noise: moves 0.9 intended / 0.05 each side; PICKUP and PRESS "
                                "succeed with probability 0.9. false = always as intended."),
-            tx::param::integer("max_steps", "2000",
-                               "Episode cap in steps of variant: episodic (reaching it "
-                               "truncates; 0 = no cap). Not allowed with variant: continuing.")
-                .range(0, 100000000),
+            txenv::max_steps_param("2000",
+                                   "Episode cap in steps of variant: episodic (reaching it "
+                                   "truncates; 0 = no cap). Not allowed with variant: continuing."),
         }};
   }
 

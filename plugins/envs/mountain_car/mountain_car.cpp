@@ -5,13 +5,18 @@
 #include <string>
 #include <vector>
 
+#include "../common/episode_clock.hpp"
+#include "../common/episodic_spec.hpp"
+#include "../common/fixed_start.hpp"
+#include "../common/goal_step.hpp"
+#include "../common/max_steps_param.hpp"
+#include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
 
 constexpr double kMinPos = -1.2, kMaxPos = 0.6;
 constexpr double kMaxVel = 0.07;
-constexpr uint64_t kSeedStream = 0x5eed;
 
 struct Car {
   double p = -0.5, v = 0;
@@ -24,12 +29,12 @@ class MountainCar : public tx::Env {
         new_velocity_(ctx.params().get_string("position_update") == "new_velocity"),
         code_order_(ctx.params().get_string("action_order") == "code"),
         seeds_(ctx.params().get_string("seeds")),
-        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))),
-        seed_(ctx.seed()) {
+        seed_(ctx.seed()),
+        clock_(txenv::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
-    const std::vector<double> start = p.get_real_list("start");
+    const std::vector<double> start =
+        txenv::read_real_start(p, 2, "expected [POSITION, VELOCITY] or [] for the random start");
     if (!start.empty()) {
-      if (start.size() != 2) p.fail("start", "expected [POSITION, VELOCITY] or [] for the random start");
       if (start[0] < kMinPos || start[0] >= kMaxPos)
         p.fail("start", "POSITION must lie in [-1.2, 0.6) (0.6 is the terminal goal)");
       if (start[1] < -kMaxVel || start[1] > kMaxVel) p.fail("start", "VELOCITY must lie in [-0.07, 0.07]");
@@ -79,30 +84,25 @@ class MountainCar : public tx::Env {
                            "from a random state (p ~ U[-1.2, 0.6), v ~ U[-0.07, 0.07)), r = -1; "
                            "none: no seeds.")
              .one_of("book|code|none"),
-         tx::param::integer("max_steps", "1000",
-                            "Episode cap in steps (the code's MAXSTEPS; the book states none); "
-                            "reaching it truncates the episode. 0 = no cap.")
-             .range(0, 100000000),
-         tx::param::real_list("start", "[]",
-                              "Fixed start state [POSITION, VELOCITY] (POSITION in [-1.2, 0.6), "
-                              "VELOCITY in [-0.07, 0.07]) instead of the random start; "
-                              "default [] = random. [0, 0] is the code HEAD's deterministic "
-                              "start.")}};
+         txenv::max_steps_param("1000",
+                                "Episode cap in steps (the code's MAXSTEPS; the book states none); "
+                                "reaching it truncates the episode. 0 = no cap."),
+         txenv::real_start_param("Fixed start state [POSITION, VELOCITY] (POSITION in [-1.2, 0.6), "
+                                 "VELOCITY in [-0.07, 0.07]) instead of the random start; "
+                                 "default [] = random. [0, 0] is the code HEAD's deterministic "
+                                 "start.")}};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<MountainCar>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "mountain_car";
+    tx::EnvSpec s = txenv::episodic_spec("mountain_car", clock_);
     s.features = {{"POSITION", kMinPos, kMaxPos, false}, {"VELOCITY", -kMaxVel, kMaxVel, false}};
     s.actions = code_order_ ? std::vector<std::string>{"LEFT", "NONE", "RIGHT"}
                             : std::vector<std::string>{"LEFT", "RIGHT", "NONE"};
     s.reward_min = -1;
     s.reward_max = 0;
     s.discount = 0.99;  // not stated in the book; the code's default
-    s.episodic = true;
-    s.max_steps = max_steps_;
     s.action_rate_hz = 10;
     return s;
   }
@@ -116,24 +116,21 @@ class MountainCar : public tx::Env {
       car_.p = rng_.uniform(kMinPos, 0.59);
       car_.v = rng_.uniform(-kMaxVel, kMaxVel);
     }
-    steps_ = 0;
-    over_ = false;
+    clock_.start();
     write(observation);
   }
 
   tx::StepResult step(uint32_t action, double* observation) override {
-    if (over_) throw tx::StateError("mountain_car: the episode is over; call reset before stepping");
+    clock_.check_can_step("mountain_car");
     tx::StepResult r = apply(car_, push(action), rng_);
-    ++steps_;
-    if (!r.terminated && max_steps_ > 0 && steps_ >= max_steps_) r.truncated = true;
-    over_ = r.terminated || r.truncated;
+    clock_.count(r);
     write(observation);
     return r;
   }
 
   std::vector<tx::Experience> seed_experiences() override {
     if (seeds_ == "none") return {};
-    tx::Rng rng(seed_, kSeedStream);
+    tx::Rng rng = txenv::seed_rng(seed_);
     std::vector<tx::Experience> out;
     out.push_back(make_seed({0.58, 0.03}, index_of(+1), rng));
     if (seeds_ == "code") {
@@ -167,21 +164,13 @@ class MountainCar : public tx::Env {
     if (p < kMinPos && v < 0) v = 0;  // inelastic left wall
     c.p = std::clamp(p, kMinPos, kMaxPos);
     c.v = v;
-    tx::StepResult r;
-    r.terminated = c.p >= kMaxPos;
-    r.reward = r.terminated ? 0 : -1;
-    return r;
+    return txenv::goal_step(c.p >= kMaxPos, 0, -1);
   }
 
   tx::Experience make_seed(Car c, uint32_t action, tx::Rng& rng) const {
-    tx::Experience e;
-    e.state = {c.p, c.v};
-    e.action = action;
-    const tx::StepResult r = apply(c, push(action), rng);
-    e.next_state = {c.p, c.v};
-    e.reward = r.reward;
-    e.terminal = r.terminated;
-    return e;
+    return txenv::experience_through(
+        c, action, [](const Car& car) { return std::vector<double>{car.p, car.v}; },
+        [&](Car& car) { return apply(car, push(action), rng); });
   }
 
   void write(double* o) const {
@@ -191,14 +180,12 @@ class MountainCar : public tx::Env {
 
   bool stochastic_, new_velocity_, code_order_;
   std::string seeds_;
-  uint32_t max_steps_;
   uint64_t seed_;
+  txenv::EpisodeClock clock_;
   bool fixed_start_ = false;
   Car start_;
   tx::Rng rng_;
   Car car_;
-  uint32_t steps_ = 0;
-  bool over_ = false;
 };
 
 }  // namespace

@@ -12,24 +12,17 @@ namespace tr = txenv::two_room;
 
 tr::Options read_options(const tx::Context& ctx) {
   const tx::Params& p = ctx.params();
-  tr::Options o;
-  o.name = "multi_goal";
-  o.stochastic = p.get_bool("stochastic");
+  tr::Options o = tr::common_options(p, "multi_goal");
   o.multi_goal = true;
   const std::string goal = p.get_string("goal");
   o.forced_goal = goal == "random" ? -1 : goal == "g2" ? 1 : 0;
-  o.max_steps = static_cast<uint32_t>(p.get_int("max_steps"));
-  tr::read_start(p, o);
+  tr::read_start(p, o);  // after multi_goal: g2 is refused as a start too
   return o;
 }
 
-class MultiGoal : public tx::Env {
+class MultiGoal : public tr::WorldEnv<MultiGoal> {
  public:
-  explicit MultiGoal(const tx::Context& ctx)
-      : world_(read_options(ctx)), seeds_(ctx.params().get_string("seeds")) {
-    double obs[2];
-    world_.reset(ctx.seed(), obs);
-  }
+  explicit MultiGoal(const tx::Context& ctx) : WorldEnv(ctx, read_options(ctx)) {}
 
   static tx::Info info() {
     return {
@@ -60,20 +53,10 @@ class MultiGoal : public tx::Env {
          tr::max_steps_param(), tr::start_param()}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<MultiGoal>(*this); }
-  tx::EnvSpec spec() const override { return world_.spec(); }
-  void reset(uint64_t seed, double* observation) override { world_.reset(seed, observation); }
-  tx::StepResult step(uint32_t action, double* observation) override {
-    return world_.step(action, observation);
-  }
   std::vector<tx::Experience> seed_experiences() override {
-    if (seeds_ != "code") return {};
-    return {world_.goal_seed(), world_.goal2_seed(), world_.door_seed()};
+    if (seeds() != "code") return {};
+    return {world().goal_seed(), world().goal2_seed(), world().door_seed()};
   }
-
- private:
-  tr::World world_;
-  std::string seeds_;
 };
 
 }  // namespace

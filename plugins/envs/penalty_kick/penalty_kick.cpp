@@ -8,6 +8,9 @@
 #include <memory>
 #include <string>
 
+#include "../common/episode_clock.hpp"
+#include "../common/episodic_spec.hpp"
+#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -25,7 +28,7 @@ class PenaltyKick : public tx::Env {
  public:
   explicit PenaltyKick(const tx::Context& ctx)
       : fixed_ball_(ctx.params().get_real("ball_offset_mm")),
-        clock_cap_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {
+        clock_(txenv::read_max_steps(ctx.params())) {
     if (fixed_ball_ >= 0 && !reachable(fixed_ball_))
       ctx.params().fail("ball_offset_mm",
                         "the ball is only ever placed 0-34 mm or 74-130 mm left of the mark");
@@ -55,24 +58,19 @@ class PenaltyKick : public tx::Env {
                             "74-130); -1 = draw it every episode. The book's physical-robot "
                             "replay used 30.")
                 .range(-1, 130),
-            tx::param::integer("max_steps", "1000",
-                               "Episode cap in steps; reaching it truncates. 0 = no cap.")
-                .range(0, 100000000),
+            txenv::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
         }};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<PenaltyKick>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "penalty_kick";
+    tx::EnvSpec s = txenv::episodic_spec("penalty_kick", clock_);
     s.features = {{"X", 0, kXBins - 1, true}, {"FOOT-SHIFT", 0, kFootMaxMm / kFootStepMm, true}};
     s.actions = {"MOVE-IN", "MOVE-OUT", "KICK"};
     s.reward_min = -20;
     s.reward_max = 20;
     s.discount = 0.99;
-    s.episodic = true;
-    s.max_steps = clock_cap_;
     return s;
   }
 
@@ -86,13 +84,12 @@ class PenaltyKick : public tx::Env {
       ball_ = u < near ? kNearLo + u : kFarLo + (u - near);
     }
     foot_ = kFootStartMm;
-    steps_ = 0;
-    over_ = false;
+    clock_.start();
     write(observation);
   }
 
   tx::StepResult step(uint32_t action, double* observation) override {
-    if (over_) throw tx::StateError("penalty_kick: the episode is over; call reset before stepping");
+    clock_.check_can_step("penalty_kick");
     tx::StepResult r;
     if (action == KICK) {
       r.terminated = true;
@@ -104,9 +101,7 @@ class PenaltyKick : public tx::Env {
       foot_ += action == MOVE_OUT ? kFootStepMm : -kFootStepMm;
       r.reward = -1;
     }
-    ++steps_;
-    if (!r.terminated && clock_cap_ > 0 && steps_ >= clock_cap_) r.truncated = true;
-    over_ = r.terminated || r.truncated;
+    clock_.count(r);
     write(observation);
     return r;
   }
@@ -129,12 +124,10 @@ class PenaltyKick : public tx::Env {
   }
 
   double fixed_ball_;
-  uint32_t clock_cap_;
+  txenv::EpisodeClock clock_;
   tx::Rng rng_;
   double ball_ = 0;
   int foot_ = kFootStartMm;
-  uint32_t steps_ = 0;
-  bool over_ = false;
 };
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <memory>
 #include <string>
 
+#include "../common/episode_clock.hpp"
+#include "../common/episodic_spec.hpp"
+#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -34,7 +37,7 @@ class PuddleWorld : public tx::Env {
  public:
   explicit PuddleWorld(const tx::Context& ctx)
       : noise_(ctx.params().get_bool("stochastic") ? ctx.params().get_real("noise_sd") : 0.0),
-        clock_cap_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {
+        clock_(txenv::read_max_steps(ctx.params())) {
     double obs[2];
     reset(ctx.seed(), obs);
   }
@@ -61,25 +64,20 @@ class PuddleWorld : public tx::Env {
                             "Standard deviation of the per-coordinate move noise, in units of "
                             "the unit square.")
                 .range(0, 1),
-            tx::param::integer("max_steps", "1000",
-                               "Episode cap in steps; reaching it truncates. 0 = no cap.")
-                .range(0, 100000000),
+            txenv::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
         }};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<PuddleWorld>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "puddle_world";
+    tx::EnvSpec s = txenv::episodic_spec("puddle_world", clock_);
     s.features = {{"X", 0, 1, false}, {"Y", 0, 1, false}};
     s.actions = {"NORTH", "EAST", "SOUTH", "WEST"};
     // Worst case: on both segments at once (at (0.45, 0.75)), -1 - 2 * 40.
     s.reward_min = -1 - 2 * kPuddlePenalty * kPuddleRadius;
     s.reward_max = -1;
     s.discount = 0.99;
-    s.episodic = true;
-    s.max_steps = clock_cap_;
     return s;
   }
 
@@ -89,13 +87,12 @@ class PuddleWorld : public tx::Env {
       x_ = rng_.uniform();
       y_ = rng_.uniform();
     } while (x_ + y_ >= kGoalSum);
-    steps_ = 0;
-    over_ = false;
+    clock_.start();
     write(observation);
   }
 
   tx::StepResult step(uint32_t action, double* observation) override {
-    if (over_) throw tx::StateError("puddle_world: the episode is over; call reset before stepping");
+    clock_.check_can_step("puddle_world");
     double nx = x_ + kDx[action], ny = y_ + kDy[action];
     if (noise_ > 0) {
       nx += rng_.normal(0, noise_);
@@ -106,9 +103,7 @@ class PuddleWorld : public tx::Env {
     tx::StepResult r;
     r.reward = reward_at(x_, y_);
     r.terminated = x_ + y_ >= kGoalSum;
-    ++steps_;
-    if (!r.terminated && clock_cap_ > 0 && steps_ >= clock_cap_) r.truncated = true;
-    over_ = r.terminated || r.truncated;
+    clock_.count(r);
     write(observation);
     return r;
   }
@@ -129,11 +124,9 @@ class PuddleWorld : public tx::Env {
   }
 
   double noise_;
-  uint32_t clock_cap_;
+  txenv::EpisodeClock clock_;
   tx::Rng rng_;
   double x_ = 0, y_ = 0;
-  uint32_t steps_ = 0;
-  bool over_ = false;
 };
 
 }  // namespace

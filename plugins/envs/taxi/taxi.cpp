@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "../common/episodic_spec.hpp"
 #include "../common/grid.hpp"
+#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -44,7 +46,7 @@ class Taxi : public tx::Env {
         stochastic_(ctx.params().get_bool("stochastic")),
         landmark_seeds_(ctx.params().get_string("seeds") == "landmarks"),
         seed_stream_(ctx.seed()),
-        clock_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {
+        clock_(txenv::read_max_steps(ctx.params())) {
     double obs[4];
     reset(ctx.seed(), obs);
   }
@@ -82,17 +84,14 @@ class Taxi : public tx::Env {
                               "Seed experiences: 'none' (Section 6.1.2) or 'landmarks' (Section "
                               "6.4: per landmark one DROP-OFF success, +20, and one PICK-UP, -1).")
                 .one_of("none|landmarks"),
-            tx::param::integer("max_steps", "1000",
-                               "Episode cap in steps; reaching it truncates. 0 = no cap.")
-                .range(0, 100000000),
+            txenv::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
         }};
   }
 
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<Taxi>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "taxi";
+    tx::EnvSpec s = txenv::episodic_spec("taxi", clock_);
     if (book_order_) {
       s.features = {{"X", 0, 4, true}, {"Y", 0, 4, true}};
       s.actions = {"EAST", "WEST", "NORTH", "SOUTH", "PICK-UP", "DROP-OFF"};
@@ -105,8 +104,6 @@ class Taxi : public tx::Env {
     s.reward_min = -10;
     s.reward_max = 20;
     s.discount = 0.99;
-    s.episodic = true;
-    s.max_steps = clock_.cap();
     return s;
   }
 

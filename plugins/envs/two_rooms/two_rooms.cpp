@@ -11,22 +11,14 @@ namespace {
 namespace tr = txenv::two_room;
 
 tr::Options read_options(const tx::Context& ctx) {
-  const tx::Params& p = ctx.params();
-  tr::Options o;
-  o.name = "two_rooms";
-  o.stochastic = p.get_bool("stochastic");
-  o.max_steps = static_cast<uint32_t>(p.get_int("max_steps"));
-  tr::read_start(p, o);
+  tr::Options o = tr::common_options(ctx.params(), "two_rooms");
+  tr::read_start(ctx.params(), o);
   return o;
 }
 
-class TwoRooms : public tx::Env {
+class TwoRooms : public tr::WorldEnv<TwoRooms> {
  public:
-  explicit TwoRooms(const tx::Context& ctx)
-      : world_(read_options(ctx)), seeds_(ctx.params().get_string("seeds")) {
-    double obs[2];
-    world_.reset(ctx.seed(), obs);
-  }
+  explicit TwoRooms(const tx::Context& ctx) : WorldEnv(ctx, read_options(ctx)) {}
 
   static tx::Info info() {
     return {
@@ -52,20 +44,10 @@ class TwoRooms : public tx::Env {
          tr::max_steps_param(), tr::start_param()}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<TwoRooms>(*this); }
-  tx::EnvSpec spec() const override { return world_.spec(); }
-  void reset(uint64_t seed, double* observation) override { world_.reset(seed, observation); }
-  tx::StepResult step(uint32_t action, double* observation) override {
-    return world_.step(action, observation);
-  }
   std::vector<tx::Experience> seed_experiences() override {
-    if (seeds_ != "code") return {};
-    return {world_.goal_seed(), world_.door_seed()};
+    if (seeds() != "code") return {};
+    return {world().goal_seed(), world().door_seed()};
   }
-
- private:
-  tr::World world_;
-  std::string seeds_;
 };
 
 }  // namespace

@@ -12,6 +12,10 @@
 #include <thread>
 #include <vector>
 
+#include "../common/episode_clock.hpp"
+#include "../common/episodic_spec.hpp"
+#include "../common/max_steps_param.hpp"
+#include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -19,7 +23,6 @@ namespace {
 constexpr double kGravity = 9.81;
 constexpr double kMaxVel = 12.0, kMaxThrottle = 0.4, kMaxBrake = 1.0;
 constexpr double kCoastVel = 3.1;
-constexpr uint64_t kSeedStream = 0x5eed;
 enum Action : uint32_t { NO_OP = 0, ACC_UP = 1, ACC_DOWN = 2, BRAKE_UP = 3, BRAKE_DOWN = 4 };
 
 // Observed and hidden state (domains.md 1.1).
@@ -36,21 +39,20 @@ struct Config {
   bool book_order = true;  // observation: BRAKE before ACCELERATOR
   bool code_pedals = false;
   std::string seeds;
-  uint32_t max_steps = 100;
   double period_ms = 100;
   bool hold_action = true;
 };
 
 class VehicleVelocity : public tx::Env {
  public:
-  explicit VehicleVelocity(const tx::Context& ctx) : seed_(ctx.seed()) {
+  explicit VehicleVelocity(const tx::Context& ctx)
+      : seed_(ctx.seed()), clock_(txenv::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
     cfg_.targets = p.get_string("targets");
     cfg_.brake_lag = p.get_bool("brake_lag");
     cfg_.book_order = p.get_string("feature_order") == "book";
     cfg_.code_pedals = p.get_string("pedal_step") == "code";
     cfg_.seeds = p.get_string("seeds");
-    cfg_.max_steps = static_cast<uint32_t>(p.get_int("max_steps"));
     cfg_.period_ms = p.get_real("realtime_period_ms");
     cfg_.hold_action = p.get_string("realtime_hold") == "action";
     double obs[4];
@@ -64,8 +66,7 @@ class VehicleVelocity : public tx::Env {
     seed_ = o.seed_;
     rng_ = o.rng_;
     car_ = o.car_;
-    steps_ = o.steps_;
-    over_ = o.over_;
+    clock_ = o.clock_;
     latched_ = o.latched_;
     fresh_ = o.fresh_;
     tick_ = o.tick_;
@@ -131,10 +132,9 @@ class VehicleVelocity : public tx::Env {
                            "(BRAKE 0) else BRAKE ~ U{0..9}/10 (ACCELERATOR 0), the episode's "
                            "DES-VEL, true pedals at their targets, action i mod 5, one step.")
              .one_of("book|code|none"),
-         tx::param::integer("max_steps", "100",
-                            "Episode length in steps (book and code: 100 = 10 s at 10 Hz); the "
-                            "last step is truncated. 0 = endless (as the ROS nodes).")
-             .range(0, 100000000),
+         txenv::max_steps_param("100",
+                                "Episode length in steps (book and code: 100 = 10 s at 10 Hz); the "
+                                "last step is truncated. 0 = endless (as the ROS nodes)."),
          tx::param::real("realtime_period_ms", "100",
                          "Wall-clock period of the real-time mode in milliseconds (book: 10 Hz "
                          "= 100 ms). Each tick is one 0.1 s simulated step whatever the period, "
@@ -152,8 +152,7 @@ class VehicleVelocity : public tx::Env {
   std::unique_ptr<tx::Env> clone() const override { return std::make_unique<VehicleVelocity>(*this); }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "vehicle_velocity";
+    tx::EnvSpec s = txenv::episodic_spec("vehicle_velocity", clock_);
     const tx::Feature brake{"BRAKE", 0, kMaxBrake, false}, acc{"ACCELERATOR", 0, kMaxThrottle, false};
     s.features = {{"DES-VEL", 0, kMaxVel, false}, {"CURR-VEL", 0, kMaxVel, false}};
     if (cfg_.book_order) s.features.insert(s.features.end(), {brake, acc});
@@ -162,8 +161,6 @@ class VehicleVelocity : public tx::Env {
     s.reward_min = -120;  // -10 * 12, as the code reports
     s.reward_max = 0;
     s.discount = 0.95;  // Section 5.1.1
-    s.episodic = true;
-    s.max_steps = cfg_.max_steps;
     s.action_rate_hz = 1000.0 / cfg_.period_ms;
     s.has_realtime = true;
     return s;
@@ -190,8 +187,7 @@ class VehicleVelocity : public tx::Env {
     c.brake = 0;
     c.brake_rate = 0;
     car_ = c;
-    steps_ = 0;
-    over_ = false;
+    clock_.start();
     latched_ = NO_OP;
     fresh_ = false;
     write(car_, observation);
@@ -200,7 +196,7 @@ class VehicleVelocity : public tx::Env {
   tx::StepResult step(uint32_t action, double* observation) override {
     std::unique_lock<std::mutex> lock(m_);
     refuse_while_running(lock, "step");
-    if (over_) throw tx::StateError("vehicle_velocity: the episode is over; call reset before stepping");
+    clock_.check_can_step("vehicle_velocity");
     const tx::StepResult r = advance(action);
     write(car_, observation);
     return r;
@@ -213,7 +209,7 @@ class VehicleVelocity : public tx::Env {
       std::lock_guard<std::mutex> lock(m_);
       target = car_.target_vel;
     }
-    tx::Rng rng(seed_, kSeedStream);
+    tx::Rng rng = txenv::seed_rng(seed_);
     std::vector<tx::Experience> out;
     for (uint32_t i = 0; i < 25; ++i) {
       Car c;
@@ -223,15 +219,19 @@ class VehicleVelocity : public tx::Env {
       else c.brake_target = tenths(rng.uniform_int(0, 9));
       c.throttle = c.throttle_target;
       c.brake = c.brake_target;
-      tx::Experience e;
-      e.state.resize(4);
-      write(c, e.state.data());
-      e.action = i % 5;
-      e.reward = transition(c, e.action);
-      e.next_state.resize(4);
-      write(c, e.next_state.data());
-      e.terminal = false;
-      out.push_back(std::move(e));
+      const uint32_t action = i % 5;
+      out.push_back(txenv::experience_through(
+          c, action,
+          [this](const Car& x) {
+            std::vector<double> o(4);
+            write(x, o.data());
+            return o;
+          },
+          [&](Car& x) {
+            tx::StepResult r;  // never terminal
+            r.reward = transition(x, action);
+            return r;
+          }));
     }
     return out;
   }
@@ -242,7 +242,8 @@ class VehicleVelocity : public tx::Env {
     std::unique_lock<std::mutex> lock(m_);
     if (running_) throw tx::StateError("vehicle_velocity: the real-time clock is already running");
     join_finished(lock);
-    if (over_) throw tx::StateError("vehicle_velocity: the episode is over; call reset before realtime_start");
+    if (clock_.over())
+      throw tx::StateError("vehicle_velocity: the episode is over; call reset before realtime_start");
     running_ = true;
     stop_ = false;
     thread_ = std::thread([this] { clock_loop(); });
@@ -347,9 +348,7 @@ class VehicleVelocity : public tx::Env {
   tx::StepResult advance(uint32_t action) {
     tx::StepResult r;
     r.reward = transition(car_, action);
-    ++steps_;
-    r.truncated = cfg_.max_steps > 0 && steps_ >= cfg_.max_steps;
-    over_ = r.truncated;
+    clock_.count(r);  // no terminal state: only the cap ends an episode
     return r;
   }
 
@@ -388,7 +387,7 @@ class VehicleVelocity : public tx::Env {
       last_.action = action;
       write(car_, last_.obs);
       ++tick_;
-      const bool ended = over_;
+      const bool ended = clock_.over();
       if (ended) running_ = false;
       tick_cv_.notify_all();
       if (ended) break;
@@ -404,8 +403,7 @@ class VehicleVelocity : public tx::Env {
   uint64_t seed_ = 0;
   tx::Rng rng_;  // the episode's stream (the start state)
   Car car_;
-  uint32_t steps_ = 0;
-  bool over_ = false;
+  txenv::EpisodeClock clock_;
 
   // Real-time state, all guarded by m_.
   mutable std::mutex m_;
