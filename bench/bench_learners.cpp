@@ -173,6 +173,21 @@ void BM_ForestIncrementalBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_ForestIncrementalBuild)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
 
+// The same with 4000 examples: the size the forests reach in the longer
+// experiments (e.g. Cart-Pole), where the trees' split searches dominate.
+void BM_ForestIncrementalBuild4k(benchmark::State& state) {
+  const bool m5 = state.range(0) != 0;
+  const Data d = make_data(4000, m5, 7);
+  for (auto _ : state) {
+    tx::Object f = make_learner("random_forest", forest_yaml(m5));
+    const tx::LearnerRef l(f);
+    for (uint32_t i = 0; i < d.size(); ++i) l.update(d.row(i), &d.y[i], 1);
+  }
+  state.SetItemsProcessed(state.iterations() * d.size());
+  state.SetLabel(m5 ? "m5_tree members" : "c45_tree members");
+}
+BENCHMARK(BM_ForestIncrementalBuild4k)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
 // RTMBA's model learning thread copies the model before updating it (Alg. A.1 line 15).
 void BM_ForestCopy(benchmark::State& state) {
   const bool m5 = state.range(0) != 0;

@@ -52,9 +52,9 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
   struct Leaf {
     uint32_t offset = 0, count = 0;
   };
-  struct Entry {
-    double x;
-    uint32_t c;
+  struct Cat {  // a categorical candidate, scored
+    double e_a, e_b, t;
+    uint32_t n;
   };
 
   // Outputs are classes: exact values, numbered in order of first arrival.
@@ -90,21 +90,48 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
   }
 
   // Best information-gain split (§4.1) over numeric (x > v) and categorical
-  // (x = v) tests of the candidate inputs; invalid when none gains.
-  txtree::Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask) {
+  // (x = v) tests of the candidate inputs; invalid when none gains. Per
+  // input, one pass over its ordered list counts each run of equal values:
+  // at a run's end the counts so far score the numeric test there, the
+  // run's counts its categorical test. Numeric tests are considered as they
+  // come and the categorical ones after them, in value order, so the
+  // candidates, their scores and their order are those of a scan of all
+  // numeric tests followed by one of all categorical tests.
+  txtree::Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask, const txtree::Test&) {
     const uint32_t* idx = sorted[0];
     const size_t K = class_value_.size();
     auto& tot = total_.v;
     auto& left = left_.v;
+    auto& run = run_.v;
     auto& present = present_.v;
     if (tot.size() < K) tot.resize(K, 0);
     if (left.size() < K) left.resize(K, 0);
+    if (run.size() != 3 * K) run.assign(3 * K, 0);  // the parity arrays are zero between calls
     present.clear();
-    for (uint32_t r = 0; r < n; ++r)
-      if (tot[cls_[idx[r]]]++ == 0) present.push_back(cls_[idx[r]]);
+    uint32_t* const even = run.data();
+    uint32_t* const odd = even + K;
+    uint32_t* const grp = odd + K;
+    if (K <= 4 * static_cast<size_t>(n)) {
+      // Class counts by position parity, then the classes found in id order.
+      for (uint32_t r = 0; r + 1 < n; r += 2) {
+        ++even[cls_[idx[r]]];
+        ++odd[cls_[idx[r + 1]]];
+      }
+      if (n & 1) ++even[cls_[idx[n - 1]]];
+      for (uint32_t c = 0; c < K; ++c) {
+        const uint32_t t = even[c] + odd[c];
+        if (t == 0) continue;
+        tot[c] = t;
+        even[c] = odd[c] = 0;
+        present.push_back(c);
+      }
+    } else {
+      for (uint32_t r = 0; r < n; ++r)
+        if (tot[cls_[idx[r]]]++ == 0) present.push_back(cls_[idx[r]]);
+      std::sort(present.begin(), present.end());
+    }
     txtree::Split best;
-    if (present.size() >= 2) {
-      std::sort(present.begin(), present.end());  // canonical summation order
+    if (present.size() >= 2) {  // present is in id order: the canonical summation order
       const double parent = n_entropy(n, tot.data());
       const double inv_n = 1.0 / n;
       auto consider = [&](double e_a, double e_b, int32_t f, bool cat, double t, uint32_t n_true) {
@@ -112,32 +139,47 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
         if (gain > kMinGain && (!best.valid() || gain > best.score))
           best = {f, cat, t, gain, n_true};
       };
-      auto& e = entries_.v;
-      e.resize(n);
+      // A run's counts go to two arrays by position parity (consecutive
+      // increments of one class then do not wait on each other) and are
+      // summed into `grp` at its end.
+      auto& cats = cats_.v;
+      const size_t stride = p_;
       for (uint32_t f = 0; f < p_; ++f) {
         if (!mask[f]) continue;
         const uint32_t* l = sorted[f];
-        for (uint32_t r = 0; r < n; ++r) e[r] = {input(l[r])[f], cls_[l[r]]};
-        if (e.front().x == e.back().x) continue;
+        const double* xf = x_.data() + f;
+        if (xf[l[0] * stride] == xf[l[n - 1] * stride]) continue;  // one value: no test
         const int32_t fi = static_cast<int32_t>(f);
-        // x > v at every boundary between distinct values.
-        for (uint32_t r = 0; r + 1 < n; ++r) {
-          ++left[e[r].c];
-          if (e[r].x == e[r + 1].x) continue;
-          const uint32_t nl = r + 1;
-          consider(n_entropy(nl, left.data()), n_entropy_rest(n - nl, tot.data(), left.data()), fi,
-                   false, e[r].x, n - nl);
+        cats.clear();
+        // Closes the run [a, b) of value v (first) ... w (last); `last`:
+        // no numeric test after it.
+        auto close = [&](uint32_t a, uint32_t b, double v, double w, bool last) {
+          for (uint32_t c : present) {
+            grp[c] = even[c] + odd[c];
+            even[c] = odd[c] = 0;
+            left[c] += grp[c];
+          }
+          if (!last)  // x > w at the boundary after the run
+            consider(n_entropy(b, left.data()), n_entropy_rest(n - b, tot.data(), left.data()), fi,
+                     false, w, n - b);
+          cats.push_back({n_entropy(b - a, grp), n_entropy_rest(n - (b - a), tot.data(), grp), v, b - a});
+        };
+        uint32_t a = 0;
+        double v = xf[l[0] * stride], w = v;
+        for (uint32_t r = 0; r < n; ++r) {
+          const uint32_t k = l[r];
+          const double x = xf[k * stride];
+          if (x != v) {
+            close(a, r, v, w, false);
+            a = r;
+            v = x;
+          }
+          w = x;
+          ++((r & 1) ? odd : even)[cls_[k]];
         }
+        close(a, n, v, w, true);
         for (uint32_t c : present) left[c] = 0;
-        // x = v for every distinct value.
-        for (uint32_t a = 0; a < n;) {
-          uint32_t b = a;
-          while (b < n && e[b].x == e[a].x) ++left[e[b++].c];
-          consider(n_entropy(b - a, left.data()), n_entropy_rest(n - (b - a), tot.data(), left.data()),
-                   fi, true, e[a].x, b - a);
-          for (uint32_t c : present) left[c] = 0;
-          a = b;
-        }
+        for (const Cat& c : cats) consider(c.e_a, c.e_b, fi, true, c.t, c.n);  // x = v
       }
     }
     for (uint32_t c : present) tot[c] = 0;
@@ -189,8 +231,8 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
   std::vector<tx_outcome> outcomes_;
   std::vector<double> cum_;
   // Working memory (kept zeroed between uses).
-  txtree::Scratch<uint32_t> total_, left_, present_;
-  txtree::Scratch<Entry> entries_;
+  txtree::Scratch<uint32_t> total_, left_, run_, present_;
+  txtree::Scratch<Cat> cats_;
 };
 
 txtree::Settings settings_from(const tx::Context& ctx) {

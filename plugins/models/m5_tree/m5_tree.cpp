@@ -46,6 +46,7 @@ struct FitScratch {
   Eigen::VectorXd ybuf;
   Eigen::MatrixXd a;
   Eigen::VectorXd b, beta;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
   std::vector<uint32_t> cols;
   std::vector<double> mu, sd;
   FitScratch() = default;
@@ -73,6 +74,9 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
   struct Entry {
     double x, y;
   };
+  struct Sums {
+    double s1, s2;
+  };
 
   void on_add(uint32_t) {}
 
@@ -82,8 +86,30 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
 
   // Best standard-deviation-reduction split (§4.1.1, M5) over numeric and
   // categorical tests of the candidate inputs. Sums run over the examples
-  // ordered by (value, example index), a canonical order.
-  txtree::Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask) {
+  // ordered by (value, example index), a canonical order; the scan keeps the
+  // first candidate of the largest sdr above the floor.
+  //
+  // Exact shortcuts (the chosen split and its score are bit-identical to
+  // scoring every candidate in order):
+  //   * `beaten` proves cheaply (multiplications only) that a candidate's
+  //     sdr, as sdr_of() would round it, is <= a threshold; such candidates
+  //     are not scored. The threshold is the larger of (a) the best so far
+  //     (or the floor), which a later candidate must exceed to replace it,
+  //     and (b) `below`, a number strictly below the sdr of some candidate
+  //     already scored out of order (a probe): then the first candidate of
+  //     the largest sdr is never skipped, so the in-order scan of the rest
+  //     still ends on it. Probes: `hint` (the node's split before this
+  //     example, usually the best again) and a few evenly spaced numeric
+  //     tests per input; they give a good threshold before the scan climbs
+  //     to the peak.
+  //   * An input whose sd_all does not exceed the threshold is skipped: no
+  //     candidate's sdr exceeds sd_all.
+  //   * The categorical test of the smallest value has the false branch of
+  //     the numeric test at the first boundary as its true branch, with the
+  //     same sums formed in the same order: the same sdr, considered later,
+  //     so it never replaces the best.
+  // Every scored candidate gets exactly the arithmetic it always got.
+  txtree::Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask, const txtree::Test& hint) {
     const uint32_t* idx = sorted[0];
     double ymin = y_[idx[0]], ymax = ymin;
     for (uint32_t r = 1; r < n; ++r) {
@@ -93,39 +119,255 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
     txtree::Split best;
     if (ymin == ymax) return best;
     const double shift = 0.5 * (ymin + ymax), floor_sdr = kMinSdr * (ymax - ymin);
+    const double ylo = ymin - shift, yhi = ymax - shift;  // every shifted output is in [ylo, yhi]
     const double dn = n;
-    auto& e = entries_.v;
-    e.resize(n);
+    double below = -kInf;
+    auto probe = [&](double v) {
+      if (v == v) below = std::max(below, std::nextafter(v, -kInf));
+    };
+    // Input f's (value, shifted output) in list order, and prefix sums:
+    // pre[r] holds the sums of e[0..r], formed as the in-order scan forms
+    // them (the last ones are the totals). False if f has one value.
+    auto gather = [&](uint32_t f, Entry* e, Sums* pre) {
+      const uint32_t* l = sorted[f];
+      if (input(l[0])[f] == input(l[n - 1])[f]) return false;  // no test
+      double s1 = 0, s2 = 0;
+      for (uint32_t r = 0; r < n; ++r) {
+        const uint32_t k = l[r];
+        const double y = y_[k] - shift;
+        e[r] = {input(k)[f], y};
+        s1 += y, s2 += y * y;
+        pre[r] = {s1, s2};
+      }
+      return true;
+    };
+    auto& ebuf = entries_.v;
+    auto& pbuf = prefix_.v;
+    ebuf.resize(2 * static_cast<size_t>(n));
+    pbuf.resize(2 * static_cast<size_t>(n));
+    // The hinted input first, into the second halves of the buffers.
+    const uint32_t hf = hint.valid() && mask[hint.feature] ? static_cast<uint32_t>(hint.feature) : p_;
+    const bool hint_varies = hf < p_ && gather(hf, ebuf.data() + n, pbuf.data() + n);
+    if (hint_varies) {
+      const Entry* e = ebuf.data() + n;
+      const Sums* pre = pbuf.data() + n;
+      const double s1 = pre[n - 1].s1, s2 = pre[n - 1].s2, sd_all = sd_of(dn, s1, s2);
+      const double t = hint.threshold;
+      // The first example whose value is not below t (numeric: above t).
+      const uint32_t r = static_cast<uint32_t>(
+          hint.categorical ? std::lower_bound(e, e + n, t, [](const Entry& a, double v) { return a.x < v; }) - e
+                           : std::upper_bound(e, e + n, t, [](double v, const Entry& a) { return v < a.x; }) - e);
+      if (!hint.categorical && r > 0 && r < n) {  // x > e[r - 1].x
+        probe(sdr_of(dn, sd_all, s1, s2, r, pre[r - 1].s1, pre[r - 1].s2));
+      } else if (hint.categorical && r > 0 && r < n && e[r].x == t) {  // x = t, not the first value
+        uint32_t b = r;
+        double r1 = 0, r2 = 0;
+        while (b < n && e[b].x == e[r].x) r1 += e[b].y, r2 += e[b].y * e[b].y, ++b;
+        probe(sdr_of(dn, sd_all, s1, s2, b - r, r1, r2));
+      }
+    }
     for (uint32_t f = 0; f < p_; ++f) {
       if (!mask[f]) continue;
-      const uint32_t* l = sorted[f];
-      for (uint32_t r = 0; r < n; ++r) e[r] = {input(l[r])[f], y_[l[r]] - shift};
-      if (e.front().x == e.back().x) continue;
-      double s1 = 0, s2 = 0;
-      for (const Entry& t : e) s1 += t.y, s2 += t.y * t.y;
+      Entry* e = ebuf.data();
+      Sums* pre = pbuf.data();
+      if (f == hf) {
+        if (!hint_varies) continue;
+        e += n;
+        pre += n;
+      } else if (!gather(f, e, pre)) {
+        continue;
+      }
+      const double s1 = pre[n - 1].s1, s2 = pre[n - 1].s2;
       const double sd_all = sd_of(dn, s1, s2);
+      if (n >= kProbeMin) {
+        for (uint32_t j = 1; j <= kProbes; ++j) {
+          const uint32_t r = static_cast<uint32_t>(static_cast<uint64_t>(n - 1) * j / (kProbes + 1));
+          if (e[r].x == e[r + 1].x) continue;  // not a candidate
+          probe(sdr_of(dn, sd_all, s1, s2, r + 1, pre[r].s1, pre[r].s2));
+        }
+      }
+      double thr = std::max(below, best.valid() ? best.score : floor_sdr);
+      if (!(sd_all > thr)) continue;
+      double cut = beaten_cut(dn, sd_all, thr);
       const int32_t fi = static_cast<int32_t>(f);
       auto consider = [&](double na, double a1, double a2, bool cat, double t, uint32_t n_true) {
-        const double nb = dn - na;
-        const double sdr = sd_all - (na * sd_of(na, a1, a2) + nb * sd_of(nb, s1 - a1, s2 - a2)) / dn;
-        if (sdr > floor_sdr && (!best.valid() || sdr > best.score)) best = {fi, cat, t, sdr, n_true};
+        const double sdr = sdr_of(dn, sd_all, s1, s2, na, a1, a2);
+        if (sdr > floor_sdr && (!best.valid() || sdr > best.score)) {
+          best = {fi, cat, t, sdr, n_true};
+          if (sdr > thr) {
+            thr = sdr;
+            cut = beaten_cut(dn, sd_all, thr);
+          }
+        }
       };
-      double a1 = 0, a2 = 0;
-      for (uint32_t r = 0; r + 1 < n; ++r) {  // x > v
-        a1 += e[r].y;
-        a2 += e[r].y * e[r].y;
-        if (e[r].x == e[r + 1].x) continue;
-        consider(r + 1, a1, a2, false, e[r].x, n - (r + 1));  // the prefix is the false branch
+      // x > v, the prefix being the false branch; the boundaries after
+      // e[r0 .. r1) at once when block_beaten() rules them all out.
+      const double mag = 4 * dn * s2 + 2 * s1 * s1;
+      auto block = [&](uint32_t r0, uint32_t r1) {
+        return r1 - r0 > 1 && block_beaten(cut, mag, r0 + 1, pre[r0].s1, pre[r0].s2, dn - r1,
+                                           s1 - pre[r1 - 1].s1, s2 - pre[r1 - 1].s2);
+      };
+      for (uint32_t r0 = 0; r0 + 1 < n; r0 += kBlock) {
+        const uint32_t r1 = std::min(r0 + kBlock, n - 1);
+        if (block(r0, r1)) continue;
+        for (uint32_t q0 = r0; q0 < r1; q0 += kSubBlock) {
+          const uint32_t q1 = std::min(q0 + kSubBlock, r1);
+          if (block(q0, q1)) continue;
+          for (uint32_t r = q0; r < q1; ++r) {
+            if (e[r].x == e[r + 1].x) continue;
+            const double na = r + 1, a1 = pre[r].s1, a2 = pre[r].s2;
+            if (beaten(cut, na, a1, a2, dn - na, s1 - a1, s2 - a2)) continue;
+            consider(na, a1, a2, false, e[r].x, n - (r + 1));
+          }
+        }
       }
-      for (uint32_t a = 0; a < n;) {  // x = v
-        uint32_t b = a;
-        double r1 = 0, r2 = 0;
-        while (b < n && e[b].x == e[a].x) r1 += e[b].y, r2 += e[b].y * e[b].y, ++b;
-        consider(b - a, r1, r2, true, e[a].x, b - a);
-        a = b;
+      // x = v, from the second value on (the first one's test is never
+      // chosen, see above); kSingles values held by one example each at
+      // once when singles_beaten() rules them all out.
+      uint32_t a = 1;
+      while (e[a].x == e[0].x) ++a;  // some value differs
+      // Often every value held by one example is ruled out at once (their
+      // outputs lie in [ylo, yhi]); only the others are then visited.
+      const bool singles_out = singles_beaten(cut, dn, s1, s2, ylo, yhi);
+      while (a < n) {
+        if (singles_out) {
+          while (a + 1 < n && e[a].x != e[a + 1].x) ++a;  // e[a] is alone
+          if (a + 1 >= n) break;                          // the last one, alone
+        }
+        const uint32_t len = std::min(kSingles, n - a);
+        uint32_t m = 0;
+        double lo = e[a].y, hi = lo;
+        while (m < len && (a + m + 1 == n || e[a + m].x != e[a + m + 1].x)) {
+          lo = std::min(lo, e[a + m].y);
+          hi = std::max(hi, e[a + m].y);
+          ++m;
+        }
+        if (m == len && singles_beaten(cut, dn, s1, s2, lo, hi)) {
+          a += len;
+          continue;
+        }
+        for (const uint32_t stop = a + std::max(m, 1u); a < stop;) {  // one value at a time
+          uint32_t b = a;
+          double r1 = 0, r2 = 0;
+          while (b < n && e[b].x == e[a].x) r1 += e[b].y, r2 += e[b].y * e[b].y, ++b;
+          // The rest alone often rules the test out (a single example's
+          // side has no deviation).
+          const double na = b - a, nb = dn - na, b1 = s1 - r1, b2 = s2 - r2;
+          if (!(lower_x(nb, b1, b2) >= cut) && !beaten(cut, na, r1, r2, nb, b1, b2))
+            consider(na, r1, r2, true, e[a].x, b - a);
+          a = b;
+        }
       }
     }
     return best;
+  }
+
+  // The score of a split whose first side has na examples and sums a1, a2.
+  static double sdr_of(double dn, double sd_all, double s1, double s2, double na, double a1, double a2) {
+    const double nb = dn - na;
+    return sd_all - (na * sd_of(na, a1, a2) + nb * sd_of(nb, s1 - a1, s2 - a2)) / dn;
+  }
+  static constexpr uint32_t kProbes = 7, kProbeMin = 32, kBlock = 32, kSubBlock = 8, kSingles = 16;
+
+  // The skip test. For one side of a split with count m and sums t1, t2,
+  // consider() computes m * sd_of(m, t1, t2) = sqrt(X) up to rounding, with
+  // X = m^2 * max(0, (t2 - t1^2/m)/m) as rounded there. lower_x() is a lower
+  // bound of X: m*t2 - t1^2 less kSlack * (|m*t2| + t1^2) and kTiny, far more
+  // than the rounding that separates the two (a few relative errors of 2^-53
+  // of those magnitudes, and absolute errors below 1e-320 where a result is
+  // subnormal). The rounded sdr is <= thr whenever sqrt(Xa) + sqrt(Xb) >= R,
+  // R = dn * (sd_all - thr) / (1 - 2^-53)^4: then sd_all - sdr's rounded
+  // divisor is at least sd_all - thr. beaten_cut() bounds R^2 from above
+  // (each rounding pushed up by 1 + kSlack, plus kTiny), and beaten() checks
+  // sqrt(xa) + sqrt(xb) >= sqrt(cut), i.e. xa + xb + 2 sqrt(xa xb) >= cut,
+  // each rounding pushed the safe way: either xa + xb reaches cut alone or
+  // 4 xa xb >= (cut - xa - xb)^2. NaNs and overflows answer false (the
+  // candidate is evaluated).
+  static constexpr double kSlack = 1.0 / (1ull << 40);  // ~9.1e-13; 1 +- kSlack are exact
+  static constexpr double kTiny = 1e-300;
+  static double lower_x(double m, double t1, double t2) { return lower_pq(m * t2, t1 * t1); }
+  static double lower_pq(double p, double q) {
+    const double lo = ((p - q) - kSlack * (std::fabs(p) + q)) - kTiny;
+    return lo > 0 ? lo : 0.0;
+  }
+  static double beaten_cut(double dn, double sd_all, double thr) {
+    const double r = (dn * (sd_all - thr)) * (1 + kSlack);
+    return (r * r) * (1 + kSlack) + kTiny;
+  }
+  static bool beaten(double cut, double na, double a1, double a2, double nb, double b1, double b2) {
+    return beaten_x(cut, lower_x(na, a1, a2), lower_x(nb, b1, b2));
+  }
+  // The same for every numeric test after e[r0 .. r1), r1 - r0 <= 64, from
+  // the first test's false branch (na0, a1, a2) and the last one's true
+  // branch (nb1, b1, b2). In exact arithmetic a side's X only grows as it
+  // gains examples, so the false branch's X is smallest at the first test
+  // and the true branch's at the last. The sums are rounded, so each step
+  // may break that by at most 2.3 * 2^-53 * mag, mag = 4 n s2 + 2 s1^2
+  // (mag bounds n t2 + t1^2 on either side, |a1|^2 <= (1 + 3 n 2^-53) n s2
+  // by Cauchy-Schwarz); with the conversions to X, a block of 64 loses less
+  // than 160 * 2^-53 * mag, and kSlack * mag is 50 times that.
+  static bool block_beaten(double cut, double mag, double na0, double a1, double a2, double nb1,
+                           double b1, double b2) {
+    const double slack = kSlack * mag + kTiny;
+    const double xa = (na0 * a2 - a1 * a1) - slack, xb = (nb1 * b2 - b1 * b1) - slack;
+    return beaten_x(cut, xa > 0 ? xa : 0.0, xb > 0 ? xb : 0.0);
+  }
+  // The same for the categorical tests of values held by one example each,
+  // with outputs (shifted) in [ylo, yhi]: the test's side is that example
+  // (sums y, y^2 as rounded from 0), the rest has nb = dn - 1, b1 = s1 - y
+  // and b2 = s2 - y^2 >= 0 (s2 sums y^2 among non-negative terms). Its
+  // lower_pq() of the extremes bounds every such test's Xb; sqrt(Xb) alone
+  // reaching sqrt(cut) suffices.
+  static bool singles_beaten(double cut, double dn, double s1, double s2, double ylo, double yhi) {
+    const double q = std::max(ylo * ylo, yhi * yhi);
+    const double bl = s1 - yhi, bh = s1 - ylo;
+    return lower_pq((dn - 1) * (s2 - q), std::max(bl * bl, bh * bh)) >= cut;
+  }
+  static bool beaten_x(double cut, double xa, double xb) {
+    const double w = cut - (xa + xb) * (1 - kSlack);
+    if (w <= 0) return true;
+    const double wh = w * (1 + kSlack);
+    const double rhs = (wh * wh) * (1 + kSlack) + kTiny;
+    return rhs < kInf && (4 * xa * xb) * (1 - kSlack) >= rhs;
+  }
+
+  // out[c] = the sum of input cols[c] over the examples ex[0, n), in that
+  // order, and returns the sum of their outputs, likewise: one running sum
+  // each, kept in registers for few columns.
+  double column_sums(const uint32_t* ex, uint32_t n, const uint32_t* cols, size_t q, double* out) const {
+    switch (q) {
+      case 0: return column_sums_fixed<0>(ex, n, cols, out);
+      case 1: return column_sums_fixed<1>(ex, n, cols, out);
+      case 2: return column_sums_fixed<2>(ex, n, cols, out);
+      case 3: return column_sums_fixed<3>(ex, n, cols, out);
+      case 4: return column_sums_fixed<4>(ex, n, cols, out);
+      case 5: return column_sums_fixed<5>(ex, n, cols, out);
+      case 6: return column_sums_fixed<6>(ex, n, cols, out);
+      case 7: return column_sums_fixed<7>(ex, n, cols, out);
+      case 8: return column_sums_fixed<8>(ex, n, cols, out);
+      default: {
+        double sy = 0;
+        for (size_t c = 0; c < q; ++c) out[c] = 0;
+        for (uint32_t r = 0; r < n; ++r) {
+          sy += y_[ex[r]];
+          for (size_t c = 0; c < q; ++c) out[c] += input(ex[r])[cols[c]];
+        }
+        return sy;
+      }
+    }
+  }
+  template <size_t Q>
+  double column_sums_fixed(const uint32_t* ex, uint32_t n, const uint32_t* cols, double* out) const {
+    double sy = 0, acc[Q + 1] = {};
+    uint32_t at[Q + 1] = {};
+    for (size_t c = 0; c < Q; ++c) at[c] = cols[c];
+    for (uint32_t r = 0; r < n; ++r) {
+      sy += y_[ex[r]];
+      const double* x = input(ex[r]);
+      for (size_t c = 0; c < Q; ++c) acc[c] += x[at[c]];
+    }
+    for (size_t c = 0; c < Q; ++c) out[c] = acc[c];
+    return sy;
   }
 
   // Least squares on standardised inputs with a small ridge, over the node's
@@ -145,17 +387,15 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
       for (uint32_t r = nd.begin + 1; r < nd.end && !varies; ++r) varies = input(perm_[r])[j] != v0;
       if (varies) s.cols.push_back(j);
     }
-    double ybar = 0;
-    for (uint32_t r = nd.begin; r < nd.end; ++r) ybar += y_[perm_[r]];
+    const Eigen::Index q = static_cast<Eigen::Index>(s.cols.size());
+    // The output's and the inputs' sums, each in range order.
+    s.mu.assign(s.cols.size(), 0.0);
+    s.sd.assign(s.cols.size(), 0.0);
+    double ybar = column_sums(perm_.data() + nd.begin, n, s.cols.data(), s.cols.size(), s.mu.data());
     ybar /= dn;
     std::fill(w, w + p_ + 1, 0.0);
     w[0] = ybar;
-    const Eigen::Index q = static_cast<Eigen::Index>(s.cols.size());
     if (q > 0) {
-      s.mu.assign(s.cols.size(), 0.0);
-      s.sd.assign(s.cols.size(), 0.0);
-      for (uint32_t r = nd.begin; r < nd.end; ++r)
-        for (Eigen::Index c = 0; c < q; ++c) s.mu[c] += input(perm_[r])[s.cols[c]];
       for (auto& m : s.mu) m /= dn;
       if (s.zbuf.size() < static_cast<size_t>(n) * q) s.zbuf.resize(static_cast<size_t>(n) * q);
       if (s.ybuf.size() < n) s.ybuf.resize(n);
@@ -175,18 +415,22 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
       s.a.diagonal().array() += opt_.ridge;
       s.b.noalias() = z.transpose() * y;
       s.b /= dn;
-      s.beta = s.a.ldlt().solve(s.b);
+      s.ldlt.compute(s.a);  // a reused LDLT object: the same factorisation, no allocation
+      s.beta = s.ldlt.solve(s.b);
       for (Eigen::Index c = 0; c < q; ++c) {
         const double wc = s.beta(c) / s.sd[c];
         w[s.cols[c] + 1] = wc;
         w[0] -= wc * s.mu[c];
       }
     }
+    // The other weights are 0: adding their products (+-0, the inputs are
+    // finite) could only change the sign of a zero prediction, which
+    // |y - pr| does not see.
     double mae = 0, ymin = y_[perm_[nd.begin]], ymax = ymin;
     for (uint32_t r = nd.begin; r < nd.end; ++r) {
       const double* x = input(perm_[r]);
       double pr = w[0];
-      for (uint32_t j = 0; j < p_; ++j) pr += w[j + 1] * x[j];
+      for (const uint32_t j : s.cols) pr += w[j + 1] * x[j];
       const double y = y_[perm_[r]];
       mae += std::fabs(y - pr);
       ymin = std::min(ymin, y);
@@ -276,6 +520,7 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
   txtree::Scratch<double> fresh_coef_, next_hot_;
   txtree::Scratch<uint32_t> model_of_;
   txtree::Scratch<Entry> entries_;
+  txtree::Scratch<Sums> prefix_;
   txtree::Scratch<uint64_t> refs_;
   FitScratch fit_;
 };

@@ -132,8 +132,10 @@ inline void check_finite(const double* in, const double* out, uint32_t count, ui
 // CRTP base. Derived provides:
 //   using Extra = ...;                         per-node payload (POD)
 //   void on_add(uint32_t k);                   example k was appended
-//   Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask);
-//       sorted[j] lists the node's n examples ordered by (input j, index)
+//   Split find(const uint32_t* const* sorted, uint32_t n, const uint8_t* mask, const Test& hint);
+//       sorted[j] lists the node's n examples ordered by (input j, index);
+//       hint: the split this node position had before (or no test), which
+//       may only speed the search up: the result must not depend on it
 //   void finalize();                           rebuild query arrays; may read `dirty`
 template <class Derived, class Extra>
 class TreeBase {
@@ -259,10 +261,10 @@ class TreeBase {
     return m.data();
   }
 
-  Split evaluate(const uint32_t* const* sorted, uint32_t n, uint32_t depth, uint64_t key) {
+  Split evaluate(const uint32_t* const* sorted, uint32_t n, uint32_t depth, uint64_t key, const Test& hint) {
     if (p_ == 0 || n < 2 || n < settings_.min_examples_to_split) return {};
     if (settings_.max_depth > 0 && depth >= settings_.max_depth) return {};
-    return self().find(sorted, n, draw_mask(key));
+    return self().find(sorted, n, draw_mask(key), hint);
   }
 
   void rebuild_all() {
@@ -295,21 +297,30 @@ class TreeBase {
     for (;;) {
       Node& cur = nodes_[i];
       const uint32_t n = cur.count() + 1;
-      const Split best = evaluate(lists.data(), n, cur.depth, cur.key);
+      const Split best = evaluate(lists.data(), n, cur.depth, cur.key, cur.split);
       cur.dirty = true;
       if (!cur.leaf() && best.valid() && same_partition(cur, best, xk)) {
         cur.split.threshold = best.threshold;
         const bool side = cur.split.test(xk);
         const uint32_t child = side ? cur.right : i + 1;
-        // The child's ordered lists: this node's, filtered by its test.
+        // The child's ordered lists: this node's, filtered by its test. The
+        // test is applied once per example (its range plus k), then read
+        // from `goes` for every list.
         const uint32_t m = nodes_[child].count() + 1;
+        uint8_t* goes = mark(cur.split, cur.begin, cur.end, side);
+        goes[k] = 1;
         auto& buf = level_[level & 1].v;
-        buf.resize(static_cast<size_t>(m) * p_);
+        buf.resize(static_cast<size_t>(m) * p_ + 1);  // +1: the filter's last store may be a spare one
         for (uint32_t j = 0; j < p_; ++j) {
           uint32_t* w = buf.data() + static_cast<size_t>(j) * m;
-          for (uint32_t r = 0; r < n; ++r)
-            if (cur.split.test(input(lists[j][r])) == side) *w++ = lists[j][r];
-          lists[j] = buf.data() + static_cast<size_t>(j) * m;
+          const uint32_t* l = lists[j];
+          uint32_t c = 0;
+          for (uint32_t r = 0; r < n; ++r) {
+            const uint32_t e = l[r];
+            w[c] = e;
+            c += goes[e];
+          }
+          lists[j] = w;
         }
         ++level;
         i = child;
@@ -349,6 +360,40 @@ class TreeBase {
     }
   }
 
+  // goes[e] = (test(e) == side) for the examples in perm_[begin, end); the
+  // other entries are stale.
+  uint8_t* mark(const Test& t, uint32_t begin, uint32_t end, bool side) {
+    auto& g = goes_.v;
+    if (g.size() < num_examples()) g.resize(num_examples());
+    const uint32_t* ex = perm_.data();
+    const double* x = x_.data() + t.feature;
+    const size_t p = p_;
+    const double v = t.threshold;
+    if (t.categorical) {
+      for (uint32_t r = begin; r < end; ++r) g[ex[r]] = (x[ex[r] * p] == v) == side;
+    } else {
+      for (uint32_t r = begin; r < end; ++r) g[ex[r]] = (x[ex[r] * p] > v) == side;
+    }
+    return g.data();
+  }
+
+  // Moves the entries e of l[0, n) with goes[e] == 0 to the front and the
+  // others after them, both in their order; returns how many went first.
+  // `spare` holds n + 1 entries.
+  static uint32_t stable_partition(uint32_t* l, uint32_t n, const uint8_t* goes, uint32_t* spare) {
+    uint32_t f = 0, t = 0;
+    for (uint32_t r = 0; r < n; ++r) {
+      const uint32_t e = l[r];
+      const uint32_t g = goes[e];
+      l[f] = e;  // f <= r: overwrites an entry already read
+      spare[t] = e;
+      f += 1 - g;
+      t += g;
+    }
+    std::copy(spare, spare + t, l + f);
+    return f;
+  }
+
   // Rebuilds the subtree at node x from its examples, given ordered per
   // input in `sorted`; `first`, when given, is x's already evaluated split.
   void build_subtree(uint32_t x, const Split* first, const uint32_t* const* sorted) {
@@ -367,7 +412,9 @@ class TreeBase {
     fresh.clear();
     auto& stack = stack_.v;
     stack.clear();
-    stack.push_back({top.begin, top.end, top.depth, top.key, -1});
+    // `old`: the node at the same position in the subtree being replaced
+    // (still in nodes_ until splice), whose split is the hint.
+    stack.push_back({top.begin, top.end, top.depth, top.key, -1, static_cast<int64_t>(x)});
     bool use_first = first != nullptr;
     auto& part = part_.v;
     while (!stack.empty()) {
@@ -385,7 +432,7 @@ class TreeBase {
       const size_t rel = it.begin - top.begin;
       if (!use_first) {
         for (uint32_t j = 0; j < p_; ++j) lists[j] = work.data() + static_cast<size_t>(j) * nx + rel;
-        nd.split = evaluate(lists.data(), n, it.depth, it.key);
+        nd.split = evaluate(lists.data(), n, it.depth, it.key, it.old >= 0 ? nodes_[it.old].split : Test{});
       } else {
         nd.split = *first;
       }
@@ -394,27 +441,17 @@ class TreeBase {
       fresh.push_back(nd);
       if (!nd.split.valid()) continue;
       // Stable partition: false branch first, both halves stay index-sorted.
-      part.clear();
-      uint32_t w = it.begin;
-      for (uint32_t r = it.begin; r < it.end; ++r) {
-        const uint32_t e = perm_[r];
-        if (nd.split.test(input(e))) part.push_back(e);
-        else perm_[w++] = e;
-      }
-      std::copy(part.begin(), part.end(), perm_.begin() + w);
-      const uint32_t mid = w;
-      for (uint32_t j = 0; j < p_; ++j) {  // the same stable partition per input
-        uint32_t* l = work.data() + static_cast<size_t>(j) * nx + rel;
-        part.clear();
-        uint32_t wl = 0;
-        for (uint32_t r = 0; r < n; ++r) {
-          if (nd.split.test(input(l[r]))) part.push_back(l[r]);
-          else l[wl++] = l[r];
-        }
-        std::copy(part.begin(), part.end(), l + wl);
-      }
-      stack.push_back({mid, it.end, it.depth + 1, child_key(it.key, true), me});
-      stack.push_back({it.begin, mid, it.depth + 1, child_key(it.key, false), -1});
+      // The test is applied once per example, then read from `goes`.
+      const uint8_t* goes = mark(nd.split, it.begin, it.end, true);
+      part.resize(n + 1);  // +1: each loop's last store may be a spare one
+      const uint32_t mid = it.begin + stable_partition(perm_.data() + it.begin, n, goes, part.data());
+      for (uint32_t j = 0; j < p_; ++j)  // the same stable partition per input
+        stable_partition(work.data() + static_cast<size_t>(j) * nx + rel, n, goes, part.data());
+      const bool had = it.old >= 0 && !nodes_[it.old].leaf();
+      const int64_t old_true = had ? static_cast<int64_t>(nodes_[it.old].right) : -1;
+      const int64_t old_false = had ? it.old + 1 : -1;
+      stack.push_back({mid, it.end, it.depth + 1, child_key(it.key, true), me, old_true});
+      stack.push_back({it.begin, mid, it.depth + 1, child_key(it.key, false), -1, old_false});
     }
     for (size_t r = fresh.size(); r-- > 0;)
       fresh[r].end_index = fresh[r].leaf() ? static_cast<uint32_t>(r + 1) : fresh[fresh[r].right].end_index;
@@ -451,6 +488,7 @@ class TreeBase {
     uint32_t begin, end, depth;
     uint64_t key;
     int64_t parent;  // fresh index whose true branch this is, or -1
+    int64_t old;     // nodes_ index of the replaced node at this position, or -1
   };
   struct QueryItem {
     uint32_t node;
@@ -459,7 +497,7 @@ class TreeBase {
   Scratch<uint32_t> part_, work_;
   Scratch<uint32_t> level_[2];
   Scratch<const uint32_t*> lists_, node_lists_;
-  Scratch<uint8_t> mask_;
+  Scratch<uint8_t> mask_, goes_;
   Scratch<Node> fresh_;
   Scratch<BuildItem> stack_;
   Scratch<QueryItem> qstack_;
