@@ -142,6 +142,21 @@ TEST_F(Book, EveryFigureFileIsValidAndComposes) {
   EXPECT_GE(n, 4u);
 }
 
+// The files docs/results.md and docs/performance.md quote must keep composing
+// as the plugins change.
+TEST_F(Book, EveryEvidenceFileIsValidAndComposes) {
+  size_t n = 0;
+  for (const char* folder : {"texplore", "performance"}) {
+    for (const auto& e : fs::directory_iterator(fs::path(TEXPLORE_SOURCE_DIR) / "experiments" / folder)) {
+      if (e.path().extension() != ".yaml") continue;
+      ++n;
+      const CliRun r = cli("check " + e.path().string());
+      EXPECT_EQ(r.status, 0) << e.path() << "\n" << r.output;
+    }
+  }
+  EXPECT_GE(n, 6u);
+}
+
 TEST_F(Book, ReproduceListsFiguresAndRunsOneEndToEnd) {
   const CliRun list = cli("reproduce --list");
   ASSERT_EQ(list.status, 0) << list.output;
