@@ -235,16 +235,6 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
   txtree::Scratch<Cat> cats_;
 };
 
-txtree::Settings settings_from(const tx::Context& ctx) {
-  const tx::Params& p = ctx.params();
-  txtree::Settings s;
-  s.feature_drop = p.get_real("feature_drop");
-  s.min_examples_to_split = static_cast<uint32_t>(p.get_int("min_examples_to_split"));
-  s.max_depth = static_cast<uint32_t>(p.get_int("max_depth"));
-  s.seed = ctx.seed();
-  return s;
-}
-
 class C45Tree final : public tx::Learner {
  public:
   static tx::Info info() {
@@ -277,15 +267,12 @@ class C45Tree final : public tx::Learner {
                            "two examples disagree, so leaves refine down to single states (§4.1) "
                            "[CHOICE]. Count of examples.")
             .at_least(2),
-        tx::param::integer("max_depth", "0",
-                           "Deepest level that may still split (the root is level 0); 0 = no limit. "
-                           "Count of levels.")
-            .at_least(0),
+        txtree::max_depth_param(),
     };
     return i;
   }
 
-  explicit C45Tree(const tx::Context& ctx) : core_(ctx.num_inputs(), settings_from(ctx)) {}
+  explicit C45Tree(const tx::Context& ctx) : core_(ctx.num_inputs(), txtree::settings_from(ctx)) {}
 
   std::unique_ptr<tx::Learner> clone() const override { return std::make_unique<C45Tree>(*this); }
   void update(const double* inputs, const double* outputs, uint32_t count) override {

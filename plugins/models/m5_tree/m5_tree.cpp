@@ -528,10 +528,7 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
 M5Options options_from(const tx::Context& ctx) {
   const tx::Params& p = ctx.params();
   M5Options o;
-  o.tree.feature_drop = p.get_real("feature_drop");
-  o.tree.min_examples_to_split = static_cast<uint32_t>(p.get_int("min_examples_to_split"));
-  o.tree.max_depth = static_cast<uint32_t>(p.get_int("max_depth"));
-  o.tree.seed = ctx.seed();
+  o.tree = txtree::settings_from(ctx);
   o.ridge = p.get_real("ridge");
   o.all_inputs = p.get_string("model_inputs") == "all";
   o.prune = p.get_bool("prune");
@@ -571,10 +568,7 @@ class M5Tree final : public tx::Learner {
                            "A node with fewer training examples stays a leaf. 4 as in Weka's M5P "
                            "[CHOICE]. Count of examples.")
             .at_least(2),
-        tx::param::integer("max_depth", "0",
-                           "Deepest level that may still split (the root is level 0); 0 = no limit. "
-                           "Count of levels.")
-            .at_least(0),
+        txtree::max_depth_param(),
         tx::param::real("ridge", "1e-9",
                         "Ridge added to the diagonal of the standardised normal equations "
                         "(inputs scaled to unit variance, so it is relative). Keeps collinear or "

@@ -93,6 +93,26 @@ struct Settings {
   uint64_t seed = 0;
 };
 
+// The growth settings both tree plugins take from their parameters
+// (feature_drop, min_examples_to_split, max_depth) and their seed.
+inline Settings settings_from(const tx::Context& ctx) {
+  const tx::Params& p = ctx.params();
+  Settings s;
+  s.feature_drop = p.get_real("feature_drop");
+  s.min_examples_to_split = static_cast<uint32_t>(p.get_int("min_examples_to_split"));
+  s.max_depth = static_cast<uint32_t>(p.get_int("max_depth"));
+  s.seed = ctx.seed();
+  return s;
+}
+
+// The max_depth parameter, the same in both tree plugins.
+inline tx::ParamDef max_depth_param() {
+  return tx::param::integer("max_depth", "0",
+                            "Deepest level that may still split (the root is level 0); 0 = no limit. "
+                            "Count of levels.")
+      .at_least(0);
+}
+
 // Query-side node. code >= 0: numeric test x[code] > threshold; code <= -2:
 // categorical test x[-code-2] == threshold; code == -1: a leaf whose payload
 // index is `next`. The false branch is the next node, the true branch `next`.
