@@ -30,7 +30,7 @@ uint64_t trial_seed(const Config& config, uint32_t trial) {
 }
 
 namespace {
-tx::Object create_part(Runtime& rt, tx_kind kind, const PluginChoice& choice, uint64_t seed,
+tx::Object create_part(Session& rt, tx_kind kind, const PluginChoice& choice, uint64_t seed,
                        const tx_env_spec* env, uint32_t history) {
   CreateRequest req;
   req.params = choice.params;
@@ -49,6 +49,10 @@ tx::Object create_part(Runtime& rt, tx_kind kind, const PluginChoice& choice, ui
 }  // namespace
 
 Agent compose(Runtime& rt, const Config& config, uint64_t seed) {
+  return compose(rt.default_session(), config, seed);
+}
+
+Agent compose(Session& rt, const Config& config, uint64_t seed) {
   Agent a;
   a.env = create_part(rt, TX_KIND_ENV, config.env, tx::derive_seed(seed, 1), nullptr, 0);
   a.spec = tx::EnvRef(a.env).spec();

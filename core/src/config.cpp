@@ -4,12 +4,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <set>
 #include <sstream>
 
 #include "texplore/sdk/error.hpp"
 #include "texplore/core/runtime.hpp"
 #include "texplore/sdk/params.hpp"
+#include "texplore/sdk/plugin_choice.hpp"
 
 namespace fs = std::filesystem;
 
@@ -98,33 +100,25 @@ std::string resolve_path(const std::string& p, const std::string& config_file) {
   return (fs::path(config_file).parent_path() / p).lexically_normal().string();
 }
 
+std::shared_ptr<const ParamNode> empty_params(const ParamNode& at, const std::string& path) {
+  auto empty = std::make_shared<ParamNode>();
+  empty->type = TX_NODE_MAP;
+  empty->location = at.location;
+  empty->path = path;
+  return empty;
+}
+
+// The SDK's reader (tx::parse_plugin_choice), so the experiment file and a
+// plugin's nested choices accept the same forms.
 PluginChoice plugin_choice(const ParamNode& node, const std::string& config_file) {
+  const tx::PluginChoiceText text = tx::parse_plugin_choice(params_api(), node.c());
   PluginChoice c;
   c.location = node.location;
   c.path = node.path;
-  if (node.type == TX_NODE_SCALAR) {
-    c.name = node.scalar;
-    auto empty = std::make_shared<ParamNode>();
-    empty->type = TX_NODE_MAP;
-    empty->location = node.location;
-    empty->path = node.path + ".params";
-    c.params = empty;
-    return c;
-  }
-  if (node.type != TX_NODE_MAP) fail(node, "expected a plugin name or a map with name and params");
-  allow_keys(node, {"name", "params", "file"});
-  c.name = scalar(require(node, "name"), "a plugin name");
-  if (const ParamNode* f = child(node, "file")) c.file = resolve_path(scalar(*f, "a file path"), config_file);
-  if (const ParamNode* p = child(node, "params")) {
-    if (p->type != TX_NODE_MAP && p->type != TX_NODE_NULL) fail(*p, "expected a map of parameters");
-    c.params = p->shared_from_this();
-  } else {
-    auto empty = std::make_shared<ParamNode>();
-    empty->type = TX_NODE_MAP;
-    empty->location = node.location;
-    empty->path = node.path + ".params";
-    c.params = empty;
-  }
+  c.name = text.name;
+  if (!text.file.empty()) c.file = resolve_path(text.file, config_file);
+  if (text.params) c.params = ParamNode::from(text.params)->shared_from_this();
+  else c.params = empty_params(node, node.path + ".params");
   return c;
 }
 
@@ -148,7 +142,9 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   if (r.type != TX_NODE_MAP) fail(r, "an experiment file must be a map (env, agent, architecture, experiment)");
   // `sweep` is expanded before this (texplore/core/sweep.hpp); `plot` only
   // shapes what `texplore plot` draws.
-  allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment", "sweep", "plot"});
+  // `provenance` is written into config.resolved.yaml for the record only.
+  allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment", "sweep", "plot",
+                 "provenance"});
   cfg.name = get_string(r, "name", fs::path(file).stem().string());
   cfg.description = get_string(r, "description", "");
 
@@ -167,11 +163,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   if (const ParamNode* e = child(agent, "explorer")) cfg.explorer = plugin_choice(*e, file);
   else {
     cfg.explorer.name = "greedy";
-    auto empty = std::make_shared<ParamNode>();
-    empty->type = TX_NODE_MAP;
-    empty->location = agent.location;
-    empty->path = "agent.explorer.params";
-    cfg.explorer.params = empty;
+    cfg.explorer.params = empty_params(agent, "agent.explorer.params");
     cfg.explorer.location = agent.location;
     cfg.explorer.path = "agent.explorer";
   }
@@ -277,24 +269,114 @@ std::string absolute(const std::string& p) {
 }
 }  // namespace
 
-std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
-  std::ostringstream os;
-  // Explicit values first, then every schema default the file left out.
-  auto params = [&](const PluginChoice& p) {
-    ParamNode m;
-    m.type = TX_NODE_MAP;
-    if (p.params && p.params->type == TX_NODE_MAP) m = *p.params;
-    const PluginInfo* info = runtime ? runtime->find(p.name) : nullptr;
-    if (info) {
-      for (const auto& d : info->params) {
-        if (m.get(d.name) || d.required) continue;
-        auto v = parse_param_text(d.default_value.empty() ? "\"\"" : d.default_value, "default");
-        m.keys.push_back(d.name);
-        m.items.push_back(v);
+namespace {
+
+std::shared_ptr<ParamNode> scalar_node(const std::string& text) {
+  auto n = std::make_shared<ParamNode>();
+  n->type = TX_NODE_SCALAR;
+  n->scalar = text;
+  return n;
+}
+
+// `given` (a map or null) with every schema default of `plugin` it leaves out.
+std::shared_ptr<ParamNode> with_defaults(const ParamNode* given, const PluginInfo* info) {
+  auto m = std::make_shared<ParamNode>();
+  m->type = TX_NODE_MAP;
+  if (given && given->type == TX_NODE_MAP) *m = *given;
+  if (!info) return m;
+  for (const auto& d : info->params) {
+    if (m->get(d.name) || d.required) continue;
+    m->keys.push_back(d.name);
+    m->items.push_back(parse_param_text(d.default_value.empty() ? "\"\"" : d.default_value, "default"));
+  }
+  return m;
+}
+
+// The child of map `m` at `key`, made a (mutable) map when it is not one.
+ParamNode& child_map(ParamNode& m, const std::string& key) {
+  for (size_t i = 0; i < m.keys.size(); ++i) {
+    if (m.keys[i] != key) continue;
+    auto copy = std::make_shared<ParamNode>(*m.items[i]);
+    if (copy->type != TX_NODE_MAP) {
+      copy->type = TX_NODE_MAP;
+      copy->keys.clear();
+      copy->items.clear();
+    }
+    m.items[i] = copy;
+    return *copy;
+  }
+  auto fresh = std::make_shared<ParamNode>();
+  fresh->type = TX_NODE_MAP;
+  m.keys.push_back(key);
+  m.items.push_back(fresh);
+  return *fresh;
+}
+
+void set_child(ParamNode& m, const std::string& key, std::shared_ptr<const ParamNode> value) {
+  for (size_t i = 0; i < m.keys.size(); ++i)
+    if (m.keys[i] == key) {
+      m.items[i] = std::move(value);
+      return;
+    }
+  m.keys.push_back(key);
+  m.items.push_back(std::move(value));
+}
+
+std::vector<std::string> split_dots(const std::string& path) {
+  std::vector<std::string> out;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) out.push_back(part);
+  return out;
+}
+
+// A top-level part's parameters with every default filled in, also those of
+// the plugins it created from its parameters (a model's learners, their
+// members, ...): each creation the composition recorded under the part's
+// YAML path becomes {name, [file], params: given + defaults} at that path.
+std::string resolved_params(const PluginChoice& part, const Runtime* runtime,
+                            const std::vector<CreationRecord>& creations, const std::string& config_file) {
+  const PluginInfo* info = runtime ? runtime->find(part.name) : nullptr;
+  std::shared_ptr<ParamNode> root = with_defaults(part.params.get(), info);
+  const std::string prefix = part.path + ".params.";
+  std::vector<const CreationRecord*> nested;
+  for (const auto& r : creations)
+    if (r.instance.rfind(prefix, 0) == 0) nested.push_back(&r);
+  // Parents before children.
+  std::stable_sort(nested.begin(), nested.end(), [](const CreationRecord* a, const CreationRecord* b) {
+    return a->instance.size() < b->instance.size();
+  });
+  for (const CreationRecord* r : nested) {
+    const std::vector<std::string> keys = split_dots(r->instance.substr(prefix.size()));
+    if (keys.empty()) continue;
+    ParamNode* at = root.get();
+    for (size_t i = 0; i + 1 < keys.size(); ++i) at = &child_map(*at, keys[i]);
+    auto choice = std::make_shared<ParamNode>();
+    choice->type = TX_NODE_MAP;
+    choice->keys.push_back("name");
+    choice->items.push_back(scalar_node(r->plugin));
+    if (const ParamNode* old = at->get(keys.back()); old && old->type == TX_NODE_MAP) {
+      if (const ParamNode* f = old->get("file"); f && f->type == TX_NODE_SCALAR) {
+        std::string file = f->scalar;
+        if (!fs::path(file).is_absolute()) file = (fs::path(config_file).parent_path() / file).string();
+        choice->keys.push_back("file");
+        choice->items.push_back(scalar_node(absolute(file)));
       }
     }
-    return to_yaml_text(m);
-  };
+    choice->keys.push_back("params");
+    choice->items.push_back(with_defaults(r->params.get(), runtime ? runtime->find(r->plugin) : nullptr));
+    set_child(*at, keys.back(), choice);
+  }
+  return to_yaml_text(*root);
+}
+
+}  // namespace
+
+std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
+  std::ostringstream os;
+  const std::vector<CreationRecord> creations =
+      runtime ? runtime->default_session().creations() : std::vector<CreationRecord>{};
+  auto params = [&](const PluginChoice& p) { return resolved_params(p, runtime, creations, c.file); };
   auto plugin = [&](const char* key, const PluginChoice& p, const char* indent) {
     os << indent << key << ":\n" << indent << "  name: " << yaml_string(p.name) << "\n";
     if (!p.file.empty()) os << indent << "  file: " << yaml_string(absolute(p.file)) << "\n";
@@ -331,6 +413,16 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
      << yaml_string(p.heatmap_x) << ", y: " << yaml_string(p.heatmap_y) << ", episodes: " << p.heatmap_episodes
      << "}\n  book_figure: " << yaml_string(p.book_figure) << "\n  book_result: " << yaml_string(p.book_result)
      << "\n";
+  // What was actually loaded, so the run can be repeated with the same
+  // plugin builds (texplore ignores this block when it reads the file).
+  if (!creations.empty()) {
+    os << "provenance:\n  abi: \"" << TX_ABI_MAJOR << "." << TX_ABI_MINOR << "\"\n  plugins:\n";
+    for (const auto& r : creations)
+      os << "    - {instance: " << yaml_string(r.instance) << ", kind: " << kind_name(r.kind)
+         << ", plugin: " << yaml_string(r.plugin) << ", version: " << yaml_string(r.version)
+         << ", id: " << yaml_string(r.id) << ", library: " << yaml_string(r.library)
+         << ", file: " << yaml_string(r.file) << "}\n";
+  }
   return os.str();
 }
 

@@ -160,7 +160,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         ctx.push_history(h, a);
         s.swap(s_next);
         visits.add(s);
-        ctx.runtime.advance_virtual_clock(period_ns);
+        ctx.session.advance_virtual_clock(period_ns);
         if (r.terminated || r.truncated) {
           rec.terminated = r.terminated;
           break;
@@ -228,7 +228,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       tx::Rng rng(ctx.seed, 100 + stream);
       bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, ps.data(), ph.data(),
                                       static_cast<uint32_t>(ph.size()), 0,
-                                      ctx.runtime.now_ns() + slice_ns, rng);
+                                      ctx.session.now_ns() + slice_ns, rng);
     } catch (const std::exception& e) {
       bg.fail(std::string("planning: ") + e.what());
       live_chains.fetch_sub(1, std::memory_order_release);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "trial_context.hpp"
 
@@ -26,9 +27,10 @@ TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
   TrialResult result;
   result.trial = trial;
   result.seed = trial_seed(config, trial);
-  runtime.use_virtual_clock(config.architecture.deterministic);
   try {
-    detail::TrialContext ctx(runtime, config, trial, on_episode, stop);
+    const std::unique_ptr<Session> session = runtime.new_session();
+    session->use_virtual_clock(config.architecture.deterministic);
+    detail::TrialContext ctx(*session, config, trial, on_episode, stop);
     if (config.architecture.type == ArchitectureType::rtmba) detail::run_rtmba(ctx, result);
     else detail::run_sequential(ctx, result);
   } catch (const std::exception& e) {

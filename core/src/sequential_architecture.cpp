@@ -19,7 +19,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   auto plan_from = [&](const std::vector<double>& s, const std::vector<uint32_t>& h) -> uint64_t {
     uint64_t max_rollouts = 0, deadline = 0;
     if (arch.deterministic) max_rollouts = arch.rollouts_per_step;
-    else deadline = ctx.runtime.now_ns() + static_cast<uint64_t>(arch.planning_time * 1e9);
+    else deadline = ctx.session.now_ns() + static_cast<uint64_t>(arch.planning_time * 1e9);
     return ctx.planner.plan(model_obj, explorer_obj, s.data(), h.data(), static_cast<uint32_t>(h.size()),
                             max_rollouts, deadline, ctx.rng);
   };
@@ -62,7 +62,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       ctx.push_history(h, a);
       s.swap(s_next);  // line 10
       visits.add(s);
-      if (arch.deterministic) ctx.runtime.advance_virtual_clock(step_ns);
+      if (arch.deterministic) ctx.session.advance_virtual_clock(step_ns);
       if (r.terminated || r.truncated) {
         rec.terminated = r.terminated;
         break;

@@ -38,7 +38,7 @@ class VisitCounter {
 };
 
 struct TrialContext {
-  Runtime& runtime;
+  Session& session;  // the trial's own host services and clock
   const Config& config;
   uint32_t trial;
   uint64_t seed;
@@ -52,9 +52,9 @@ struct TrialContext {
   const EpisodeCallback& on_episode;
   const std::atomic<bool>* stop;
 
-  TrialContext(Runtime& rt, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
+  TrialContext(Session& s, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
                const std::atomic<bool>* stop_flag)
-      : runtime(rt), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(rt, cfg, seed)),
+      : session(s), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(s, cfg, seed)),
         env(agent.env), explorer(agent.explorer), planner(agent.planner), rng(seed, 5),
         on_episode(cb), stop(stop_flag) {
     max_steps = cfg.experiment.max_steps ? cfg.experiment.max_steps

@@ -1,4 +1,5 @@
-# texplore_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir] [FIXTURE])
+# texplore_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir]
+#                     [ID_PREFIX com.example] [FIXTURE])
 # (FIXTURE, in the texplore tree only: a test plugin, not installed and not
 # part of the built-in set.)
 #
@@ -7,16 +8,24 @@
 #    the load;
 #  - exporting only texplore_plugin_entry (a version script), with hidden
 #    visibility for everything else;
-#  - against the SDK headers only.
+#  - against the SDK headers only;
+#  - with ID_PREFIX (or the variable TEXPLORE_PLUGIN_ID_PREFIX), each plugin
+#    without an explicit Info::id gets the stable id <prefix>.<kind>.<name>.
 set(_TEXPLORE_SDK_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 function(texplore_add_plugin NAME)
-  cmake_parse_arguments(ARG "FIXTURE" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "FIXTURE" "OUTPUT_DIRECTORY;ID_PREFIX" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "texplore_add_plugin(${NAME}): no SOURCES given")
   endif()
   add_library(${NAME} MODULE ${ARG_SOURCES})
   target_link_libraries(${NAME} PRIVATE TexploreSDK::sdk ${ARG_LIBRARIES})
+  if(NOT ARG_ID_PREFIX AND DEFINED TEXPLORE_PLUGIN_ID_PREFIX)
+    set(ARG_ID_PREFIX ${TEXPLORE_PLUGIN_ID_PREFIX})
+  endif()
+  if(ARG_ID_PREFIX)
+    target_compile_definitions(${NAME} PRIVATE TEXPLORE_PLUGIN_ID_PREFIX="${ARG_ID_PREFIX}")
+  endif()
   if(TARGET texplore_warnings)
     target_link_libraries(${NAME} PRIVATE texplore_warnings)
   endif()

@@ -29,7 +29,7 @@ class ChainWalk final : public tx::Env {
         "of an out-of-tree plugin (docs/plugin-guide.md). The slip stream is seeded by "
         "reset(seed) alone, so an episode is fully determined by its seed and its actions.",
         {
-            tx::param::integer("length", "5", "Number of states in the chain (states).")
+            tx::param::int32("length", "5", "Number of states in the chain (states).")
                 .range(2, 1000000),
             tx::param::real("slip", "0.2",
                             "Probability that the other action is applied instead of the chosen "
@@ -40,7 +40,7 @@ class ChainWalk final : public tx::Env {
             tx::param::real("return_reward", "2",
                             "Reward for going back to state 0, whether by choice or by a slip "
                             "(reward units)."),
-            tx::param::integer("max_steps", "1000",
+            tx::param::uint32("max_steps", "1000",
                                "Steps after which an episode is truncated; 0 means never "
                                "(steps).")
                 .range(0, 4294967295.0),  // a uint32_t in the ABI's spec
@@ -49,13 +49,11 @@ class ChainWalk final : public tx::Env {
   }
 
   explicit ChainWalk(const tx::Context& ctx)
-      : length_(static_cast<int>(ctx.params().get_int("length"))),
+      : length_(ctx.params().get<int32_t>("length")),
         slip_(ctx.params().get_real("slip")),
         goal_reward_(ctx.params().get_real("goal_reward")),
         return_reward_(ctx.params().get_real("return_reward")),
-        max_steps_(static_cast<uint32_t>(ctx.params().get_int("max_steps"))) {}
-
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<ChainWalk>(*this); }
+        max_steps_(ctx.params().get<uint32_t>("max_steps")) {}
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s;
@@ -105,4 +103,4 @@ class ChainWalk final : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("chain_walk", ChainWalk)
+TEXPLORE_EXPORT_PLUGINS(ChainWalk)

@@ -7,8 +7,23 @@ set_target_properties(texplore_abi_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUI
   C_EXTENSIONS OFF)
 target_compile_options(texplore_abi_c99 PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 
-texplore_add_test(test_abi_layout SOURCES test_abi_layout.cpp LIBRARIES texplore_abi_c99)
+# (a') The released 1.0 layout, from the frozen header, to compare with.
+add_library(texplore_abi10_layout STATIC abi10_layout.c)
+target_include_directories(texplore_abi10_layout BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi10)
+target_include_directories(texplore_abi10_layout PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(texplore_abi10_layout PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF)
+target_compile_options(texplore_abi10_layout PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+
+texplore_add_test(test_abi_layout SOURCES test_abi_layout.cpp LIBRARIES texplore_abi_c99 texplore_abi10_layout)
 target_compile_options(test_abi_layout PRIVATE -pedantic -Wall -Wextra -Werror)
+
+# (c) ABI 1.0 binaries (test/fixtures/abi10, built from the frozen header)
+# load and run in this host, alone and mixed with current plugins.
+texplore_add_test(test_abi10_compat SOURCES test_abi10_compat.cpp DEPENDS texplore_test_fixtures)
+target_compile_definitions(test_abi10_compat PRIVATE
+  TX_FIXTURE_ABI10_DIR="${TEXPLORE_FIXTURE_ABI10_DIR}"
+  TX_FIXTURE_REFERENCE_DIR="${TEXPLORE_FIXTURE_REFERENCE_DIR}")
 
 # (b) The SDK's example, built out of tree against an installed SDK: installs
 # this build tree into a temporary prefix, configures and builds sdk/examples

@@ -20,13 +20,18 @@ typedef struct tx_layout_entry {
 
 size_t tx_abi_c_layout(const tx_layout_entry** out);
 int tx_abi_c_smoke(void);
+/* The same table (1.0 fields only), compiled against the frozen 1.0 header
+ * (abi10_layout.c); also the sizes the 1.0 enums had. */
+size_t tx_abi10_layout(const tx_layout_entry** out);
+size_t tx_abi10_enum_size(void);
 
 #ifdef __cplusplus
 }
 #endif
 
-/* X-macro: X(type, field) for every field of every ABI struct. */
-#define TX_ABI_LAYOUT_FIELDS(X)                                                             \
+/* X-macro: X(type, field) for every field of every ABI 1.0 struct. Frozen
+ * like the 1.0 header: abi10_layout.c compiles it against that header. */
+#define TX_ABI10_LAYOUT_FIELDS(X)                                                           \
   X(tx_error, text)                                                                         \
   X(tx_rng, s)                                                                              \
   X(tx_params_api, struct_size) X(tx_params_api, type) X(tx_params_api, scalar)             \
@@ -88,5 +93,19 @@ int tx_abi_c_smoke(void);
   X(tx_library, struct_size) X(tx_library, abi_major) X(tx_library, abi_minor)              \
   X(tx_library, library_name) X(tx_library, num_factories) X(tx_library, factories)         \
   X(tx_library, factory_stride)
+
+/* The fields ABI 1.1 appended, and its new structs. */
+#define TX_ABI11_ADDED_FIELDS(X)                                                            \
+  X(tx_host, get_extension)                                                                 \
+  X(tx_host_plugins_ext, struct_size) X(tx_host_plugins_ext, find)                          \
+  X(tx_host_loader_ext, struct_size) X(tx_host_loader_ext, load_file)                       \
+  X(tx_object_header, struct_size) X(tx_object_header, destroy) X(tx_object_header, copy)   \
+  X(tx_env_vtable, get_extension) X(tx_learner_vtable, get_extension)                       \
+  X(tx_model_vtable, get_extension) X(tx_plan_budget, should_stop)                          \
+  X(tx_plan_budget, stop_data) X(tx_planner_vtable, get_extension)                          \
+  X(tx_explorer_vtable, get_extension) X(tx_factory, id) X(tx_factory, num_features)        \
+  X(tx_factory, features)
+
+#define TX_ABI_LAYOUT_FIELDS(X) TX_ABI10_LAYOUT_FIELDS(X) TX_ABI11_ADDED_FIELDS(X)
 
 #endif

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <type_traits>
 
@@ -37,6 +38,66 @@ TEST(Abi, CAndCxxAgreeOnEveryLayout) {
 
 TEST(Abi, CCompilerUsesTheTypes) { EXPECT_EQ(tx_abi_c_smoke(), 1); }
 
+// Every field of the released 1.0 header sits at the same offset in the
+// current one, and no 1.0 struct shrank: binaries built against 1.0 read and
+// write exactly the bytes they always did.
+TEST(Abi, EveryAbi10FieldKeepsItsOffset) {
+  const tx_layout_entry* old = nullptr;
+  const size_t n = tx_abi10_layout(&old);
+  ASSERT_GT(n, 100u);
+  std::map<std::string, const Entry*> now;
+  for (const Entry& e : kCxx) now[e.name] = &e;
+  for (size_t i = 0; i < n; ++i) {
+    auto it = now.find(old[i].name);
+    ASSERT_NE(it, now.end()) << old[i].name << ": a 1.0 field is gone";
+    EXPECT_EQ(it->second->offset, old[i].offset) << old[i].name << ": moved since ABI 1.0";
+    EXPECT_GE(it->second->size, old[i].size) << old[i].name << ": its struct shrank since ABI 1.0";
+  }
+}
+
+// 1.1 turned enum-typed struct fields into uint32_t: the same size (and
+// alignment) the 1.0 enums had on this platform.
+TEST(Abi, EnumFieldsBecameSameSizeIntegers) {
+  EXPECT_EQ(tx_abi10_enum_size(), sizeof(uint32_t));
+  static_assert(std::is_same_v<decltype(tx_factory::kind), uint32_t>);
+  static_assert(std::is_same_v<decltype(tx_object::kind), uint32_t>);
+  static_assert(std::is_same_v<decltype(tx_param_spec::type), uint32_t>);
+}
+
+// The named header is the prefix every kind's vtable starts with.
+template <class Vtable>
+constexpr bool starts_with_object_header() {
+  return offsetof(Vtable, struct_size) == offsetof(tx_object_header, struct_size) &&
+         offsetof(Vtable, destroy) == offsetof(tx_object_header, destroy) &&
+         offsetof(Vtable, copy) == offsetof(tx_object_header, copy) &&
+         std::is_same_v<decltype(Vtable::destroy), decltype(tx_object_header::destroy)> &&
+         std::is_same_v<decltype(Vtable::copy), decltype(tx_object_header::copy)>;
+}
+
+TEST(Abi, EveryVtableStartsWithTheObjectHeader) {
+  static_assert(starts_with_object_header<tx_env_vtable>());
+  static_assert(starts_with_object_header<tx_learner_vtable>());
+  static_assert(starts_with_object_header<tx_model_vtable>());
+  static_assert(starts_with_object_header<tx_planner_vtable>());
+  static_assert(starts_with_object_header<tx_explorer_vtable>());
+  SUCCEED();
+}
+
+// get_extension was appended: it lies beyond every kind's last 1.0 member.
+TEST(Abi, GetExtensionFollowsEveryKindsAbi10Members) {
+  EXPECT_GE(offsetof(tx_env_vtable, get_extension), offsetof(tx_env_vtable, realtime_stop) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_learner_vtable, get_extension),
+            offsetof(tx_learner_vtable, predict_member) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_model_vtable, get_extension), offsetof(tx_model_vtable, distribution) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_planner_vtable, get_extension),
+            offsetof(tx_planner_vtable, model_changed) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_explorer_vtable, get_extension),
+            offsetof(tx_explorer_vtable, episode_end) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_host, get_extension), offsetof(tx_host, destroy_object) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_factory, id), offsetof(tx_factory, create) + sizeof(void*));
+  EXPECT_GE(offsetof(tx_plan_budget, should_stop), offsetof(tx_plan_budget, deadline_ns) + sizeof(uint64_t));
+}
+
 template <class T>
 constexpr bool starts_with_struct_size() {
   return offsetof(T, struct_size) == 0 && std::is_same_v<decltype(T::struct_size), uint32_t>;
@@ -62,6 +123,9 @@ TEST(Abi, GrowableStructsStartWithTheirSize) {
   static_assert(starts_with_struct_size<tx_explorer_vtable>());
   static_assert(starts_with_struct_size<tx_factory>());
   static_assert(starts_with_struct_size<tx_library>());
+  static_assert(starts_with_struct_size<tx_object_header>());
+  static_assert(starts_with_struct_size<tx_host_plugins_ext>());
+  static_assert(starts_with_struct_size<tx_host_loader_ext>());
   SUCCEED();
 }
 
@@ -75,6 +139,7 @@ TEST(Abi, FrozenLayoutsKeepTheirSize) {
   static_assert(offsetof(tx_host, abi_major) == 4 && offsetof(tx_host, abi_minor) == 6);
   EXPECT_STREQ(TX_ENTRY_SYMBOL, "texplore_plugin_entry");
   EXPECT_EQ(TX_ABI_MAJOR, 1);
+  EXPECT_EQ(TX_ABI_MINOR, 1);
 }
 
 TEST(Abi, EnumValuesAreStable) {

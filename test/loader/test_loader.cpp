@@ -124,9 +124,10 @@ TEST(Loader, ScanningAFolderOfBrokenLibrariesRecordsProblems) {
   texplore::Runtime rt(isolated());
   ASSERT_NO_THROW(rt.add_search_path(kBroken));
   const auto problems = rt.problems();
-  for (const char* file : {"tx_fixture_no_entry.so", "tx_fixture_undefined.so",
-                           "tx_fixture_not_elf.so", "tx_fixture_abi99.so",
-                           "tx_fixture_entry_refuses.so"}) {
+  for (const char* file : {"tx_fixture_no_entry.so", "tx_fixture_undefined.so", "tx_fixture_not_elf.so",
+                           "tx_fixture_abi99.so", "tx_fixture_entry_refuses.so", "tx_fixture_major2.so",
+                           "tx_fixture_short.so", "tx_fixture_null_step.so", "tx_fixture_unknown_kind.so",
+                           "tx_fixture_features.so"}) {
     const auto hits = std::count_if(problems.begin(), problems.end(), [&](const std::string& p) {
       return contains(p, fixture(file));
     });
@@ -136,12 +137,14 @@ TEST(Loader, ScanningAFolderOfBrokenLibrariesRecordsProblems) {
     return contains(p, "fixture_duplicate");
   });
   EXPECT_EQ(dups, 1) << "expected one problem for the second library offering fixture_duplicate";
-  EXPECT_EQ(problems.size(), 6u);
+  EXPECT_EQ(problems.size(), 11u);
   for (const auto& p : problems) EXPECT_EQ(p.find('\n'), std::string::npos) << p;
   // The loadable libraries of the folder are registered all the same.
   EXPECT_NE(rt.find("fixture_create_fails"), nullptr);
   EXPECT_NE(rt.find("fixture_ctor_throws"), nullptr);
   EXPECT_NE(rt.find("fixture_duplicate"), nullptr);
+  EXPECT_NE(rt.find("fixture_unknown_kind"), nullptr);
+  EXPECT_NE(rt.find("fixture_features"), nullptr);
   // Scanning the same folder again changes nothing and throws nothing.
   ASSERT_NO_THROW(rt.add_search_path(kBroken));
   EXPECT_NE(rt.find("fixture_duplicate"), nullptr);
@@ -210,6 +213,83 @@ TEST(Loader, UnknownNameAndWrongKindAreRefused) {
   tx::Rng rng(1);
   const double values[2] = {0.0, 1.0};
   EXPECT_EQ(tx::ExplorerRef(o).choose(nullptr, values, 2, rng), 1u);
+}
+
+// ---- ABI 1.1 load-time rules -------------------------------------------
+
+TEST(Loader, FakedMajorTwoIsRefusedNamingBothVersions) {
+  texplore::Runtime rt(isolated());
+  const std::string msg = load_error(rt, fixture("tx_fixture_major2.so"));
+  EXPECT_TRUE(contains(msg, "built for texplore ABI 2.0")) << msg;
+  EXPECT_TRUE(contains(msg, "this host has ABI " + std::to_string(TX_ABI_MAJOR) + "." +
+                                std::to_string(TX_ABI_MINOR)))
+      << msg;
+  EXPECT_TRUE(rt.plugins().empty());
+}
+
+TEST(Loader, ShortVtableIsRefusedWithItsSize) {
+  texplore::Runtime rt(isolated());
+  const std::string msg = load_error(rt, fixture("tx_fixture_short.so"));
+  EXPECT_TRUE(contains(msg, "fixture_short")) << "does not name the plugin: " << msg;
+  EXPECT_TRUE(contains(msg, "env vtable is " + std::to_string(offsetof(tx_env_vtable, step)) + " bytes"))
+      << msg;
+  EXPECT_TRUE(contains(msg, "ABI 1.0 needs at least")) << msg;
+  EXPECT_TRUE(rt.plugins().empty());
+}
+
+TEST(Loader, NullRequiredFunctionIsRefusedNamingIt) {
+  texplore::Runtime rt(isolated());
+  const std::string msg = load_error(rt, fixture("tx_fixture_null_step.so"));
+  EXPECT_TRUE(contains(msg, "lacks the required function 'step'")) << msg;
+  EXPECT_TRUE(rt.plugins().empty());
+}
+
+TEST(Loader, UnknownKindIsSkippedWithAWarningAndTheRestLoads) {
+  std::vector<std::string> warnings;
+  texplore::Runtime::Options o = isolated();
+  o.log = [&](texplore::LogLevel level, const std::string&, const std::string& message) {
+    if (level >= texplore::LogLevel::warning) warnings.push_back(message);
+  };
+  texplore::Runtime rt(o);
+  const std::string file = fixture("tx_fixture_unknown_kind.so");
+  ASSERT_NO_THROW(rt.load_file(file));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(contains(warnings[0], file)) << warnings[0];
+  EXPECT_TRUE(contains(warnings[0], "'fixture_future_kind' has kind 42, unknown to this host")) << warnings[0];
+  EXPECT_EQ(rt.find("fixture_future_kind"), nullptr);
+  ASSERT_NE(rt.find("fixture_unknown_kind"), nullptr);
+  // The env of the same library works.
+  tx::Object env = rt.create(TX_KIND_ENV, "fixture_unknown_kind", {});
+  double obs[1];
+  tx::EnvRef(env).reset(1, obs);
+  EXPECT_TRUE(tx::EnvRef(env).step(0, obs).terminated);
+}
+
+TEST(Loader, FeaturesAreReadAndUnknownTexploreOnesIgnoredWithAWarning) {
+  std::vector<std::string> warnings;
+  texplore::Runtime::Options o = isolated();
+  o.log = [&](texplore::LogLevel level, const std::string&, const std::string& message) {
+    if (level >= texplore::LogLevel::warning) warnings.push_back(message);
+  };
+  texplore::Runtime rt(o);
+  rt.load_file(fixture("tx_fixture_features.so"));
+  const texplore::PluginInfo* info = rt.find("fixture_features");
+  ASSERT_NE(info, nullptr);
+  EXPECT_EQ(info->id, "org.texplore.test.fixture_features");
+  EXPECT_EQ(info->features, std::vector<std::string>{"com.example.fixture.weather"});
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(contains(warnings[0], "'org.texplore.env.teleport', unknown to this host; ignored")) << warnings[0];
+}
+
+TEST(Loader, SdkPluginsDeclareIdsAndTheFeaturesTheyOverride) {
+  texplore::Runtime rt(isolated());
+  rt.load_file(TX_FIXTURE_REFERENCE_DIR "/tx_fixture_counting_env.so");
+  const texplore::PluginInfo* info = rt.find("fixture_counting_env");
+  ASSERT_NE(info, nullptr);
+  EXPECT_EQ(info->id, "com.example.fixture.counting_env");
+  EXPECT_EQ(info->features, std::vector<std::string>{"com.example.fixture.step_counter"});
+  EXPECT_EQ(info->abi_major, TX_ABI_MAJOR);
+  EXPECT_EQ(info->abi_minor, TX_ABI_MINOR);
 }
 
 }  // namespace

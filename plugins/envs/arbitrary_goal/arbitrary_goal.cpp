@@ -7,9 +7,6 @@ class ArbitraryGoal : public txenv::goal_grid::Family {
  public:
   explicit ArbitraryGoal(const tx::Context& ctx)
       : Family(ctx, txenv::goal_grid::Variant::arbitrary, "arbitrary_goal") {}
-  std::unique_ptr<tx::Env> clone() const override {
-    return std::make_unique<ArbitraryGoal>(*this);
-  }
   static tx::Info info() {
     return {"arbitrary_goal", "1.0.0",
             "Arbitrary Goal of the book's Section 6.3.2 (Table B.12), a haystack domain: the grid "
@@ -28,4 +25,4 @@ class ArbitraryGoal : public txenv::goal_grid::Family {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("arbitrary_goal", ArbitraryGoal)
+TEXPLORE_EXPORT_PLUGINS(ArbitraryGoal)

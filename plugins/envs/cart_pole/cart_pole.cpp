@@ -5,10 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "../common/episode_clock.hpp"
-#include "../common/episodic_spec.hpp"
-#include "../common/fixed_start.hpp"
-#include "../common/max_steps_param.hpp"
 #include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
@@ -35,9 +31,9 @@ class CartPole : public tx::Env {
         code_fail_reward_(ctx.params().get_string("fail_reward") == "code"),
         seeds_(ctx.params().get_string("seeds")),
         seed_(ctx.seed()),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
-    const std::vector<double> s = txenv::read_real_start(
+    const std::vector<double> s = tx::read_real_start(
         p, 4, "expected [CART-POS, CART-VEL, POLE-POS, POLE-VEL] or [] for the default start");
     if (!s.empty()) {
       if (std::fabs(s[0]) > kXLimit) p.fail("start", "|CART-POS| must be at most 2.4 (beyond is a failure)");
@@ -82,18 +78,16 @@ class CartPole : public tx::Env {
                            "RIGHT (both fail), (0.4, 0.3, 0.2, 0.3) LEFT and (-0.3, 0.05, -0.2, "
                            "-0.4) RIGHT.")
              .one_of("book|code|none"),
-         txenv::max_steps_param("1000",
+         tx::max_steps_param("1000",
                                 "Episode time limit in steps (book: 1000 steps of balancing); "
                                 "reaching it truncates the episode. 0 = no limit."),
-         txenv::real_start_param("Fixed start state [CART-POS (m), CART-VEL (m/s), POLE-POS (rad), "
+         tx::real_start_param("Fixed start state [CART-POS (m), CART-VEL (m/s), POLE-POS (rad), "
                                  "POLE-VEL (rad/s)] (not failed: |x| <= 2.4, |theta| <= 12 deg) "
                                  "instead of the default start; [] = default.")}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<CartPole>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("cart_pole", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"CART-POS", -2.5, 2.5, false},
                   {"CART-VEL", -kMaxCartVel, kMaxCartVel, false},
                   {"POLE-POS", -kThetaLimit, kThetaLimit, false},
@@ -178,7 +172,7 @@ class CartPole : public tx::Env {
   bool stochastic_, code_fail_reward_;
   std::string seeds_;
   uint64_t seed_;
-  txenv::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   bool fixed_start_ = false;
   State start_;
   tx::Rng rng_;
@@ -187,4 +181,4 @@ class CartPole : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("cart_pole", CartPole)
+TEXPLORE_EXPORT_PLUGINS(CartPole)

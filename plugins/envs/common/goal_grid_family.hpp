@@ -10,10 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "episodic_spec.hpp"
 #include "goal_step.hpp"
 #include "grid.hpp"
-#include "max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -27,16 +25,16 @@ constexpr double kStepReward = -1.0, kGoalReward = 2.0;
 
 inline std::vector<tx::ParamDef> family_params(Variant v) {
   std::vector<tx::ParamDef> p = {
-      tx::param::integer("width", "11",
+      tx::param::int32("width", "11",
                          "Number of columns (X = 0..width-1). The book's text says 11 x 12 but "
                          "its 58,564 state-actions imply 11 x 11 [DISAGREE; CHOICE 11].")
           .range(2, 64),
-      tx::param::integer("height", "11", "Number of rows (Y = 0..height-1, Y = 0 is south).")
+      tx::param::int32("height", "11", "Number of rows (Y = 0..height-1, Y = 0 is south).")
           .range(2, 64),
       tx::param::boolean("stochastic", "true",
                          "Movement noise: 0.8 intended, 0.1 each perpendicular (Section 6.3.2). "
                          "false = every move as intended."),
-      max_steps_param("1000",
+      tx::max_steps_param("1000",
                       "Episode cap in steps; reaching it truncates. 0 = no cap. Table 6.5 "
                       "values near -976 suggest 1000 [CHOICE]."),
   };
@@ -53,10 +51,10 @@ class Family : public tx::Env {
  public:
   Family(const tx::Context& ctx, Variant v, const char* name)
       : variant_(v), name_(name),
-        width_(static_cast<int>(ctx.params().get_int("width"))),
-        height_(static_cast<int>(ctx.params().get_int("height"))),
+        width_(ctx.params().get<int32_t>("width")),
+        height_(ctx.params().get<int32_t>("height")),
         stochastic_(ctx.params().get_bool("stochastic")),
-        clock_(read_max_steps(ctx.params())),
+        clock_(tx::read_max_steps(ctx.params())),
         walls_(height_, width_) {
     if (v == Variant::arbitrary) {
       // The fixed map pi: GOAL-ID -> cell (a Fisher-Yates shuffle), so the id
@@ -74,7 +72,7 @@ class Family : public tx::Env {
   }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = episodic_spec(name_, clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_, name_);
     s.features = {{"X", 0, double(width_ - 1), true}, {"Y", 0, double(height_ - 1), true}};
     if (variant_ == Variant::sensor) {
       s.features.push_back({"SENSE-N", 0, double(height_ - 1), true});
@@ -141,7 +139,7 @@ class Family : public tx::Env {
   std::string name_;
   int width_, height_;
   bool stochastic_;
-  grid::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   grid::Walls walls_;
   std::vector<int> pi_;
   tx::Rng rng_;

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "episode_clock.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -91,8 +90,8 @@ class Walls {
 };
 
 // EpisodeClock lives in episode_clock.hpp (the continuous envs use it too);
-// this keeps the grid worlds' grid::EpisodeClock spelling working.
-using txenv::EpisodeClock;
+// this keeps the grid worlds' tx::EpisodeClock spelling working.
+using tx::EpisodeClock;
 
 }  // namespace grid
 }  // namespace txenv

@@ -10,9 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "episodic_spec.hpp"
 #include "grid.hpp"
-#include "max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -43,7 +41,7 @@ inline std::vector<tx::ParamDef> family_params() {
       tx::param::boolean("seeds", "true",
                          "Give the book's single seed experience (from (3,3) EAST into the goal, "
                          "r = 0, terminal). false = no seeds."),
-      max_steps_param("1000",
+      tx::max_steps_param("1000",
                       "Episode cap in steps (the code's MAXSTEPS); reaching it truncates the "
                       "episode. 0 = no cap."),
   };
@@ -55,13 +53,13 @@ class Family : public tx::Env {
       : variant_(variant), name_(name),
         stochastic_(ctx.params().get_bool("stochastic")),
         give_seeds_(ctx.params().get_bool("seeds")),
-        clock_(read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     double obs[2];
     reset(ctx.seed(), obs);
   }
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = episodic_spec(name_, clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_, name_);
     s.features = {{"ROW", 0, kRows - 1, true}, {"COL", 0, kCols - 1, true}};
     s.actions = {"NORTH", "EAST", "SOUTH", "WEST"};
     s.reward_min = variant_ == Variant::no_trap ? kStepReward : kTrapReward;
@@ -141,7 +139,7 @@ class Family : public tx::Env {
   Variant variant_;
   std::string name_;
   bool stochastic_, give_seeds_;
-  grid::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
   int row_ = kStartRow, col_ = kStartCol;
 };

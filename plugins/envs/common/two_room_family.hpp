@@ -23,11 +23,8 @@
 #include <utility>
 #include <vector>
 
-#include "episodic_spec.hpp"
-#include "fixed_start.hpp"
 #include "goal_step.hpp"
 #include "grid.hpp"
-#include "max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace txenv {
@@ -82,7 +79,7 @@ struct Options {
 // Reads `start: [ROW, COL]` (empty = uniform over the right room), refusing
 // cells no agent can stand on and the goal cells.
 inline void read_start(const tx::Params& p, Options& o) {
-  const auto v = read_int_start(p, 2, "expected [ROW, COL] (2 integers) or [] for the random start");
+  const auto v = tx::read_int_start(p, 2, "expected [ROW, COL] (2 integers) or [] for the random start");
   if (v.empty()) return;
   if (!walkable(static_cast<int>(v[0]), static_cast<int>(v[1])))
     p.fail("start", "cell (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) +
@@ -102,12 +99,12 @@ inline Options common_options(const tx::Params& p, const char* name) {
   Options o;
   o.name = name;
   o.stochastic = p.get_bool("stochastic");
-  o.max_steps = read_max_steps(p);
+  o.max_steps = tx::read_max_steps(p);
   return o;
 }
 
 inline tx::ParamDef start_param() {
-  return int_start_param("Fixed start cell [ROW, COL] (a walkable, non-goal cell) instead of "
+  return tx::int_start_param("Fixed start cell [ROW, COL] (a walkable, non-goal cell) instead of "
                          "the book's uniform start over the right room (ROW ~ U{0..4}, "
                          "COL ~ U{6..10}); default [] = the book's random start. For tests "
                          "and demonstrations.");
@@ -119,7 +116,7 @@ inline tx::ParamDef stochastic_param() {
                             "50/50). false = every move as intended.");
 }
 inline tx::ParamDef max_steps_param() {
-  return txenv::max_steps_param("1000",
+  return tx::max_steps_param("1000",
                                 "Episode cap in steps (the code's MAXSTEPS; the book states none); "
                                 "reaching it truncates the episode (not terminal). 0 = no cap.");
 }
@@ -129,7 +126,7 @@ class World {
   explicit World(Options o) : o_(std::move(o)), walls_(make_walls()), clock_(o_.max_steps) {}
 
   tx::EnvSpec spec() const {
-    tx::EnvSpec s = episodic_spec(o_.name, clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_, o_.name);
     // Reported bounds as in the code: ROW max 5, one above the reachable 4.
     s.features = {{"ROW", 0, 5, true}, {"COL", 0, 10, true}};
     s.actions = action_names();
@@ -221,7 +218,7 @@ class World {
   Options o_;
   grid::Walls walls_;
   tx::Rng rng_;
-  grid::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   Goal goal_ = Goal::G;
   int row_ = 0, col_ = kCols - 1;
   std::vector<int> pending_;
@@ -239,9 +236,6 @@ class WorldEnv : public tx::Env {
     world_.reset(ctx.seed(), obs);
   }
 
-  std::unique_ptr<tx::Env> clone() const override {
-    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
-  }
   tx::EnvSpec spec() const override { return world_.spec(); }
   void reset(uint64_t seed, double* observation) override { world_.reset(seed, observation); }
   tx::StepResult step(uint32_t action, double* observation) override {

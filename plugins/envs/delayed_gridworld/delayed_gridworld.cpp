@@ -13,7 +13,7 @@ namespace tr = txenv::two_room;
 tr::Options read_options(const tx::Context& ctx) {
   const tx::Params& p = ctx.params();
   tr::Options o = tr::common_options(p, "delayed_gridworld");
-  o.delay = static_cast<uint32_t>(p.get_int("delay"));
+  o.delay = p.get<uint32_t>("delay");
   o.placeholder_reward = p.get_string("placeholder_reward") == "code" ? 0.0 : -1.0;
   tr::read_start(p, o);
   return o;
@@ -42,7 +42,7 @@ class DelayedGridworld : public tr::WorldEnv<DelayedGridworld> {
         "SOUTH, EAST, WEST (the book's text order; its table lists N, E, S, W). Discount 0.99 "
         "and the 1000-step cap are the code's (the book states neither). Untimed.",
         {tr::stochastic_param(),
-         tx::param::integer("delay", "2",
+         tx::param::uint32("delay", "2",
                             "Action delay d in steps: the action chosen at step t is executed "
                             "at step t + d (book: 2). 0 = Two Room without delay.")
              .range(0, 64),
@@ -66,4 +66,4 @@ class DelayedGridworld : public tr::WorldEnv<DelayedGridworld> {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("delayed_gridworld", DelayedGridworld)
+TEXPLORE_EXPORT_PLUGINS(DelayedGridworld)

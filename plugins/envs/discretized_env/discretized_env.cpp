@@ -56,7 +56,6 @@ class DiscretizedEnv final : public tx::Env {
                  .one_of("index|center")}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<DiscretizedEnv>(*this); }
   tx::EnvSpec spec() const override { return spec_; }
 
   void reset(uint64_t seed, double* observation) override {
@@ -94,4 +93,4 @@ class DiscretizedEnv final : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("discretized_env", DiscretizedEnv)
+TEXPLORE_EXPORT_PLUGINS(DiscretizedEnv)

@@ -5,10 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "../common/episodic_spec.hpp"
 #include "../common/goal_step.hpp"
 #include "../common/grid.hpp"
-#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -36,7 +34,7 @@ class FourRooms : public tx::Env {
   explicit FourRooms(const tx::Context& ctx)
       : walls_(four_rooms_walls()),
         stochastic_(ctx.params().get_bool("stochastic")),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     double obs[2];
     reset(ctx.seed(), obs);
   }
@@ -57,15 +55,13 @@ class FourRooms : public tx::Env {
                 tx::param::boolean("stochastic", "true",
                                    "Movement noise: 0.8 intended, 0.1 each perpendicular. false "
                                    "= every move as intended."),
-                txenv::max_steps_param("1000",
+                tx::max_steps_param("1000",
                                        "Episode cap in steps; reaching it truncates. 0 = no cap."),
             }};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<FourRooms>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("four_rooms", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"ROW", 0, kSize - 1, true}, {"COL", 0, kSize - 1, true}};
     s.actions = {"NORTH", "SOUTH", "EAST", "WEST"};
     s.reward_min = -1;
@@ -101,11 +97,11 @@ class FourRooms : public tx::Env {
 
   grid::Walls walls_;
   bool stochastic_;
-  grid::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
   int row_ = 6, col_ = 0;
 };
 
 }  // namespace
 
-TEXPLORE_PLUGIN("four_rooms", FourRooms)
+TEXPLORE_EXPORT_PLUGINS(FourRooms)

@@ -5,10 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "../common/episode_clock.hpp"
-#include "../common/episodic_spec.hpp"
-#include "../common/fixed_start.hpp"
-#include "../common/max_steps_param.hpp"
 #include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
@@ -43,9 +39,9 @@ class FuelWorld : public tx::Env {
         add_station_(ctx.params().get_string("station_cost") == "add"),
         seeds_(ctx.params().get_string("seeds")),
         seed_(ctx.seed()),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
-    const auto s = txenv::read_int_start(p, 3, "expected [ROW, COL, FUEL] or [] for the random start");
+    const auto s = tx::read_int_start(p, 3, "expected [ROW, COL, FUEL] or [] for the random start");
     if (!s.empty()) {
       if (s[0] < 0 || s[0] > kMaxRow || s[1] < 0 || s[1] > kMaxCol)
         p.fail("start", "ROW must lie in 0..20 and COL in 0..30");
@@ -118,18 +114,16 @@ class FuelWorld : public tx::Env {
                            "action), and running out of fuel (ROW ~ U{1..19}, COL ~ U{1..22}, "
                            "FUEL at the last level, random action: r = -400, terminal); none.")
              .one_of("book|code|none"),
-         txenv::max_steps_param("1000",
+         tx::max_steps_param("1000",
                                 "Episode cap in steps (the code's MAXSTEPS; the book states none); "
                                 "reaching it truncates the episode. 0 = no cap."),
-         txenv::int_start_param("Fixed start [ROW, COL, FUEL] instead of the random start (not the "
+         tx::int_start_param("Fixed start [ROW, COL, FUEL] instead of the random start (not the "
                                 "goal; FUEL 1..60, or 0..60 with empty_tank: code); default [] = "
                                 "random.")}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<FuelWorld>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("fuel_world", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"ROW", 0, kMaxRow, true},
                   {"COL", 0, kMaxCol, true},
                   {"FUEL", code_tank_ ? -1.0 : 0.0, kMaxFuel, true}};
@@ -238,7 +232,7 @@ class FuelWorld : public tx::Env {
   bool code_tank_, add_station_;
   std::string seeds_;
   uint64_t seed_;
-  txenv::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   bool fixed_start_ = false;
   Cell start_;
   tx::Rng rng_;
@@ -247,4 +241,4 @@ class FuelWorld : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("fuel_world", FuelWorld)
+TEXPLORE_EXPORT_PLUGINS(FuelWorld)

@@ -9,9 +9,6 @@ class IndependentFeatureTrapRoom : public txenv::trap_room::Family {
   explicit IndependentFeatureTrapRoom(const tx::Context& ctx)
       : Family(ctx, txenv::trap_room::Variant::independent_feature,
                "independent_feature_trap_room") {}
-  std::unique_ptr<tx::Env> clone() const override {
-    return std::make_unique<IndependentFeatureTrapRoom>(*this);
-  }
   static tx::Info info() {
     return {"independent_feature_trap_room", "1.0.0",
             "Independent Feature Trap Room of the book's Section 5.5: the Trap Room (7 x 9, ROW 0 "
@@ -29,4 +26,4 @@ class IndependentFeatureTrapRoom : public txenv::trap_room::Family {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("independent_feature_trap_room", IndependentFeatureTrapRoom)
+TEXPLORE_EXPORT_PLUGINS(IndependentFeatureTrapRoom)

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "../common/grid.hpp"
-#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -52,7 +51,7 @@ class LightWorld : public tx::Env {
         book_order_(ctx.params().get_string("ordering") == "book"),
         book_sensors_(ctx.params().get_string("sensors") == "book"),
         stochastic_(ctx.params().get_bool("stochastic")),
-        clock_(episodic_ ? txenv::read_max_steps(ctx.params()) : 0) {
+        clock_(episodic_ ? tx::read_max_steps(ctx.params()) : 0) {
     if (!episodic_ && ctx.params().has("max_steps"))
       ctx.params().fail("max_steps",
                         "applies only to variant: episodic (the continuing Light World has no "
@@ -104,13 +103,11 @@ class LightWorld : public tx::Env {
             tx::param::boolean("stochastic", "true",
                                "Noise: moves 0.9 intended / 0.05 each side; PICKUP and PRESS "
                                "succeed with probability 0.9. false = always as intended."),
-            txenv::max_steps_param("2000",
+            tx::max_steps_param("2000",
                                    "Episode cap in steps of variant: episodic (reaching it "
                                    "truncates; 0 = no cap). Not allowed with variant: continuing."),
         }};
   }
-
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<LightWorld>(*this); }
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s;
@@ -256,7 +253,7 @@ class LightWorld : public tx::Env {
   }
 
   bool episodic_, book_order_, book_sensors_, stochastic_;
-  grid::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
   int room_ = 0, y_ = 1, x_ = 1;
   int key_y_ = 3, key_x_ = 1;
@@ -265,4 +262,4 @@ class LightWorld : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("light_world", LightWorld)
+TEXPLORE_EXPORT_PLUGINS(LightWorld)

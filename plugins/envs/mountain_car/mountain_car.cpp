@@ -5,11 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "../common/episode_clock.hpp"
-#include "../common/episodic_spec.hpp"
-#include "../common/fixed_start.hpp"
 #include "../common/goal_step.hpp"
-#include "../common/max_steps_param.hpp"
 #include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
@@ -30,10 +26,10 @@ class MountainCar : public tx::Env {
         code_order_(ctx.params().get_string("action_order") == "code"),
         seeds_(ctx.params().get_string("seeds")),
         seed_(ctx.seed()),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
     const std::vector<double> start =
-        txenv::read_real_start(p, 2, "expected [POSITION, VELOCITY] or [] for the random start");
+        tx::read_real_start(p, 2, "expected [POSITION, VELOCITY] or [] for the random start");
     if (!start.empty()) {
       if (start[0] < kMinPos || start[0] >= kMaxPos)
         p.fail("start", "POSITION must lie in [-1.2, 0.6) (0.6 is the terminal goal)");
@@ -84,19 +80,17 @@ class MountainCar : public tx::Env {
                            "from a random state (p ~ U[-1.2, 0.6), v ~ U[-0.07, 0.07)), r = -1; "
                            "none: no seeds.")
              .one_of("book|code|none"),
-         txenv::max_steps_param("1000",
+         tx::max_steps_param("1000",
                                 "Episode cap in steps (the code's MAXSTEPS; the book states none); "
                                 "reaching it truncates the episode. 0 = no cap."),
-         txenv::real_start_param("Fixed start state [POSITION, VELOCITY] (POSITION in [-1.2, 0.6), "
+         tx::real_start_param("Fixed start state [POSITION, VELOCITY] (POSITION in [-1.2, 0.6), "
                                  "VELOCITY in [-0.07, 0.07]) instead of the random start; "
                                  "default [] = random. [0, 0] is the code HEAD's deterministic "
                                  "start.")}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<MountainCar>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("mountain_car", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"POSITION", kMinPos, kMaxPos, false}, {"VELOCITY", -kMaxVel, kMaxVel, false}};
     s.actions = code_order_ ? std::vector<std::string>{"LEFT", "NONE", "RIGHT"}
                             : std::vector<std::string>{"LEFT", "RIGHT", "NONE"};
@@ -181,7 +175,7 @@ class MountainCar : public tx::Env {
   bool stochastic_, new_velocity_, code_order_;
   std::string seeds_;
   uint64_t seed_;
-  txenv::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   bool fixed_start_ = false;
   Car start_;
   tx::Rng rng_;
@@ -190,4 +184,4 @@ class MountainCar : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("mountain_car", MountainCar)
+TEXPLORE_EXPORT_PLUGINS(MountainCar)

@@ -61,4 +61,4 @@ class MultiGoal : public tr::WorldEnv<MultiGoal> {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("multi_goal", MultiGoal)
+TEXPLORE_EXPORT_PLUGINS(MultiGoal)

@@ -7,7 +7,6 @@ class NoTrapRoom : public txenv::trap_room::Family {
  public:
   explicit NoTrapRoom(const tx::Context& ctx)
       : Family(ctx, txenv::trap_room::Variant::no_trap, "no_trap_room") {}
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<NoTrapRoom>(*this); }
   static tx::Info info() {
     return {"no_trap_room", "1.0.0",
             "No Trap Room of the book's Section 5.5: the Trap Room grid (7 x 9, ROW 0 = top, "
@@ -22,4 +21,4 @@ class NoTrapRoom : public txenv::trap_room::Family {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("no_trap_room", NoTrapRoom)
+TEXPLORE_EXPORT_PLUGINS(NoTrapRoom)

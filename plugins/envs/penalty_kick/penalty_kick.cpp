@@ -8,9 +8,6 @@
 #include <memory>
 #include <string>
 
-#include "../common/episode_clock.hpp"
-#include "../common/episodic_spec.hpp"
-#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -28,7 +25,7 @@ class PenaltyKick : public tx::Env {
  public:
   explicit PenaltyKick(const tx::Context& ctx)
       : fixed_ball_(ctx.params().get_real("ball_offset_mm")),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     if (fixed_ball_ >= 0 && !reachable(fixed_ball_))
       ctx.params().fail("ball_offset_mm",
                         "the ball is only ever placed 0-34 mm or 74-130 mm left of the mark");
@@ -58,14 +55,12 @@ class PenaltyKick : public tx::Env {
                             "74-130); -1 = draw it every episode. The book's physical-robot "
                             "replay used 30.")
                 .range(-1, 130),
-            txenv::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
+            tx::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
         }};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<PenaltyKick>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("penalty_kick", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"X", 0, kXBins - 1, true}, {"FOOT-SHIFT", 0, kFootMaxMm / kFootStepMm, true}};
     s.actions = {"MOVE-IN", "MOVE-OUT", "KICK"};
     s.reward_min = -20;
@@ -124,7 +119,7 @@ class PenaltyKick : public tx::Env {
   }
 
   double fixed_ball_;
-  txenv::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
   double ball_ = 0;
   int foot_ = kFootStartMm;
@@ -132,4 +127,4 @@ class PenaltyKick : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("penalty_kick", PenaltyKick)
+TEXPLORE_EXPORT_PLUGINS(PenaltyKick)

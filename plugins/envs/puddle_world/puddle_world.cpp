@@ -7,9 +7,6 @@
 #include <memory>
 #include <string>
 
-#include "../common/episode_clock.hpp"
-#include "../common/episodic_spec.hpp"
-#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -37,7 +34,7 @@ class PuddleWorld : public tx::Env {
  public:
   explicit PuddleWorld(const tx::Context& ctx)
       : noise_(ctx.params().get_bool("stochastic") ? ctx.params().get_real("noise_sd") : 0.0),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     double obs[2];
     reset(ctx.seed(), obs);
   }
@@ -64,14 +61,12 @@ class PuddleWorld : public tx::Env {
                             "Standard deviation of the per-coordinate move noise, in units of "
                             "the unit square.")
                 .range(0, 1),
-            txenv::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
+            tx::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
         }};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<PuddleWorld>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("puddle_world", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"X", 0, 1, false}, {"Y", 0, 1, false}};
     s.actions = {"NORTH", "EAST", "SOUTH", "WEST"};
     // Worst case: on both segments at once (at (0.45, 0.75)), -1 - 2 * 40.
@@ -124,11 +119,11 @@ class PuddleWorld : public tx::Env {
   }
 
   double noise_;
-  txenv::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
   double x_ = 0, y_ = 0;
 };
 
 }  // namespace
 
-TEXPLORE_PLUGIN("puddle_world", PuddleWorld)
+TEXPLORE_EXPORT_PLUGINS(PuddleWorld)

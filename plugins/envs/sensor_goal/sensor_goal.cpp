@@ -7,7 +7,6 @@ class SensorGoal : public txenv::goal_grid::Family {
  public:
   explicit SensorGoal(const tx::Context& ctx)
       : Family(ctx, txenv::goal_grid::Variant::sensor, "sensor_goal") {}
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<SensorGoal>(*this); }
   static tx::Info info() {
     return {"sensor_goal", "1.0.0",
             "Sensor Goal of the book's Section 6.3.2 (Table B.11), an informative domain: an 11 x "
@@ -26,4 +25,4 @@ class SensorGoal : public txenv::goal_grid::Family {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("sensor_goal", SensorGoal)
+TEXPLORE_EXPORT_PLUGINS(SensorGoal)

@@ -12,8 +12,8 @@ namespace {
 class StockTrading : public tx::Env {
  public:
   explicit StockTrading(const tx::Context& ctx)
-      : sectors_(static_cast<int>(ctx.params().get_int("sectors"))),
-        stocks_(static_cast<int>(ctx.params().get_int("stocks_per_sector"))),
+      : sectors_(ctx.params().get<int32_t>("sectors")),
+        stocks_(ctx.params().get<int32_t>("stocks_per_sector")),
         book_actions_(ctx.params().get_string("actions") == "book"),
         stochastic_(ctx.params().get_bool("stochastic")) {
     own_.assign(static_cast<size_t>(sectors_), 0);
@@ -39,8 +39,8 @@ class StockTrading : public tx::Env {
         "ownership, NO-OP does nothing) [DISAGREE]. Reward bounds +-e*o. No seeds. Discount "
         "0.99 (not stated; the code's default).",
         {
-            tx::param::integer("sectors", "3", "Number of sectors e.").range(1, 16),
-            tx::param::integer("stocks_per_sector", "2",
+            tx::param::int32("sectors", "3", "Number of sectors e.").range(1, 16),
+            tx::param::int32("stocks_per_sector", "2",
                                "Stocks per sector o (book 2; the code's runners 3).")
                 .range(1, 16),
             tx::param::string("actions", "book",
@@ -51,8 +51,6 @@ class StockTrading : public tx::Env {
                                "Draw the stocks; false = each rises iff its probability > 0.5."),
         }};
   }
-
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<StockTrading>(*this); }
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s;
@@ -127,4 +125,4 @@ class StockTrading : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("stock_trading", StockTrading)
+TEXPLORE_EXPORT_PLUGINS(StockTrading)

@@ -6,9 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "../common/episodic_spec.hpp"
 #include "../common/grid.hpp"
-#include "../common/max_steps_param.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
@@ -46,7 +44,7 @@ class Taxi : public tx::Env {
         stochastic_(ctx.params().get_bool("stochastic")),
         landmark_seeds_(ctx.params().get_string("seeds") == "landmarks"),
         seed_stream_(ctx.seed()),
-        clock_(txenv::read_max_steps(ctx.params())) {
+        clock_(tx::read_max_steps(ctx.params())) {
     double obs[4];
     reset(ctx.seed(), obs);
   }
@@ -84,14 +82,12 @@ class Taxi : public tx::Env {
                               "Seed experiences: 'none' (Section 6.1.2) or 'landmarks' (Section "
                               "6.4: per landmark one DROP-OFF success, +20, and one PICK-UP, -1).")
                 .one_of("none|landmarks"),
-            txenv::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
+            tx::max_steps_param("1000", "Episode cap in steps; reaching it truncates. 0 = no cap."),
         }};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<Taxi>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("taxi", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     if (book_order_) {
       s.features = {{"X", 0, 4, true}, {"Y", 0, 4, true}};
       s.actions = {"EAST", "WEST", "NORTH", "SOUTH", "PICK-UP", "DROP-OFF"};
@@ -211,7 +207,7 @@ class Taxi : public tx::Env {
   grid::Walls walls_;
   bool book_order_, stochastic_, landmark_seeds_;
   uint64_t seed_stream_;
-  grid::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
   int row_ = 0, col_ = 0, passenger_ = 0, destination_ = 1;
   bool fickle_pending_ = false;
@@ -219,4 +215,4 @@ class Taxi : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("taxi", Taxi)
+TEXPLORE_EXPORT_PLUGINS(Taxi)

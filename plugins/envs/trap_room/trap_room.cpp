@@ -8,7 +8,6 @@ class TrapRoom : public txenv::trap_room::Family {
  public:
   explicit TrapRoom(const tx::Context& ctx)
       : Family(ctx, txenv::trap_room::Variant::trap, "trap_room") {}
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<TrapRoom>(*this); }
   static tx::Info info() {
     return {"trap_room", "1.0.0",
             "Trap Room of the book's Section 5.5 (Table 5.6/B.6): a 7 x 9 grid (ROW 0 = top row, "
@@ -27,4 +26,4 @@ class TrapRoom : public txenv::trap_room::Family {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("trap_room", TrapRoom)
+TEXPLORE_EXPORT_PLUGINS(TrapRoom)

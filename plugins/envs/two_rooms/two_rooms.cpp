@@ -52,4 +52,4 @@ class TwoRooms : public tr::WorldEnv<TwoRooms> {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("two_rooms", TwoRooms)
+TEXPLORE_EXPORT_PLUGINS(TwoRooms)

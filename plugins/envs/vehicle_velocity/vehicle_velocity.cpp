@@ -12,9 +12,6 @@
 #include <thread>
 #include <vector>
 
-#include "../common/episode_clock.hpp"
-#include "../common/episodic_spec.hpp"
-#include "../common/max_steps_param.hpp"
 #include "../common/seed_experience.hpp"
 #include "texplore/sdk.hpp"
 
@@ -46,7 +43,7 @@ struct Config {
 class VehicleVelocity : public tx::Env {
  public:
   explicit VehicleVelocity(const tx::Context& ctx)
-      : seed_(ctx.seed()), clock_(txenv::read_max_steps(ctx.params())) {
+      : seed_(ctx.seed()), clock_(tx::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
     cfg_.targets = p.get_string("targets");
     cfg_.brake_lag = p.get_bool("brake_lag");
@@ -132,7 +129,7 @@ class VehicleVelocity : public tx::Env {
                            "(BRAKE 0) else BRAKE ~ U{0..9}/10 (ACCELERATOR 0), the episode's "
                            "DES-VEL, true pedals at their targets, action i mod 5, one step.")
              .one_of("book|code|none"),
-         txenv::max_steps_param("100",
+         tx::max_steps_param("100",
                                 "Episode length in steps (book and code: 100 = 10 s at 10 Hz); the "
                                 "last step is truncated. 0 = endless (as the ROS nodes)."),
          tx::param::real("realtime_period_ms", "100",
@@ -149,10 +146,8 @@ class VehicleVelocity : public tx::Env {
              .one_of("action|pedals")}};
   }
 
-  std::unique_ptr<tx::Env> clone() const override { return std::make_unique<VehicleVelocity>(*this); }
-
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s = txenv::episodic_spec("vehicle_velocity", clock_);
+    tx::EnvSpec s = tx::episodic_spec(clock_);
     const tx::Feature brake{"BRAKE", 0, kMaxBrake, false}, acc{"ACCELERATOR", 0, kMaxThrottle, false};
     s.features = {{"DES-VEL", 0, kMaxVel, false}, {"CURR-VEL", 0, kMaxVel, false}};
     if (cfg_.book_order) s.features.insert(s.features.end(), {brake, acc});
@@ -403,7 +398,7 @@ class VehicleVelocity : public tx::Env {
   uint64_t seed_ = 0;
   tx::Rng rng_;  // the episode's stream (the start state)
   Car car_;
-  txenv::EpisodeClock clock_;
+  tx::EpisodeClock clock_;
 
   // Real-time state, all guarded by m_.
   mutable std::mutex m_;
@@ -418,4 +413,4 @@ class VehicleVelocity : public tx::Env {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("vehicle_velocity", VehicleVelocity)
+TEXPLORE_EXPORT_PLUGINS(VehicleVelocity)

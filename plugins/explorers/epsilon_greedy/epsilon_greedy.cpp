@@ -23,7 +23,6 @@ class EpsilonGreedy final : public tx::Explorer {
              tx::param::real("decay", "1", "Factor applied to epsilon after each episode.").range(0, 1),
              tx::param::real("min_epsilon", "0", "Lower bound for the decayed epsilon.").range(0, 1)}};
   }
-  std::unique_ptr<tx::Explorer> clone() const override { return std::make_unique<EpsilonGreedy>(*this); }
   uint32_t choose(const double*, const double* values, uint32_t n, tx::Rng& rng) const override {
     if (rng.bernoulli(epsilon_)) return rng.index(n);
     return tx::argmax_random_tie(values, n, rng);
@@ -36,4 +35,4 @@ class EpsilonGreedy final : public tx::Explorer {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("epsilon_greedy", EpsilonGreedy)
+TEXPLORE_EXPORT_PLUGINS(EpsilonGreedy)

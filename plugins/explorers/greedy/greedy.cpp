@@ -16,7 +16,6 @@ class Greedy final : public tx::Explorer {
             "forest model (book Eq. 16), not from the explorer.",
             {}};
   }
-  std::unique_ptr<tx::Explorer> clone() const override { return std::make_unique<Greedy>(*this); }
   uint32_t choose(const double*, const double* values, uint32_t n, tx::Rng& rng) const override {
     return tx::argmax_random_tie(values, n, rng);
   }
@@ -24,4 +23,4 @@ class Greedy final : public tx::Explorer {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("greedy", Greedy)
+TEXPLORE_EXPORT_PLUGINS(Greedy)

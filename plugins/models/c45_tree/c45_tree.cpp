@@ -262,7 +262,7 @@ class C45Tree final : public tx::Learner {
                         "(book Alg. A.4, §4.2). 0 for a single tree; random_forest passes its own f "
                         "(0.2 in the book, §5.1.1). Unitless probability.")
             .range(0, 1),
-        tx::param::integer("min_examples_to_split", "2",
+        tx::param::uint32("min_examples_to_split", "2",
                            "A node with fewer training examples stays a leaf. 2 splits as soon as "
                            "two examples disagree, so leaves refine down to single states (§4.1) "
                            "[CHOICE]. Count of examples.")
@@ -274,7 +274,6 @@ class C45Tree final : public tx::Learner {
 
   explicit C45Tree(const tx::Context& ctx) : core_(ctx.num_inputs(), txtree::settings_from(ctx)) {}
 
-  std::unique_ptr<tx::Learner> clone() const override { return std::make_unique<C45Tree>(*this); }
   void update(const double* inputs, const double* outputs, uint32_t count) override {
     core_.update(inputs, outputs, count);
   }
@@ -291,4 +290,4 @@ class C45Tree final : public tx::Learner {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("c45_tree", C45Tree)
+TEXPLORE_EXPORT_PLUGINS(C45Tree)

@@ -564,7 +564,7 @@ class M5Tree final : public tx::Learner {
                         "(book Alg. A.4, §4.2); the models still use every input. 0 for a single "
                         "tree; random_forest passes its own f. Unitless probability.")
             .range(0, 1),
-        tx::param::integer("min_examples_to_split", "4",
+        tx::param::uint32("min_examples_to_split", "4",
                            "A node with fewer training examples stays a leaf. 4 as in Weka's M5P "
                            "[CHOICE]. Count of examples.")
             .at_least(2),
@@ -588,7 +588,6 @@ class M5Tree final : public tx::Learner {
 
   explicit M5Tree(const tx::Context& ctx) : core_(ctx.num_inputs(), options_from(ctx)) {}
 
-  std::unique_ptr<tx::Learner> clone() const override { return std::make_unique<M5Tree>(*this); }
   void update(const double* inputs, const double* outputs, uint32_t count) override {
     core_.update(inputs, outputs, count);
   }
@@ -607,4 +606,4 @@ class M5Tree final : public tx::Learner {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("m5_tree", M5Tree)
+TEXPLORE_EXPORT_PLUGINS(M5Tree)

@@ -67,7 +67,7 @@ class RandomForest final : public tx::Learner {
         "0.55). Member i is seeded with derive_seed(seed, i + 1); the example routing uses its "
         "own stream of the forest's seed, copied with the forest.";
     i.params = {
-        tx::param::integer("trees", "5",
+        tx::param::uint32("trees", "5",
                            "Number of members m (book §5.1.1: 5; code 5). Count.")
             .at_least(1),
         tx::param::real("sample_prob", "0.6",
@@ -90,18 +90,15 @@ class RandomForest final : public tx::Learner {
   explicit RandomForest(const tx::Context& ctx)
       : num_inputs_(ctx.num_inputs()), rng_(ctx.seed(), 0x666f72657374ull) {
     const tx::Params& p = ctx.params();
-    const auto m = p.get_int("trees");
+    const uint32_t m = p.get<uint32_t>("trees");
     sample_prob_ = p.get_real("sample_prob");
     const double f = p.get_real("feature_drop");
     const std::vector<std::string> overrides = {"feature_drop=" + yaml_real(f)};
-    members_.reserve(static_cast<size_t>(m));
-    for (long long i = 0; i < m; ++i)
+    require_feature_drop(ctx);
+    members_.reserve(m);
+    for (uint32_t i = 0; i < m; ++i)
       members_.push_back(ctx.create_learner("tree", ctx.inputs(), tx::derive_seed(ctx.seed(), i + 1),
                                             overrides));
-  }
-
-  std::unique_ptr<tx::Learner> clone() const override {
-    return std::make_unique<RandomForest>(*this);
   }
 
   void update(const double* inputs, const double* outputs, uint32_t count) override {
@@ -171,6 +168,22 @@ class RandomForest final : public tx::Learner {
   }
 
  private:
+  // Every member is created with feature_drop=f: refuse, naming the key, a
+  // member plugin that declares it does not take it (1.0 plugins declare no
+  // features; their schema then refuses the override).
+  static void require_feature_drop(const tx::Context& ctx) {
+    const tx_param_node* n = ctx.params().node("tree");
+    const tx_params_api* api = ctx.host().params_api();
+    const std::string name = n && api->type(n) != TX_NODE_NULL ? tx::parse_plugin_choice(api, n).name
+                                                                : ctx.params().get_string("tree");
+    tx::FactoryView member;
+    if (!ctx.host().find_plugin(name, member) || !member.declares_features) return;
+    if (!member.has(TX_FEATURE_LEARNER_FEATURE_DROP))
+      ctx.params().fail("tree", "learner '" + name + "' does not accept feature_drop (it does not declare " +
+                                    TX_FEATURE_LEARNER_FEATURE_DROP +
+                                    "), which random_forest passes to every member");
+  }
+
   uint32_t num_inputs_;
   double sample_prob_ = 0.6;
   tx::Rng rng_;                     // example routing (Alg. A.4 line 8)
@@ -179,4 +192,4 @@ class RandomForest final : public tx::Learner {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("random_forest", RandomForest)
+TEXPLORE_EXPORT_PLUGINS(RandomForest)

@@ -28,7 +28,7 @@ class TabularModel final : public tx::Model {
   explicit TabularModel(const tx::Context& ctx)
       : spec_(ctx.env()),
         k_(ctx.history_length()),
-        known_count_(static_cast<uint32_t>(ctx.params().get_int("known_count"))),
+        known_count_(ctx.params().get<uint32_t>("known_count")),
         optimistic_(ctx.params().get_bool("optimistic")) {
     try {
       disc_ = tx::Discretizer(spec_.features, ctx.params().get_int_list("nbins"));
@@ -49,7 +49,7 @@ class TabularModel final : public tx::Model {
             "exploration. Known state-actions predict the empirical distribution of next cells "
             "(each reported at its mean next state), mean reward and majority terminal flag. "
             "Offers the exact distribution, so value iteration can plan on it.",
-            {tx::param::integer("known_count", "1",
+            {tx::param::uint32("known_count", "1",
                                 "Visits after which a state-action is known (R-MAX's m). Use 1 "
                                 "for deterministic domains, more for stochastic ones.")
                  .at_least(1),
@@ -66,8 +66,6 @@ class TabularModel final : public tx::Model {
                              "environment's discount.")
                  .range(0, 1)}};
   }
-
-  std::unique_ptr<tx::Model> clone() const override { return std::make_unique<TabularModel>(*this); }
 
   void update(const std::vector<tx::Experience>& experiences) override {
     const size_t n = spec_.features.size();
@@ -167,4 +165,4 @@ class TabularModel final : public tx::Model {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("tabular_model", TabularModel)
+TEXPLORE_EXPORT_PLUGINS(TabularModel)

@@ -141,7 +141,7 @@ class TexploreModel final : public tx::Model {
                           "learner, 0, 1); threshold: terminal when the aggregate predicted "
                           "probability is >= 0.5.")
             .one_of("sample|threshold"),
-        tx::param::integer("max_outcomes", "4096",
+        tx::param::uint32("max_outcomes", "4096",
                            "Largest outcome count distribution() returns; beyond it the model "
                            "reports no distribution (exact planners then cannot plan on it).")
             .range(1, 1 << 24),
@@ -160,7 +160,7 @@ class TexploreModel final : public tx::Model {
     relative_ = p.get_bool("relative");
     clip_ = p.get_bool("clip_to_bounds");
     threshold_terminal_ = p.get_string("terminal_mode") == "threshold";
-    max_outcomes_ = static_cast<uint32_t>(p.get_int("max_outcomes"));
+    max_outcomes_ = p.get<uint32_t>("max_outcomes");
     if (A_ == 0) throw tx::InvalidArgument(ctx.instance_name() + ": the environment has no actions");
 
     // Eq. 5: state features, the action, then the k past actions.
@@ -186,10 +186,6 @@ class TexploreModel final : public tx::Model {
     terminal_ = make_learner(ctx, "terminal_learner", base, tx::derive_seed(ctx.seed(), n_ + 1));
     seen_.resize(A_);
     seen_keys_.resize(A_);
-  }
-
-  std::unique_ptr<tx::Model> clone() const override {
-    return std::make_unique<TexploreModel>(*this);  // tx::Object copies deep-copy the learners
   }
 
   // Alg. A.3 UPDATE-MODEL, batched: one update call per learner.
@@ -452,4 +448,4 @@ class TexploreModel final : public tx::Model {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("texplore_model", TexploreModel)
+TEXPLORE_EXPORT_PLUGINS(TexploreModel)

@@ -99,15 +99,15 @@ inline Settings settings_from(const tx::Context& ctx) {
   const tx::Params& p = ctx.params();
   Settings s;
   s.feature_drop = p.get_real("feature_drop");
-  s.min_examples_to_split = static_cast<uint32_t>(p.get_int("min_examples_to_split"));
-  s.max_depth = static_cast<uint32_t>(p.get_int("max_depth"));
+  s.min_examples_to_split = p.get<uint32_t>("min_examples_to_split");
+  s.max_depth = p.get<uint32_t>("max_depth");
   s.seed = ctx.seed();
   return s;
 }
 
 // The max_depth parameter, the same in both tree plugins.
 inline tx::ParamDef max_depth_param() {
-  return tx::param::integer("max_depth", "0",
+  return tx::param::uint32("max_depth", "0",
                             "Deepest level that may still split (the root is level 0); 0 = no limit. "
                             "Count of levels.")
       .at_least(0);

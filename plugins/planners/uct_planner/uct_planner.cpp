@@ -95,7 +95,7 @@ class UctPlanner final : public tx::Planner {
         "no bonus); (7) the table grows without bound (one entry per visited "
         "state-history).";
     i.params = {
-        tx::param::integer("max_depth", "200",
+        tx::param::uint32("max_depth", "200",
                            "maxDepth of Alg. A.2: the longest rollout, in steps (code default "
                            "200; the book gives none).")
             .range(1, 1000000),
@@ -106,7 +106,7 @@ class UctPlanner final : public tx::Planner {
         tx::param::real("gamma", "-1",
                         "Discount factor; -1 (default) uses the environment's discount.")
             .range(-1, 1),
-        tx::param::integer("reset_count", "10",
+        tx::param::uint32("reset_count", "10",
                            "resetCount of UCT-RESET: counts c(s,h,a) above it are lowered to it, "
                            "c(s,h) to reset_count * |A| (the book: 'a small non-zero value'; "
                            "the code: 10). Count.")
@@ -145,7 +145,7 @@ class UctPlanner final : public tx::Planner {
         shards_(std::make_unique<std::array<Shard, kShards>>()) {
     const tx::Params& p = ctx.params();
     host_ = ctx.host();
-    max_depth_ = static_cast<uint32_t>(p.get_int("max_depth"));
+    max_depth_ = p.get<uint32_t>("max_depth");
     lambda_ = p.get_real("lambda");
     gamma_ = p.get_real("gamma");
     if (gamma_ < 0) {
@@ -155,7 +155,7 @@ class UctPlanner final : public tx::Planner {
         p.fail("gamma", "the environment's discount " + std::to_string(gamma_) +
                             " is outside [0, 1]; give gamma explicitly");
     }
-    reset_count_ = static_cast<double>(p.get_int("reset_count"));
+    reset_count_ = static_cast<double>(p.get<uint32_t>("reset_count"));
     alpha_ = p.get_real("alpha");
     alpha_m_ = p.get_real("alpha_pseudo_count");
     bootstrap_max_q_ = p.get_string("max_depth_value") == "max_q";
@@ -195,23 +195,17 @@ class UctPlanner final : public tx::Planner {
     }
   }
 
-  std::unique_ptr<tx::Planner> clone() const override { return std::make_unique<UctPlanner>(*this); }
-
   uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* state,
                 const uint32_t* history, uint32_t history_length, const tx::Budget& budget,
                 tx::Rng& rng) override {
-    bool bonus = false;
-    if (explorer.valid() && explorer.has_bonus()) {
-      tx::ModelStats probe;
-      probe.members = 5;
-      probe.variance = probe.disagreement = probe.novelty = 1.0;
-      probe.visits = 0;
-      bonus = explorer.planning_bonus(probe) != 0.0;
-    }
+    // An explorer without a bonus leaves it absent (abi.h), so the model's
+    // statistics are asked for only when they are used.
+    const bool bonus = explorer.valid() && explorer.has_bonus();
     uint64_t done = 0;
     Rollout ro;
     while (budget.max_rollouts == 0 || done < budget.max_rollouts) {
       if (budget.deadline_ns != 0 && host_.now_ns() >= budget.deadline_ns) break;
+      if (budget.stop_requested()) break;
       search(model, bonus ? &explorer : nullptr, state, history, history_length, rng, ro);
       ++done;
     }
@@ -374,4 +368,4 @@ class UctPlanner final : public tx::Planner {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("uct_planner", UctPlanner)
+TEXPLORE_EXPORT_PLUGINS(UctPlanner)

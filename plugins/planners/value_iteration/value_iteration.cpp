@@ -20,8 +20,8 @@ class ValueIteration final : public tx::Planner {
     const double g = p.get_real("gamma");
     gamma_ = g > 0 ? g : spec_.discount;
     epsilon_ = p.get_real("epsilon");
-    max_sweeps_ = static_cast<uint32_t>(p.get_int("max_sweeps"));
-    samples_ = static_cast<uint32_t>(p.get_int("samples"));
+    max_sweeps_ = p.get<uint32_t>("max_sweeps");
+    samples_ = p.get<uint32_t>("samples");
     try {
       disc_ = tx::Discretizer(spec_.features, p.get_int_list("nbins"));
     } catch (const tx::InvalidArgument& e) {
@@ -30,7 +30,7 @@ class ValueIteration final : public tx::Planner {
     const uint64_t na = spec_.actions.size();
     histories_ = 1;
     for (uint32_t i = 0; i < k_; ++i) histories_ *= (na + 1);
-    const uint64_t limit = static_cast<uint64_t>(p.get_int("max_states"));
+    const uint64_t limit = p.get<uint64_t>("max_states");
     const uint64_t cells = disc_.size();
     if (cells == UINT64_MAX || cells > limit / histories_)
       p.fail("max_states", "the discretized state-history space has more than " + std::to_string(limit) +
@@ -50,15 +50,15 @@ class ValueIteration final : public tx::Planner {
             {tx::param::real("gamma", "0", "Discount; 0 = the environment's discount.").range(0, 1),
              tx::param::real("epsilon", "1e-4", "Stop sweeping when no value changes by more than this.")
                  .at_least(0),
-             tx::param::integer("max_sweeps", "1000", "Upper bound on sweeps per plan() call.").at_least(1),
-             tx::param::integer("samples", "20",
+             tx::param::uint32("max_sweeps", "1000", "Upper bound on sweeps per plan() call.").at_least(1),
+             tx::param::uint32("samples", "20",
                                 "Draws per state-action when the model offers no exact distribution.")
                  .at_least(1),
              tx::param::int_list("nbins", "[10]",
                                  "Cells per feature (one value or one per feature); integer features "
                                  "with at most that many values keep one cell per value.")
                  .at_least(0),
-             tx::param::integer("max_states", "2000000",
+             tx::param::uint64("max_states", "2000000",
                                 "Refuse discretizations with more state-histories than this.")
                  .at_least(1)}};
   }
@@ -194,4 +194,4 @@ class ValueIteration final : public tx::Planner {
 
 }  // namespace
 
-TEXPLORE_PLUGIN("value_iteration", ValueIteration)
+TEXPLORE_EXPORT_PLUGINS(ValueIteration)

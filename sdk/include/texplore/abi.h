@@ -21,6 +21,23 @@
  *               the same instance, never concurrently with a mutating call;
  *      [single] the caller serialises all calls on this instance.
  *
+ *  - Optional functions are NULL when absent (a NULL pointer, not a stub that
+ *    fails): a reader tests the pointer (and the size) before calling. The
+ *    host refuses, at load, a vtable shorter than its kind needs at ABI 1.0
+ *    or one whose required function is NULL, naming the missing function.
+ *  - Kinds and extension ids only grow. A host skips, with a warning naming
+ *    the file, a factory of a kind it does not know; a get_extension call
+ *    with an id the callee does not know returns NULL. Neither refuses a
+ *    library, so new kinds and extensions need no major bump.
+ *
+ * History: 1.0 first release. 1.1 (additive): tx_object_header names the
+ * prefix every vtable shares; every vtable and tx_host gained get_extension;
+ * factories gained a stable reverse-DNS `id` and a `features` list; enum
+ * typed struct fields became uint32_t (same size and alignment);
+ * tx_plan_budget gained a stop condition; host extensions TX_HOST_EXT_*.
+ * test/abi keeps a frozen copy of the 1.0 header and loads binaries built
+ * from it.
+ *
  * This header is C99 and C++17 clean; a test compiles it as both.
  */
 #ifndef TEXPLORE_ABI_H
@@ -34,7 +51,7 @@ extern "C" {
 #endif
 
 #define TX_ABI_MAJOR 1
-#define TX_ABI_MINOR 0
+#define TX_ABI_MINOR 1
 #define TX_ENTRY_SYMBOL "texplore_plugin_entry"
 #define TX_ERROR_CAPACITY 1024
 
@@ -70,6 +87,9 @@ typedef struct tx_error {
 /* Plugin kinds                                                        */
 /* ------------------------------------------------------------------ */
 
+/* Structs hold a kind as uint32_t (1.1; the same size as the 1.0 enum).
+ * Later minor versions may add kinds; a host skips factories of kinds it
+ * does not know. */
 typedef enum tx_kind {
   TX_KIND_ENV = 1,      /* an environment (the book's domains)            */
   TX_KIND_LEARNER = 2,  /* a supervised learner (tree, forest, table)     */
@@ -77,6 +97,33 @@ typedef enum tx_kind {
   TX_KIND_PLANNER = 4,  /* computes action values on a model              */
   TX_KIND_EXPLORER = 5  /* shapes planning and picks the action           */
 } tx_kind;
+
+/* ------------------------------------------------------------------ */
+/* Extensions and features (1.1)                                       */
+/* ------------------------------------------------------------------ */
+
+/* Extension and feature ids are stable reverse-DNS strings. Ids beginning
+ * with "org.texplore." are defined by this header; anyone else uses a
+ * domain of their own ("com.example.my_capability"). An incompatible change
+ * of an extension gets a new id; a compatible one grows its struct (every
+ * extension struct starts with struct_size).
+ *
+ * get_extension(self, id) [any]: the extension `id` of an object (or, for
+ * tx_host, of the host), or NULL when it does not offer it. The returned
+ * pointer stays valid as long as the object (host) lives. */
+typedef const void* (*tx_get_extension_fn)(const void* self, const char* id);
+
+/* Features a factory declares in tx_factory.features: what the plugin offers
+ * beyond its kind's required functions, so a host or another plugin can
+ * check before creating it. The SDK fills these from what a class overrides. */
+#define TX_FEATURE_ENV_REALTIME "org.texplore.env.realtime"
+#define TX_FEATURE_LEARNER_ENSEMBLE "org.texplore.learner.ensemble"
+/* Accepts the parameter `feature_drop` (probability of ignoring each input
+ * feature at a split), which random_forest passes to its members. */
+#define TX_FEATURE_LEARNER_FEATURE_DROP "org.texplore.learner.feature_drop"
+#define TX_FEATURE_MODEL_DISTRIBUTION "org.texplore.model.distribution"
+#define TX_FEATURE_EXPLORER_PLANNING_BONUS "org.texplore.explorer.planning_bonus"
+#define TX_FEATURE_EXPLORER_EPISODE_END "org.texplore.explorer.episode_end"
 
 /* ------------------------------------------------------------------ */
 /* Random streams                                                      */
@@ -143,7 +190,7 @@ typedef enum tx_param_type {
 typedef struct tx_param_spec {
   uint32_t struct_size;
   const char* name;
-  tx_param_type type;
+  uint32_t type; /* a tx_param_type (enum-typed in 1.0, same layout) */
   const char* default_value; /* YAML text of the default; NULL = required */
   const char* description;
   uint8_t has_min, has_max; /* numeric bounds, inclusive; also list items */
@@ -231,7 +278,7 @@ typedef struct tx_model_sample {
  * the object's library loaded. Release it only with tx_host.destroy_object. */
 typedef struct tx_object {
   uint32_t struct_size;
-  tx_kind kind;
+  uint32_t kind; /* a tx_kind (enum-typed in 1.0, same layout) */
   const void* vtable;
   void* instance;
   void* host_ref;
@@ -294,11 +341,47 @@ typedef struct tx_host {
                            tx_object* out, tx_error* err);
   /* [single] Destroy through the owning plugin and release its library. */
   void (*destroy_object)(void* host_data, tx_object* obj);
+  /* 1.1 [any] A host extension by id (TX_HOST_EXT_*), NULL when absent.
+   * Called as get_extension(host_data, id). */
+  tx_get_extension_fn get_extension;
 } tx_host;
+
+/* Host extension TX_HOST_EXT_PLUGINS: what is loaded. */
+#define TX_HOST_EXT_PLUGINS "org.texplore.host.plugins"
+typedef struct tx_host_plugins_ext {
+  uint32_t struct_size;
+  /* [any] The factory of the loaded plugin `name`, NULL when none. Valid as
+   * long as the host lives. Read it with the size rules (struct_size). */
+  const struct tx_factory* (*find)(void* host_data, const char* name);
+} tx_host_plugins_ext;
+
+/* Host extension TX_HOST_EXT_LOADER: load a plugin library by path, as an
+ * experiment file's `file:` key does (used for nested plugin choices). */
+#define TX_HOST_EXT_LOADER "org.texplore.host.loader"
+typedef struct tx_host_loader_ext {
+  uint32_t struct_size;
+  /* [any] Loads `path` (absolute, or relative to the current folder) unless
+   * it is loaded already; refuses it as an explicit load would. */
+  tx_status (*load_file)(void* host_data, const char* path, tx_error* err);
+} tx_host_loader_ext;
 
 /* ------------------------------------------------------------------ */
 /* Vtables, one per kind. Every function takes the instance first.     */
 /* ------------------------------------------------------------------ */
+
+/* The members every vtable starts with, in this order, since 1.0: a host or
+ * plugin destroys or copies an object of any kind through this prefix. */
+typedef struct tx_object_header {
+  uint32_t struct_size;
+  /* [single] */
+  void (*destroy)(void* self);
+  /* [const] Independent deep copy. */
+  tx_status (*copy)(const void* self, void** out, tx_error* err);
+} tx_object_header;
+
+/* Every vtable's first 1.1 member is `get_extension` (tx_get_extension_fn):
+ * an object's extensions by id. It follows the kind's 1.0 functions, so its
+ * offset differs per kind; a vtable too small for it has no extensions. */
 
 typedef struct tx_env_vtable {
   uint32_t struct_size;
@@ -313,9 +396,9 @@ typedef struct tx_env_vtable {
   tx_status (*reset)(void* self, uint64_t seed, double* observation,
                      tx_error* err);
   /* [single] Apply `action`; an index >= num_actions is refused with
-   * TX_ERR_INVALID_ARGUMENT and changes nothing. After a step that
-   * terminated or truncated the episode, step is refused with TX_ERR_STATE
-   * until the next reset. */
+   * TX_ERR_INVALID_ARGUMENT and changes nothing. Before the first reset, and
+   * after a step that terminated or truncated the episode, step is refused
+   * with TX_ERR_STATE until the next reset. */
   tx_status (*step)(void* self, uint32_t action, double* observation,
                     tx_step_result* result, tx_error* err);
   /* [single] The book's seed experiences (possibly none). The array and the
@@ -340,6 +423,8 @@ typedef struct tx_env_vtable {
                              tx_error* err);
   /* [single] Stop the clock; the env is then stepped by `step` again. */
   void (*realtime_stop)(void* self);
+  /* 1.1 [any] Extensions (may be NULL: none). */
+  tx_get_extension_fn get_extension;
 } tx_env_vtable;
 
 typedef struct tx_learner_vtable {
@@ -360,13 +445,16 @@ typedef struct tx_learner_vtable {
    * randomly chosen member). *ok = 0 when the learner has no prediction. */
   tx_status (*sample)(const void* self, const double* input, tx_rng* rng,
                       double* out, uint8_t* ok, tx_error* err);
-  /* [const] Ensemble size; 1 for a single learner. */
+  /* [const] Optional (NULL = a single learner): ensemble size. */
   uint32_t (*num_members)(const void* self);
-  /* [const] As predict, for one member. */
+  /* [const] Optional (NULL = a single learner, member 0 is predict): as
+   * predict, for one member. */
   tx_status (*predict_member)(const void* self, uint32_t member,
                               const double* input, tx_outcome* outcomes,
                               uint32_t capacity, uint32_t* count,
                               tx_error* err);
+  /* 1.1 [any] Extensions (may be NULL: none). */
+  tx_get_extension_fn get_extension;
 } tx_learner_vtable;
 
 typedef struct tx_model_vtable {
@@ -396,13 +484,20 @@ typedef struct tx_model_vtable {
                             uint32_t action, double* outcomes,
                             uint32_t capacity, uint32_t* count,
                             tx_error* err);
+  /* 1.1 [any] Extensions (may be NULL: none). */
+  tx_get_extension_fn get_extension;
 } tx_model_vtable;
 
-/* Work limits for one planning call. */
+/* Work limits for one planning call. The call ends at whichever limit it
+ * meets first; at least one limit must be set. */
 typedef struct tx_plan_budget {
   uint32_t struct_size;
-  uint64_t max_rollouts; /* 0 = no limit (then deadline_ns must be set) */
+  uint64_t max_rollouts; /* 0 = no limit */
   uint64_t deadline_ns;  /* absolute, on tx_host.now_ns; 0 = no deadline */
+  /* 1.1 [any] Optional (NULL = none): an anytime planner polls it between
+   * rollouts and returns soon after it answers nonzero. */
+  uint8_t (*should_stop)(void* stop_data);
+  void* stop_data;
 } tx_plan_budget;
 
 typedef struct tx_planner_vtable {
@@ -422,8 +517,11 @@ typedef struct tx_planner_vtable {
   tx_status (*action_values)(const void* self, const double* state,
                              const uint32_t* history, uint32_t history_length,
                              double* values, tx_error* err);
-  /* [any] The model changed: lower confidence (UCT-RESET, Alg. A.2). */
+  /* [any] Optional (NULL = nothing to do): the model changed; lower
+   * confidence (UCT-RESET, Alg. A.2). */
   void (*model_changed)(void* self);
+  /* 1.1 [any] Extensions (may be NULL: none). */
+  tx_get_extension_fn get_extension;
 } tx_planner_vtable;
 
 typedef struct tx_explorer_vtable {
@@ -437,8 +535,11 @@ typedef struct tx_explorer_vtable {
   /* [const] Optional (NULL or TX_ERR_UNSUPPORTED = none): reward bonus added during planning. */
   tx_status (*planning_bonus)(const void* self, const tx_model_stats* stats,
                               double* bonus, tx_error* err);
-  /* [single] Optional (NULL = ignore): feedback at the end of an episode. */
+  /* [single] Optional (NULL = ignore): feedback at the end of an episode.
+   * The caller makes sure no [const] call on this explorer is in flight. */
   void (*episode_end)(void* self, double episode_return);
+  /* 1.1 [any] Extensions (may be NULL: none). */
+  tx_get_extension_fn get_extension;
 } tx_explorer_vtable;
 
 /* ------------------------------------------------------------------ */
@@ -447,7 +548,7 @@ typedef struct tx_explorer_vtable {
 
 typedef struct tx_factory {
   uint32_t struct_size;
-  tx_kind kind;
+  uint32_t kind;           /* a tx_kind (enum-typed in 1.0, same layout) */
   const char* name;        /* unique across all loaded plugins */
   const char* version;     /* the plugin's own version, "MAJOR.MINOR.PATCH" */
   const char* description; /* one paragraph; says where it departs from the book */
@@ -459,6 +560,12 @@ typedef struct tx_factory {
    * the plugin still refuses semantic errors naming the key. */
   tx_status (*create)(const tx_create_args* args, void** instance,
                       tx_error* err);
+  /* 1.1: a stable reverse-DNS id that outlives renames, e.g.
+   * "org.texplore.env.mountain_car" (NULL: none given). */
+  const char* id;
+  /* 1.1: feature ids the plugin offers (TX_FEATURE_* or its own). */
+  uint32_t num_features;
+  const char* const* features;
 } tx_factory;
 
 typedef struct tx_library {

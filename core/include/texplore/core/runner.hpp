@@ -54,8 +54,10 @@ struct Agent {
   tx::EnvSpecMirror spec_c;
 };
 
-// Creates env, model, planner and explorer for one trial. Throws tx::Error
-// with the file/line of the offending part of the configuration.
+// Creates env, model, planner and explorer for one trial (in `session`, or
+// in the runtime's default session). Throws tx::Error with the file/line of
+// the offending part of the configuration.
+Agent compose(Session& session, const Config& config, uint64_t trial_seed);
 Agent compose(Runtime& runtime, const Config& config, uint64_t trial_seed);
 
 // Loads the plugin folders and files the configuration names.
@@ -66,9 +68,10 @@ uint64_t trial_seed(const Config& config, uint32_t trial);
 
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
-// Runs one trial. Plugin failures during the run are caught and reported in
-// TrialResult::failed/error (the episodes finished so far are kept).
-// `stop` (may be null) ends the trial early between steps.
+// Runs one trial in a session of its own (its own clock), so trials may run
+// concurrently on one Runtime. Plugin failures during the run are caught and
+// reported in TrialResult::failed/error (the episodes finished so far are
+// kept). `stop` (may be null) ends the trial early between steps.
 TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
                       const EpisodeCallback& on_episode, const std::atomic<bool>* stop);
 

@@ -28,6 +28,9 @@ struct PluginInfo {
   std::string file;     // the .so it came from
   std::string library;  // the library's own name
   std::vector<tx::ParamDef> params;
+  std::string id;                     // stable reverse-DNS id ("" from a 1.0 plugin)
+  std::vector<std::string> features;  // feature ids it declares (1.1)
+  uint16_t abi_major = 0, abi_minor = 0;  // the ABI its library was built for
 };
 
 const char* kind_name(tx_kind kind);  // "env", "learner", ...
@@ -46,6 +49,44 @@ struct CreateRequest {
 
 enum class LogLevel { debug = 0, info = 1, warning = 2, error = 3 };
 using LogSink = std::function<void(LogLevel, const std::string& source, const std::string& message)>;
+
+// One object a session created (directly or for another plugin), with what
+// is needed to repeat it exactly.
+struct CreationRecord {
+  std::string instance;  // the YAML path of its choice, e.g. "agent.model.params.learner"
+  tx_kind kind{};
+  std::string plugin, version, id, library, file;
+  std::shared_ptr<const ParamNode> params;  // as given (before schema defaults)
+};
+
+// A set of objects that share host services, above all one clock. Every
+// trial runs in a session of its own, so concurrent trials in deterministic
+// mode each advance their own virtual clock, while the libraries are loaded
+// once per Runtime. [any] unless stated.
+class Session {
+ public:
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // As Runtime::create, for an object of this session.
+  tx::Object create(tx_kind kind, const std::string& name, const CreateRequest& request);
+  // The host services handed to this session's objects.
+  const tx_host* host() const;
+  // Deterministic mode: now_ns() returns a virtual clock the runner advances.
+  void use_virtual_clock(bool on);
+  void advance_virtual_clock(uint64_t ns);
+  uint64_t now_ns() const;
+  // Every object created in this session so far, in creation order.
+  std::vector<CreationRecord> creations() const;
+
+  struct State;
+
+ private:
+  friend class Runtime;
+  explicit Session(std::shared_ptr<State> state);
+  std::shared_ptr<State> state_;
+};
 
 class Runtime {
  public:
@@ -69,7 +110,9 @@ class Runtime {
   // plugins are skipped and recorded in problems().
   void add_search_path(const std::string& dir);
   // Loads one library; any problem (missing file, dlopen failure, no entry
-  // symbol, ABI mismatch, duplicate name) throws tx::Error naming the file.
+  // symbol, ABI mismatch, a malformed or short vtable, a NULL required
+  // function, duplicate name) throws tx::Error naming the file. Factories of
+  // kinds this host does not know are skipped with a warning. [any]
   void load_file(const std::string& file);
 
   std::vector<PluginInfo> plugins() const;
@@ -83,10 +126,16 @@ class Runtime {
   // wrong kind, parameters refused by the schema or by the plugin.
   tx::Object create(tx_kind kind, const std::string& name, const CreateRequest& request);
 
-  // The host services handed to plugins.
+  // The host services handed to plugins (of the default session).
   const tx_host* host() const;
 
-  // Deterministic mode: now_ns() returns a virtual clock the runner advances.
+  // A new session: objects sharing one clock, e.g. one trial's.
+  std::unique_ptr<Session> new_session();
+  // The session create(), host() and the clock functions below act on.
+  Session& default_session();
+  const Session& default_session() const;
+
+  // Deterministic mode of the default session.
   void use_virtual_clock(bool on);
   void advance_virtual_clock(uint64_t ns);
   uint64_t now_ns() const;

@@ -4,6 +4,7 @@
 // to call a vtable. Failed calls throw tx::Error with the callee's message.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -20,6 +21,69 @@ namespace tx {
 #define TX_VT_HAS(vt, type, fn) (TX_HAS_FIELD(vt, type, fn) && (vt)->fn != nullptr)
 
 class Object;
+
+// The get_extension member of a vtable of `kind` (NULL when the vtable is a
+// 1.0 one or offers none): its offset differs per kind (abi.h).
+inline tx_get_extension_fn vtable_get_extension(uint32_t kind, const void* vtable) {
+  if (!vtable) return nullptr;
+  switch (kind) {
+    case TX_KIND_ENV: {
+      auto* v = static_cast<const tx_env_vtable*>(vtable);
+      return TX_VT_HAS(v, tx_env_vtable, get_extension) ? v->get_extension : nullptr;
+    }
+    case TX_KIND_LEARNER: {
+      auto* v = static_cast<const tx_learner_vtable*>(vtable);
+      return TX_VT_HAS(v, tx_learner_vtable, get_extension) ? v->get_extension : nullptr;
+    }
+    case TX_KIND_MODEL: {
+      auto* v = static_cast<const tx_model_vtable*>(vtable);
+      return TX_VT_HAS(v, tx_model_vtable, get_extension) ? v->get_extension : nullptr;
+    }
+    case TX_KIND_PLANNER: {
+      auto* v = static_cast<const tx_planner_vtable*>(vtable);
+      return TX_VT_HAS(v, tx_planner_vtable, get_extension) ? v->get_extension : nullptr;
+    }
+    case TX_KIND_EXPLORER: {
+      auto* v = static_cast<const tx_explorer_vtable*>(vtable);
+      return TX_VT_HAS(v, tx_explorer_vtable, get_extension) ? v->get_extension : nullptr;
+    }
+  }
+  return nullptr;
+}
+
+// Extension `id` of an object of any kind, NULL when it offers none.
+inline const void* object_extension(const tx_object* o, const char* id) {
+  if (!o || !o->instance || !id) return nullptr;
+  const tx_get_extension_fn fn = vtable_get_extension(o->kind, o->vtable);
+  return fn ? fn(o->instance, id) : nullptr;
+}
+
+// The factory fields a reader may rely on, read with the size rules.
+struct FactoryView {
+  std::string name, id, version;
+  uint32_t kind = 0;
+  std::vector<std::string> features;
+  bool declares_features = false;  // a 1.1 factory: `features` is its complete list
+  bool has(const std::string& feature) const {
+    for (const auto& f : features)
+      if (f == feature) return true;
+    return false;
+  }
+};
+
+inline FactoryView view_factory(const tx_factory* f) {
+  FactoryView v;
+  if (!f) return v;
+  v.kind = f->kind;
+  v.name = f->name ? f->name : "";
+  v.version = f->version ? f->version : "";
+  if (TX_HAS_FIELD(f, tx_factory, id) && f->id) v.id = f->id;
+  v.declares_features = TX_HAS_FIELD(f, tx_factory, features);
+  if (v.declares_features && f->features)
+    for (uint32_t i = 0; i < f->num_features; ++i)
+      if (f->features[i]) v.features.emplace_back(f->features[i]);
+  return v;
+}
 
 // The host's services, as seen by a plugin.
 class Host {
@@ -40,6 +104,32 @@ class Host {
     return Rng(r);
   }
   const tx_params_api* params_api() const { return h_ ? h_->params : nullptr; }
+
+  // A host extension (TX_HOST_EXT_*), NULL when this host (e.g. a 1.0 one)
+  // does not offer it.
+  const void* extension(const char* id) const {
+    if (!h_ || !TX_VT_HAS(h_, tx_host, get_extension)) return nullptr;
+    return h_->get_extension(h_->host_data, id);
+  }
+  // The loaded plugin `name`'s factory, read with the size rules; false when
+  // no such plugin is loaded or the host cannot tell.
+  bool find_plugin(const std::string& name, FactoryView& out) const {
+    const auto* ext = static_cast<const tx_host_plugins_ext*>(extension(TX_HOST_EXT_PLUGINS));
+    if (!ext || !TX_VT_HAS(ext, tx_host_plugins_ext, find)) return false;
+    const tx_factory* f = ext->find(h_->host_data, name.c_str());
+    if (!f) return false;
+    out = view_factory(f);
+    return true;
+  }
+  // Loads a plugin library by path (a nested choice's `file:`).
+  void load_plugin_file(const std::string& path) const {
+    const auto* ext = static_cast<const tx_host_loader_ext*>(extension(TX_HOST_EXT_LOADER));
+    if (!ext || !TX_VT_HAS(ext, tx_host_loader_ext, load_file))
+      throw Unsupported("this host cannot load a plugin file named in a nested choice (" + path +
+                        "); list it under plugins.files");
+    tx_error err{};
+    check(ext->load_file(h_->host_data, path.c_str(), &err), err, "");
+  }
 
   // Creates another plugin's object (e.g. a learner named in YAML).
   inline Object create(tx_kind kind, const std::string& name, const tx_create_args& args) const;
@@ -79,7 +169,9 @@ class Object {
   }
   bool valid() const { return obj_.instance != nullptr && host_ != nullptr; }
   const tx_object* c() const { return &obj_; }
-  tx_kind kind() const { return obj_.kind; }
+  tx_kind kind() const { return static_cast<tx_kind>(obj_.kind); }
+  // Extension `id` of the object, NULL when it offers none.
+  const void* extension(const char* id) const { return object_extension(&obj_, id); }
 
  private:
   const tx_host* host_ = nullptr;
@@ -123,6 +215,7 @@ class LearnerRef {
   uint32_t members() const {
     return TX_VT_HAS(vt_, tx_learner_vtable, num_members) ? vt_->num_members(self_) : 1;
   }
+  bool is_ensemble() const { return TX_VT_HAS(vt_, tx_learner_vtable, predict_member); }
 
  private:
   void predict_impl(const uint32_t* member, const double* input, std::vector<tx_outcome>& out) const {
@@ -133,10 +226,12 @@ class LearnerRef {
       uint32_t count = 0;
       const uint32_t cap = static_cast<uint32_t>(out.size());
       tx_status s;
-      if (member) {
-        if (!TX_VT_HAS(vt_, tx_learner_vtable, predict_member))
-          throw Unsupported("learner has no per-member predictions");
+      if (member && TX_VT_HAS(vt_, tx_learner_vtable, predict_member)) {
         s = vt_->predict_member(self_, *member, input, out.data(), cap, &count, &err);
+      } else if (member && *member != 0) {
+        // A single learner is its own member 0 (abi.h).
+        throw InvalidArgument("member index " + std::to_string(*member) +
+                              " is out of range: the learner is not an ensemble (1 member)");
       } else {
         s = vt_->predict(self_, input, out.data(), cap, &count, &err);
       }
@@ -237,7 +332,11 @@ class ExplorerRef {
           "explorer choose");
     return a;
   }
+  // Whether the explorer offers a planning bonus. A 1.1 explorer leaves the
+  // pointer NULL when it has none; a 1.0 one may still answer
+  // TX_ERR_UNSUPPORTED, for which planning_bonus() gives 0.
   bool has_bonus() const { return vt_ && TX_VT_HAS(vt_, tx_explorer_vtable, planning_bonus); }
+  bool has_episode_end() const { return vt_ && TX_VT_HAS(vt_, tx_explorer_vtable, episode_end); }
   // 0 when the explorer adds no planning bonus.
   double planning_bonus(const ModelStats& s) const {
     if (!has_bonus()) return 0.0;
@@ -271,13 +370,20 @@ class PlannerRef {
       : vt_(static_cast<const tx_planner_vtable*>(o->vtable)), self_(o->instance) {}
   explicit PlannerRef(const Object& o) : PlannerRef(o.c()) {}
 
+  // `stop` (may be NULL) ends the call early once it reads true.
   uint64_t plan(const tx_object* model, const tx_object* explorer, const double* state,
                 const uint32_t* history, uint32_t history_length, uint64_t max_rollouts,
-                uint64_t deadline_ns, Rng& rng) const {
+                uint64_t deadline_ns, Rng& rng, const std::atomic<bool>* stop = nullptr) const {
     tx_plan_budget budget{};
     budget.struct_size = sizeof(budget);
     budget.max_rollouts = max_rollouts;
     budget.deadline_ns = deadline_ns;
+    if (stop) {
+      budget.stop_data = const_cast<std::atomic<bool>*>(stop);
+      budget.should_stop = [](void* data) -> uint8_t {
+        return static_cast<const std::atomic<bool>*>(data)->load(std::memory_order_relaxed) ? 1 : 0;
+      };
+    }
     uint64_t done = 0;
     tx_error err;
     check(vt_->plan(self_, model, explorer, state, history, history_length, &budget, rng.c(),
@@ -291,7 +397,9 @@ class PlannerRef {
     check(vt_->action_values(self_, state, history, history_length, values, &err), err,
           "planner action_values");
   }
-  void model_changed() const { vt_->model_changed(self_); }
+  void model_changed() const {
+    if (TX_VT_HAS(vt_, tx_planner_vtable, model_changed)) vt_->model_changed(self_);
+  }
 
  private:
   const tx_planner_vtable* vt_ = nullptr;
@@ -331,20 +439,24 @@ class EnvRef {
   }
   bool has_realtime() const {
     const tx_env_spec* s = spec_c();
-    return TX_HAS_FIELD(s, tx_env_spec, has_realtime) && s->has_realtime &&
-           TX_VT_HAS(vt_, tx_env_vtable, realtime_stop);
+    return s && TX_HAS_FIELD(s, tx_env_spec, has_realtime) && s->has_realtime &&
+           TX_VT_HAS(vt_, tx_env_vtable, realtime_start) && TX_VT_HAS(vt_, tx_env_vtable, realtime_submit) &&
+           TX_VT_HAS(vt_, tx_env_vtable, realtime_wait) && TX_VT_HAS(vt_, tx_env_vtable, realtime_stop);
   }
   void realtime_start() const {
+    require_realtime("realtime_start");
     tx_error err;
     check(vt_->realtime_start(self_, &err), err, "env realtime_start");
   }
   void realtime_submit(uint32_t action) const {
+    require_realtime("realtime_submit");
     tx_error err;
     check(vt_->realtime_submit(self_, action, &err), err, "env realtime_submit");
   }
   // False on timeout.
   bool realtime_wait(uint64_t timeout_ns, uint64_t& tick, double* observation, StepResult& result,
                      uint32_t& applied_action) const {
+    require_realtime("realtime_wait");
     tx_error err;
     tx_step_result r{};
     r.struct_size = sizeof(r);
@@ -356,9 +468,17 @@ class EnvRef {
     result = {r.reward, r.terminated != 0, r.truncated != 0};
     return true;
   }
-  void realtime_stop() const { vt_->realtime_stop(self_); }
+  void realtime_stop() const {
+    if (TX_VT_HAS(vt_, tx_env_vtable, realtime_stop)) vt_->realtime_stop(self_);
+  }
 
  private:
+  void require_realtime(const char* fn) const {
+    const bool offered = TX_VT_HAS(vt_, tx_env_vtable, realtime_start) &&
+                         TX_VT_HAS(vt_, tx_env_vtable, realtime_submit) &&
+                         TX_VT_HAS(vt_, tx_env_vtable, realtime_wait);
+    if (!offered) throw Unsupported(std::string(fn) + ": this environment has no real-time mode");
+  }
   const tx_env_vtable* vt_ = nullptr;
   void* self_ = nullptr;
 };

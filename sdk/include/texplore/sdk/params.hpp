@@ -6,16 +6,44 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <type_traits>
+
 #include "texplore/abi.h"
 #include "texplore/sdk/error.hpp"
 
 namespace tx {
+
+// The C++ integer type an integer parameter is read as. The schema states it
+// (param::uint32, ...), the host refuses values that do not fit it before
+// create, and Params reads the parameter only as that type, so a plugin can
+// never silently narrow a value the schema let through.
+enum class IntWidth { int64, int32, uint32, uint64 };
+
+inline const char* int_width_name(IntWidth w) {
+  switch (w) {
+    case IntWidth::int64: return "64-bit integer";
+    case IntWidth::int32: return "32-bit integer";
+    case IntWidth::uint32: return "32-bit unsigned integer";
+    case IntWidth::uint64: return "64-bit unsigned integer";
+  }
+  return "integer";
+}
+
+template <class Int>
+constexpr IntWidth int_width_of() {
+  static_assert(std::is_integral_v<Int> && sizeof(Int) >= 4,
+                "integer parameters are read as int32_t, uint32_t, int64_t or uint64_t");
+  if constexpr (std::is_signed_v<Int>) return sizeof(Int) == 4 ? IntWidth::int32 : IntWidth::int64;
+  else return sizeof(Int) == 4 ? IntWidth::uint32 : IntWidth::uint64;
+}
 
 // One documented parameter. Build with the helpers below, e.g.
 //   tx::param::real("lambda", "0.05", "λ of the λ-returns (Alg. A.2)").range(0, 1)
@@ -28,6 +56,7 @@ struct ParamDef {
   bool has_min = false, has_max = false;
   double min = 0, max = 0;
   std::string choices;  // "a|b|c" for strings
+  IntWidth width = IntWidth::int64;  // for TX_PARAM_INT and TX_PARAM_INT_LIST
 
   ParamDef& range(double lo, double hi) {
     has_min = has_max = true;
@@ -44,6 +73,19 @@ struct ParamDef {
     has_max = true;
     max = hi;
     return *this;
+  }
+  // Empty when the declared range fits the declared width; else why not.
+  std::string width_problem() const {
+    if (type != TX_PARAM_INT && type != TX_PARAM_INT_LIST) return "";
+    if (width == IntWidth::int64) return "";  // what the parser reads anyway
+    double lo = -9223372036854775808.0, hi = 9223372036854774784.0;
+    if (width == IntWidth::int32) lo = -2147483648.0, hi = 2147483647.0;
+    if (width == IntWidth::uint32) lo = 0, hi = 4294967295.0;
+    if (width == IntWidth::uint64) lo = 0;
+    if (!has_min || !has_max || min < lo || max > hi)
+      return "parameter '" + name + "' is read as a " + int_width_name(width) +
+             " but its range does not fit one (declare it with param::integer_of<T> or narrow range())";
+    return "";
   }
   ParamDef& one_of(const std::string& options) {
     choices = options;
@@ -64,6 +106,27 @@ inline ParamDef make(tx_param_type t, const char* name, const char* def,
 }
 inline ParamDef integer(const char* n, const char* d, const char* desc) {
   return make(TX_PARAM_INT, n, d, desc);
+}
+// Integers of a declared width: the range is the type's unless narrowed with
+// range()/at_least()/at_most(); read them with Params::get<uint32_t>(...) etc.
+template <class Int>
+ParamDef integer_of(const char* n, const char* d, const char* desc) {
+  ParamDef p = make(TX_PARAM_INT, n, d, desc);
+  p.width = int_width_of<Int>();
+  p.has_min = p.has_max = true;
+  p.min = static_cast<double>(std::numeric_limits<Int>::min());
+  // uint64/int64 maxima are not doubles; 2^63 - 1024 is, and fits both.
+  p.max = sizeof(Int) == 8 ? 9223372036854774784.0 : static_cast<double>(std::numeric_limits<Int>::max());
+  return p;
+}
+inline ParamDef uint32(const char* n, const char* d, const char* desc) {
+  return integer_of<uint32_t>(n, d, desc);
+}
+inline ParamDef int32(const char* n, const char* d, const char* desc) {
+  return integer_of<int32_t>(n, d, desc);
+}
+inline ParamDef uint64(const char* n, const char* d, const char* desc) {
+  return integer_of<uint64_t>(n, d, desc);
 }
 inline ParamDef real(const char* n, const char* d, const char* desc) {
   return make(TX_PARAM_REAL, n, d, desc);
@@ -89,7 +152,7 @@ inline ParamDef node(const char* n, const char* d, const char* desc) {
 }
 }  // namespace param
 
-inline const char* param_type_name(tx_param_type t) {
+inline const char* param_type_name(uint32_t t) {
   switch (t) {
     case TX_PARAM_INT: return "int";
     case TX_PARAM_REAL: return "real";
@@ -166,7 +229,19 @@ class Params {
     const std::string text = scalar_text(key);
     if (!parse::integer(text, v)) fail(key, "expected an integer, got '" + text + "'");
     check_range(key, static_cast<double>(v));
+    check_fits(key, v);
     return v;
+  }
+  // An integer parameter as the type its schema declares (param::uint32 is
+  // read as get<uint32_t>); any other type is a plugin bug and refused.
+  template <class Int>
+  Int get(const std::string& key) const {
+    const ParamDef& d = def_or_throw(key);
+    if (d.type != TX_PARAM_INT || d.width != int_width_of<Int>())
+      throw Error(TX_ERR_INTERNAL, "plugin bug: parameter '" + key + "' is declared as a " +
+                                       (d.type == TX_PARAM_INT ? int_width_name(d.width) : param_type_name(d.type)) +
+                                       " but read as a " + int_width_name(int_width_of<Int>()));
+    return static_cast<Int>(get_int(key));
   }
   double get_real(const std::string& key) const {
     double v = 0;
@@ -215,6 +290,14 @@ class Params {
   const tx_param_node* node(const std::string& key) const { return raw(key); }
   const tx_param_node* root() const { return node_; }
   const tx_params_api* api() const { return api_; }
+
+  // The dotted YAML path of `key` (also when the YAML left it out).
+  std::string path_of(const std::string& key) const {
+    const tx_param_node* n = raw(key);
+    if (api_ && n) return api_->path(n);
+    const std::string base = api_ && node_ ? api_->path(node_) : "";
+    return base.empty() ? key : base + "." + key;
+  }
 
   // "file:line:col: path.key" for messages about `key`.
   std::string where(const std::string& key) const {
@@ -281,6 +364,17 @@ class Params {
     const ParamDef& d = def_or_throw(key);
     if (d.required) fail(key, "missing required parameter");
     return parse::flow_list(d.default_value);
+  }
+  // Values the host let through are within the range; an SDK reading a
+  // 1.0 schema (no width) still never hands out a value its width cannot hold.
+  void check_fits(const std::string& key, long long v) const {
+    const ParamDef* d = find(key);
+    if (!d) return;
+    bool fits = true;
+    if (d->width == IntWidth::int32) fits = v >= INT32_MIN && v <= INT32_MAX;
+    if (d->width == IntWidth::uint32) fits = v >= 0 && v <= static_cast<long long>(UINT32_MAX);
+    if (d->width == IntWidth::uint64) fits = v >= 0;
+    if (!fits) fail(key, "value " + std::to_string(v) + " does not fit a " + int_width_name(d->width));
   }
   void check_range(const std::string& key, double v) const {
     const ParamDef* d = find(key);

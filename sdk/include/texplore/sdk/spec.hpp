@@ -2,6 +2,7 @@
 // experiences, with conversions to and from their C forms.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,29 +59,51 @@ const T* strided(const T* base, uint32_t stride, uint32_t i) {
                                     static_cast<size_t>(stride) * i);
 }
 
+// Readers of structs another side filled: a field beyond the writer's
+// struct_size keeps its default (the ABI's growth rule).
+#define TX_SPEC_FIELD(ptr, type, field, fallback) \
+  (((ptr)->struct_size >= offsetof(type, field) + sizeof(((type*)0)->field)) ? (ptr)->field : (fallback))
+
+inline Feature feature_from_c(const tx_feature_spec& c) {
+  Feature f;
+  const char* name = TX_SPEC_FIELD(&c, tx_feature_spec, name, nullptr);
+  f.name = name ? name : "";
+  f.min = TX_SPEC_FIELD(&c, tx_feature_spec, min, 0.0);
+  f.max = TX_SPEC_FIELD(&c, tx_feature_spec, max, 0.0);
+  f.is_integer = TX_SPEC_FIELD(&c, tx_feature_spec, is_integer, uint8_t{0}) != 0;
+  return f;
+}
+
 inline std::vector<Feature> features_from_c(const tx_feature_spec* f, uint32_t n,
                                             uint32_t stride) {
   std::vector<Feature> out;
-  for (uint32_t i = 0; i < n; ++i) {
-    const tx_feature_spec* e = strided(f, stride ? stride : sizeof(tx_feature_spec), i);
-    out.push_back({e->name ? e->name : "", e->min, e->max, e->is_integer != 0});
-  }
+  if (!f) return out;
+  out.reserve(n);
+  for (uint32_t i = 0; i < n; ++i)
+    out.push_back(feature_from_c(*strided(f, stride ? stride : sizeof(tx_feature_spec), i)));
   return out;
 }
 
 inline EnvSpec spec_from_c(const tx_env_spec* c) {
   EnvSpec s;
   if (!c) return s;
-  s.name = c->name ? c->name : "";
-  s.features = features_from_c(c->features, c->num_features, c->feature_stride);
-  for (uint32_t i = 0; i < c->num_actions; ++i) s.actions.emplace_back(c->action_names[i]);
-  s.reward_min = c->reward_min;
-  s.reward_max = c->reward_max;
-  s.discount = c->discount;
-  s.episodic = c->episodic != 0;
-  s.max_steps = c->max_steps;
-  s.action_rate_hz = c->action_rate_hz;
-  s.has_realtime = c->has_realtime != 0;
+  const char* name = TX_SPEC_FIELD(c, tx_env_spec, name, nullptr);
+  s.name = name ? name : "";
+  const uint32_t nf = TX_SPEC_FIELD(c, tx_env_spec, num_features, 0u);
+  const tx_feature_spec* features = TX_SPEC_FIELD(c, tx_env_spec, features, nullptr);
+  const uint32_t stride = TX_SPEC_FIELD(c, tx_env_spec, feature_stride, 0u);
+  s.features = features_from_c(features, nf, stride);
+  const uint32_t na = TX_SPEC_FIELD(c, tx_env_spec, num_actions, 0u);
+  const char* const* names = TX_SPEC_FIELD(c, tx_env_spec, action_names, nullptr);
+  for (uint32_t i = 0; i < na; ++i)
+    s.actions.emplace_back(names && names[i] ? names[i] : "action" + std::to_string(i));
+  s.reward_min = TX_SPEC_FIELD(c, tx_env_spec, reward_min, 0.0);
+  s.reward_max = TX_SPEC_FIELD(c, tx_env_spec, reward_max, 0.0);
+  s.discount = TX_SPEC_FIELD(c, tx_env_spec, discount, 0.99);
+  s.episodic = TX_SPEC_FIELD(c, tx_env_spec, episodic, uint8_t{1}) != 0;
+  s.max_steps = TX_SPEC_FIELD(c, tx_env_spec, max_steps, 0u);
+  s.action_rate_hz = TX_SPEC_FIELD(c, tx_env_spec, action_rate_hz, 0.0);
+  s.has_realtime = TX_SPEC_FIELD(c, tx_env_spec, has_realtime, uint8_t{0}) != 0;
   return s;
 }
 
@@ -149,13 +172,16 @@ inline tx_experience experience_to_c(const Experience& e) {
 
 inline Experience experience_from_c(const tx_experience& c, uint32_t num_features) {
   Experience e;
-  e.state.assign(c.state, c.state + num_features);
-  if (c.history && c.history_length)
-    e.history.assign(c.history, c.history + c.history_length);
-  e.action = c.action;
-  e.next_state.assign(c.next_state, c.next_state + num_features);
-  e.reward = c.reward;
-  e.terminal = c.terminal != 0;
+  const double* state = TX_SPEC_FIELD(&c, tx_experience, state, nullptr);
+  const double* next = TX_SPEC_FIELD(&c, tx_experience, next_state, nullptr);
+  if (state) e.state.assign(state, state + num_features);
+  const uint32_t* history = TX_SPEC_FIELD(&c, tx_experience, history, nullptr);
+  const uint32_t hl = TX_SPEC_FIELD(&c, tx_experience, history_length, 0u);
+  if (history && hl) e.history.assign(history, history + hl);
+  e.action = TX_SPEC_FIELD(&c, tx_experience, action, 0u);
+  if (next) e.next_state.assign(next, next + num_features);
+  e.reward = TX_SPEC_FIELD(&c, tx_experience, reward, 0.0);
+  e.terminal = TX_SPEC_FIELD(&c, tx_experience, terminal, uint8_t{0}) != 0;
   return e;
 }
 

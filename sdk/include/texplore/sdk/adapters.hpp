@@ -1,0 +1,726 @@
+// The adapters that turn a plugin class into the C vtables of abi.h, one
+// vtable per class. They enforce the contracts a class could otherwise break
+// by accident: every exception is caught at the boundary (also in the void
+// functions, where it is logged), action indices and history lengths are
+// checked, an environment cannot be stepped before a reset or after its
+// episode ended, and optional functions are present only when the class
+// overrides them.
+#pragma once
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "texplore/abi.h"
+#include "texplore/sdk/bases.hpp"
+#include "texplore/sdk/context.hpp"
+#include "texplore/sdk/error.hpp"
+#include "texplore/sdk/handles.hpp"
+#include "texplore/sdk/spec.hpp"
+
+// True when class T declares (overrides) member `fn` of base B itself or in
+// a base between them: then &T::fn is not B's member pointer.
+#define TX_OVERRIDES(T, B, fn) (!std::is_same_v<decltype(&T::fn), decltype(&B::fn)>)
+
+namespace tx {
+namespace detail {
+
+template <class T>
+constexpr tx_kind kind_of() {
+  if constexpr (std::is_base_of_v<Env, T>) return TX_KIND_ENV;
+  else if constexpr (std::is_base_of_v<Learner, T>) return TX_KIND_LEARNER;
+  else if constexpr (std::is_base_of_v<Model, T>) return TX_KIND_MODEL;
+  else if constexpr (std::is_base_of_v<Planner, T>) return TX_KIND_PLANNER;
+  else {
+    static_assert(std::is_base_of_v<Explorer, T>,
+                  "a plugin class derives from tx::Env, Learner, Model, Planner or Explorer");
+    return TX_KIND_EXPLORER;
+  }
+}
+
+inline const char* kind_word(tx_kind kind) {
+  switch (kind) {
+    case TX_KIND_ENV: return "env";
+    case TX_KIND_LEARNER: return "learner";
+    case TX_KIND_MODEL: return "model";
+    case TX_KIND_PLANNER: return "planner";
+    case TX_KIND_EXPLORER: return "explorer";
+  }
+  return "unknown";
+}
+
+template <class T>
+const std::vector<ParamDef>& schema_of() {
+  static const std::vector<ParamDef> schema = T::info().params;
+  return schema;
+}
+
+template <class T>
+const std::string& name_of() {
+  static const std::string name = T::info().name;
+  return name;
+}
+
+// What every holder keeps besides the plugin object: who it is (messages)
+// and the host (logging failures of functions that cannot return one).
+struct HolderBase {
+  Host host;
+  std::string name;
+  void log_failure(const char* fn, const char* what) const noexcept {
+    try {
+      host.log(TX_LOG_ERROR, name, std::string(fn) + " threw: " + what);
+    } catch (...) {
+    }
+  }
+};
+
+// Runs a function that has no error channel; an exception is logged.
+template <class Body>
+void guarded_void(const HolderBase* h, const char* fn, Body&& body) noexcept {
+  try {
+    body();
+  } catch (const std::exception& e) {
+    h->log_failure(fn, e.what());
+  } catch (...) {
+    h->log_failure(fn, "an unknown exception");
+  }
+}
+
+template <class T, class Base>
+std::unique_ptr<Base> copy_of(const Base& object) {
+  if constexpr (TX_OVERRIDES(T, Base, clone)) {
+    std::unique_ptr<Base> c = object.clone();
+    if (!c) throw Error(TX_ERR_INTERNAL, "clone() returned no object");
+    return c;
+  } else {
+    static_assert(std::is_copy_constructible_v<T>,
+                  "a plugin class must be copy-constructible or override clone()");
+    return std::make_unique<T>(static_cast<const T&>(object));
+  }
+}
+
+template <class Holder>
+const void* holder_extension(const void* self, const char* id) noexcept {
+  if (!self || !id) return nullptr;
+  const auto* h = static_cast<const Holder*>(self);
+  try {
+    return h->impl->extension(id);
+  } catch (const std::exception& e) {
+    h->log_failure("get_extension", e.what());
+    return nullptr;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+inline void check_action(uint32_t action, uint32_t n, const std::string& who) {
+  if (action >= n)
+    throw InvalidArgument("action " + std::to_string(action) + " is out of range: '" + who +
+                          "' has " + std::to_string(n) + " actions (0.." +
+                          std::to_string(n ? n - 1 : 0) + ")");
+}
+
+inline void check_history(uint32_t given, uint32_t k) {
+  if (given > k)
+    throw InvalidArgument("history of " + std::to_string(given) +
+                          " actions is longer than the model's k = " + std::to_string(k));
+}
+
+// ------------------------------------------------------------------ env --
+
+struct EnvHolder : HolderBase {
+  enum class Phase : uint8_t { before_reset, running, terminated, truncated };
+  std::unique_ptr<Env> impl;
+  EnvSpecMirror spec;
+  Phase phase = Phase::before_reset;
+  std::vector<Experience> seeds;
+  std::vector<tx_experience> seeds_c;
+
+  void check_running(const char* fn) const {
+    switch (phase) {
+      case Phase::running: return;
+      case Phase::before_reset:
+        throw StateError(name + ": " + fn + " before the first reset");
+      case Phase::terminated:
+        throw StateError(name + ": " + fn + " after the episode terminated; call reset first");
+      case Phase::truncated:
+        throw StateError(name + ": " + fn + " after the episode was truncated; call reset first");
+    }
+  }
+  void end_if_over(const StepResult& r) {
+    if (r.terminated) phase = Phase::terminated;
+    else if (r.truncated) phase = Phase::truncated;
+  }
+};
+
+inline void write_step(tx_step_result* r, const StepResult& s) {
+  if (!r) return;
+  if (TX_HAS_FIELD(r, tx_step_result, reward)) r->reward = s.reward;
+  if (TX_HAS_FIELD(r, tx_step_result, terminated)) r->terminated = s.terminated;
+  if (TX_HAS_FIELD(r, tx_step_result, truncated)) r->truncated = s.truncated;
+}
+
+template <class T>
+constexpr bool env_has_realtime() {
+  constexpr bool start = TX_OVERRIDES(T, Env, realtime_start);
+  constexpr bool submit = TX_OVERRIDES(T, Env, realtime_submit);
+  constexpr bool wait = TX_OVERRIDES(T, Env, realtime_wait);
+  static_assert(start == submit && submit == wait,
+                "a real-time env overrides realtime_start, realtime_submit and realtime_wait together");
+  return wait;
+}
+
+template <class T>
+const tx_env_vtable* env_vtable() {
+  static const tx_env_vtable vt = [] {
+    tx_env_vtable v{};
+    v.struct_size = sizeof(v);
+    v.destroy = [](void* self) {
+      auto* h = static_cast<EnvHolder*>(self);
+      guarded_void(h, "destroy", [&] { h->impl.reset(); });
+      delete h;
+    };
+    v.copy = [](const void* self, void** out, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const EnvHolder*>(self);
+        auto c = std::make_unique<EnvHolder>();
+        static_cast<HolderBase&>(*c) = *h;
+        c->impl = copy_of<T>(*h->impl);
+        c->spec = h->spec;
+        c->phase = h->phase;
+        *out = c.release();
+      });
+    };
+    v.spec = [](const void* self) { return static_cast<const EnvHolder*>(self)->spec.c(); };
+    v.reset = [](void* self, uint64_t seed, double* obs, tx_error* err) {
+      return guarded(err, [&] {
+        auto* h = static_cast<EnvHolder*>(self);
+        h->impl->reset(seed, obs);
+        h->phase = EnvHolder::Phase::running;
+      });
+    };
+    v.step = [](void* self, uint32_t action, double* obs, tx_step_result* r, tx_error* err) {
+      return guarded(err, [&] {
+        auto* h = static_cast<EnvHolder*>(self);
+        check_action(action, h->spec.spec().num_actions(), h->name);
+        h->check_running("step");
+        const StepResult s = h->impl->step(action, obs);
+        h->end_if_over(s);
+        write_step(r, s);
+      });
+    };
+    v.seed_experiences = [](void* self, const tx_experience** out, uint32_t* count,
+                            uint32_t* stride, tx_error* err) {
+      return guarded(err, [&] {
+        auto* h = static_cast<EnvHolder*>(self);
+        h->seeds = h->impl->seed_experiences();
+        h->seeds_c = experiences_to_c(h->seeds);
+        *out = h->seeds_c.data();
+        *count = static_cast<uint32_t>(h->seeds_c.size());
+        *stride = sizeof(tx_experience);
+      });
+    };
+    if constexpr (env_has_realtime<T>()) {
+      v.realtime_start = [](void* self, tx_error* err) {
+        return guarded(err, [&] {
+          auto* h = static_cast<EnvHolder*>(self);
+          h->check_running("realtime_start");
+          h->impl->realtime_start();
+        });
+      };
+      v.realtime_submit = [](void* self, uint32_t action, tx_error* err) {
+        return guarded(err, [&] {
+          auto* h = static_cast<EnvHolder*>(self);
+          check_action(action, h->spec.spec().num_actions(), h->name);
+          h->impl->realtime_submit(action);
+        });
+      };
+      v.realtime_wait = [](void* self, uint64_t timeout_ns, uint64_t* tick, double* obs,
+                           tx_step_result* r, uint32_t* applied, uint8_t* ticked, tx_error* err) {
+        return guarded(err, [&] {
+          auto* h = static_cast<EnvHolder*>(self);
+          StepResult s;
+          uint64_t t = *tick;
+          uint32_t a = 0;
+          const bool ok = h->impl->realtime_wait(timeout_ns, t, obs, s, a);
+          *ticked = ok ? 1 : 0;
+          if (ok) {
+            *tick = t;
+            *applied = a;
+            h->end_if_over(s);
+            write_step(r, s);
+          }
+        });
+      };
+      v.realtime_stop = [](void* self) {
+        auto* h = static_cast<EnvHolder*>(self);
+        guarded_void(h, "realtime_stop", [&] { h->impl->realtime_stop(); });
+      };
+    }
+    v.get_extension = holder_extension<EnvHolder>;
+    return v;
+  }();
+  return &vt;
+}
+
+// -------------------------------------------------------------- learner --
+
+struct LearnerHolder : HolderBase {
+  std::unique_ptr<Learner> impl;
+};
+
+inline tx_status write_outcomes(const std::vector<tx_outcome>& d, tx_outcome* out, uint32_t cap,
+                                uint32_t* count) {
+  *count = static_cast<uint32_t>(d.size());
+  if (d.size() > cap) return TX_ERR_BUFFER_TOO_SMALL;
+  std::copy(d.begin(), d.end(), out);
+  return TX_OK;
+}
+
+template <class T>
+constexpr bool learner_is_ensemble() {
+  constexpr bool members = TX_OVERRIDES(T, Learner, num_members);
+  constexpr bool predict = TX_OVERRIDES(T, Learner, predict_member);
+  static_assert(members == predict, "an ensemble learner overrides num_members and predict_member together");
+  return members;
+}
+
+template <class T>
+const tx_learner_vtable* learner_vtable() {
+  static const tx_learner_vtable vt = [] {
+    tx_learner_vtable v{};
+    v.struct_size = sizeof(v);
+    v.destroy = [](void* self) {
+      auto* h = static_cast<LearnerHolder*>(self);
+      guarded_void(h, "destroy", [&] { h->impl.reset(); });
+      delete h;
+    };
+    v.copy = [](const void* self, void** out, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const LearnerHolder*>(self);
+        auto c = std::make_unique<LearnerHolder>();
+        static_cast<HolderBase&>(*c) = *h;
+        c->impl = copy_of<T>(*h->impl);
+        *out = c.release();
+      });
+    };
+    v.update = [](void* self, const double* in, const double* outs, uint32_t count, tx_error* err) {
+      return guarded(err, [&] {
+        if (count > 0 && (!in || !outs)) throw InvalidArgument("learner update: no inputs or outputs given");
+        static_cast<LearnerHolder*>(self)->impl->update(in, outs, count);
+      });
+    };
+    v.predict = [](const void* self, const double* in, tx_outcome* out, uint32_t cap,
+                   uint32_t* count, tx_error* err) {
+      tx_status st = TX_OK;
+      const tx_status g = guarded(err, [&] {
+        thread_local std::vector<tx_outcome> d;
+        d.clear();
+        static_cast<const LearnerHolder*>(self)->impl->predict(in, d);
+        st = write_outcomes(d, out, cap, count);
+      });
+      if (g == TX_OK && st != TX_OK) write_error(err, "outcome buffer too small");
+      return g != TX_OK ? g : st;
+    };
+    v.sample = [](const void* self, const double* in, tx_rng* rng, double* out, uint8_t* ok,
+                  tx_error* err) {
+      return guarded(err, [&] {
+        *ok = static_cast<const LearnerHolder*>(self)->impl->sample(in, Rng::from(rng), *out) ? 1 : 0;
+      });
+    };
+    if constexpr (learner_is_ensemble<T>()) {
+      v.num_members = [](const void* self) -> uint32_t {
+        const auto* h = static_cast<const LearnerHolder*>(self);
+        uint32_t n = 1;
+        guarded_void(h, "num_members", [&] { n = h->impl->num_members(); });
+        return n;
+      };
+      v.predict_member = [](const void* self, uint32_t member, const double* in, tx_outcome* out,
+                            uint32_t cap, uint32_t* count, tx_error* err) {
+        tx_status st = TX_OK;
+        const tx_status g = guarded(err, [&] {
+          thread_local std::vector<tx_outcome> d;
+          d.clear();
+          static_cast<const LearnerHolder*>(self)->impl->predict_member(member, in, d);
+          st = write_outcomes(d, out, cap, count);
+        });
+        if (g == TX_OK && st != TX_OK) write_error(err, "outcome buffer too small");
+        return g != TX_OK ? g : st;
+      };
+    }
+    v.get_extension = holder_extension<LearnerHolder>;
+    return v;
+  }();
+  return &vt;
+}
+
+// ---------------------------------------------------------------- model --
+
+struct ModelHolder : HolderBase {
+  std::unique_ptr<Model> impl;
+  uint32_t num_features = 0, num_actions = 0, history_length = 0;
+};
+
+template <class T>
+const tx_model_vtable* model_vtable() {
+  static const tx_model_vtable vt = [] {
+    tx_model_vtable v{};
+    v.struct_size = sizeof(v);
+    v.destroy = [](void* self) {
+      auto* h = static_cast<ModelHolder*>(self);
+      guarded_void(h, "destroy", [&] { h->impl.reset(); });
+      delete h;
+    };
+    v.copy = [](const void* self, void** out, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const ModelHolder*>(self);
+        auto c = std::make_unique<ModelHolder>();
+        static_cast<HolderBase&>(*c) = *h;
+        c->impl = copy_of<T>(*h->impl);
+        c->num_features = h->num_features;
+        c->num_actions = h->num_actions;
+        c->history_length = h->history_length;
+        *out = c.release();
+      });
+    };
+    v.update = [](void* self, const tx_experience* exps, uint32_t count, uint32_t stride,
+                  tx_error* err) {
+      return guarded(err, [&] {
+        auto* h = static_cast<ModelHolder*>(self);
+        if (count > 0 && !exps) throw InvalidArgument("model update: no experiences given");
+        std::vector<Experience> batch;
+        batch.reserve(count);
+        for (uint32_t i = 0; i < count; ++i) {
+          const tx_experience& e = *strided(exps, stride ? stride : sizeof(tx_experience), i);
+          Experience x = experience_from_c(e, h->num_features);
+          if (x.state.size() != h->num_features || x.next_state.size() != h->num_features)
+            throw InvalidArgument("model update: experience " + std::to_string(i) + " has no state or next state");
+          check_action(x.action, h->num_actions, h->name);
+          check_history(static_cast<uint32_t>(x.history.size()), h->history_length);
+          batch.push_back(std::move(x));
+        }
+        h->impl->update(batch);
+      });
+    };
+    v.sample = [](const void* self, const double* s, const uint32_t* hist, uint32_t hl,
+                  uint32_t a, tx_rng* rng, double* next, tx_model_sample* out, uint8_t* known,
+                  tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const ModelHolder*>(self);
+        check_action(a, h->num_actions, h->name);
+        check_history(hl, h->history_length);
+        double r = 0;
+        bool term = false;
+        const bool ok = h->impl->sample(s, hist, hl, a, Rng::from(rng), next, r, term);
+        *known = ok ? 1 : 0;
+        if (ok) {
+          if (TX_HAS_FIELD(out, tx_model_sample, reward)) out->reward = r;
+          if (TX_HAS_FIELD(out, tx_model_sample, terminal)) out->terminal = term;
+        }
+      });
+    };
+    v.stats = [](const void* self, const double* s, const uint32_t* hist, uint32_t hl, uint32_t a,
+                 tx_model_stats* out, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const ModelHolder*>(self);
+        check_action(a, h->num_actions, h->name);
+        check_history(hl, h->history_length);
+        const ModelStats st = h->impl->stats(s, hist, hl, a);
+        if (TX_HAS_FIELD(out, tx_model_stats, members)) out->members = st.members;
+        if (TX_HAS_FIELD(out, tx_model_stats, variance)) out->variance = st.variance;
+        if (TX_HAS_FIELD(out, tx_model_stats, disagreement)) out->disagreement = st.disagreement;
+        if (TX_HAS_FIELD(out, tx_model_stats, novelty)) out->novelty = st.novelty;
+        if (TX_HAS_FIELD(out, tx_model_stats, visits)) out->visits = st.visits;
+      });
+    };
+    if constexpr (TX_OVERRIDES(T, Model, distribution)) {
+      v.distribution = [](const void* self, const double* s, const uint32_t* hist, uint32_t hl,
+                          uint32_t a, double* out, uint32_t cap, uint32_t* count, tx_error* err) {
+        tx_status st = TX_OK;
+        const tx_status g = guarded(err, [&] {
+          const auto* h = static_cast<const ModelHolder*>(self);
+          check_action(a, h->num_actions, h->name);
+          check_history(hl, h->history_length);
+          thread_local std::vector<double> d;
+          d.clear();
+          if (!h->impl->distribution(s, hist, hl, a, d)) {
+            st = TX_ERR_UNSUPPORTED;
+            return;
+          }
+          const uint32_t width = h->num_features + 3;
+          *count = static_cast<uint32_t>(d.size() / width);
+          if (*count > cap) {
+            st = TX_ERR_BUFFER_TOO_SMALL;
+            return;
+          }
+          std::copy(d.begin(), d.end(), out);
+        });
+        if (g == TX_OK && st == TX_ERR_UNSUPPORTED) write_error(err, "no distribution for this query");
+        if (g == TX_OK && st == TX_ERR_BUFFER_TOO_SMALL) write_error(err, "outcome buffer too small");
+        return g != TX_OK ? g : st;
+      };
+    }
+    v.get_extension = holder_extension<ModelHolder>;
+    return v;
+  }();
+  return &vt;
+}
+
+// -------------------------------------------------------------- planner --
+
+struct PlannerHolder : HolderBase {
+  std::unique_ptr<Planner> impl;
+  uint32_t num_actions = 0, history_length = 0;
+};
+
+inline Budget budget_from_c(const tx_plan_budget* b) {
+  Budget out;
+  if (b) {
+    if (TX_HAS_FIELD(b, tx_plan_budget, max_rollouts)) out.max_rollouts = b->max_rollouts;
+    if (TX_HAS_FIELD(b, tx_plan_budget, deadline_ns)) out.deadline_ns = b->deadline_ns;
+    if (TX_HAS_FIELD(b, tx_plan_budget, stop_data)) {
+      out.should_stop = b->should_stop;
+      out.stop_data = b->stop_data;
+    }
+  }
+  if (out.max_rollouts == 0 && out.deadline_ns == 0 && out.should_stop == nullptr)
+    throw InvalidArgument("plan: the budget sets no limit (max_rollouts, deadline_ns or should_stop)");
+  return out;
+}
+
+template <class T>
+const tx_planner_vtable* planner_vtable() {
+  static const tx_planner_vtable vt = [] {
+    tx_planner_vtable v{};
+    v.struct_size = sizeof(v);
+    v.destroy = [](void* self) {
+      auto* h = static_cast<PlannerHolder*>(self);
+      guarded_void(h, "destroy", [&] { h->impl.reset(); });
+      delete h;
+    };
+    v.copy = [](const void* self, void** out, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const PlannerHolder*>(self);
+        auto c = std::make_unique<PlannerHolder>();
+        static_cast<HolderBase&>(*c) = *h;
+        c->impl = copy_of<T>(*h->impl);
+        c->num_actions = h->num_actions;
+        c->history_length = h->history_length;
+        *out = c.release();
+      });
+    };
+    v.plan = [](void* self, const tx_object* model, const tx_object* explorer, const double* s,
+                const uint32_t* hist, uint32_t hl, const tx_plan_budget* budget, tx_rng* rng,
+                uint64_t* rollouts, tx_error* err) {
+      return guarded(err, [&] {
+        auto* h = static_cast<PlannerHolder*>(self);
+        if (!model || !model->instance) throw InvalidArgument("plan: no model given");
+        check_history(hl, h->history_length);
+        const Budget b = budget_from_c(budget);
+        const uint64_t n = h->impl->plan(ModelRef(model), ExplorerRef(explorer), s, hist, hl, b,
+                                         Rng::from(rng));
+        if (rollouts) *rollouts = n;
+      });
+    };
+    v.action_values = [](const void* self, const double* s, const uint32_t* hist, uint32_t hl,
+                         double* values, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const PlannerHolder*>(self);
+        check_history(hl, h->history_length);
+        h->impl->action_values(s, hist, hl, values);
+      });
+    };
+    v.model_changed = [](void* self) {
+      auto* h = static_cast<PlannerHolder*>(self);
+      guarded_void(h, "model_changed", [&] { h->impl->model_changed(); });
+    };
+    v.get_extension = holder_extension<PlannerHolder>;
+    return v;
+  }();
+  return &vt;
+}
+
+// ------------------------------------------------------------- explorer --
+
+struct ExplorerHolder : HolderBase {
+  std::unique_ptr<Explorer> impl;
+};
+
+inline ModelStats stats_from_c(const tx_model_stats* c) {
+  ModelStats s;
+  if (!c) return s;
+  s.members = TX_SPEC_FIELD(c, tx_model_stats, members, 1u);
+  s.variance = TX_SPEC_FIELD(c, tx_model_stats, variance, 0.0);
+  s.disagreement = TX_SPEC_FIELD(c, tx_model_stats, disagreement, 0.0);
+  s.novelty = TX_SPEC_FIELD(c, tx_model_stats, novelty, 0.0);
+  s.visits = TX_SPEC_FIELD(c, tx_model_stats, visits, 0.0);
+  return s;
+}
+
+template <class T>
+const tx_explorer_vtable* explorer_vtable() {
+  static const tx_explorer_vtable vt = [] {
+    tx_explorer_vtable v{};
+    v.struct_size = sizeof(v);
+    v.destroy = [](void* self) {
+      auto* h = static_cast<ExplorerHolder*>(self);
+      guarded_void(h, "destroy", [&] { h->impl.reset(); });
+      delete h;
+    };
+    v.copy = [](const void* self, void** out, tx_error* err) {
+      return guarded(err, [&] {
+        const auto* h = static_cast<const ExplorerHolder*>(self);
+        auto c = std::make_unique<ExplorerHolder>();
+        static_cast<HolderBase&>(*c) = *h;
+        c->impl = copy_of<T>(*h->impl);
+        *out = c.release();
+      });
+    };
+    v.choose = [](const void* self, const double* s, const double* values, uint32_t n,
+                  tx_rng* rng, uint32_t* action, tx_error* err) {
+      return guarded(err, [&] {
+        if (n == 0) throw InvalidArgument("choose: no actions");
+        *action = static_cast<const ExplorerHolder*>(self)->impl->choose(s, values, n, Rng::from(rng));
+      });
+    };
+    if constexpr (TX_OVERRIDES(T, Explorer, planning_bonus)) {
+      v.planning_bonus = [](const void* self, const tx_model_stats* st, double* bonus,
+                            tx_error* err) {
+        tx_status unsupported = TX_OK;
+        const tx_status g = guarded(err, [&] {
+          const auto* h = static_cast<const ExplorerHolder*>(self);
+          if (!h->impl->has_planning_bonus()) {
+            unsupported = TX_ERR_UNSUPPORTED;
+            return;
+          }
+          if (!st || !bonus) throw InvalidArgument("planning_bonus: no statistics or output given");
+          *bonus = h->impl->planning_bonus(stats_from_c(st));
+        });
+        if (g == TX_OK && unsupported != TX_OK) {
+          write_error(err, "explorer adds no planning bonus");
+          return unsupported;
+        }
+        return g;
+      };
+    }
+    if constexpr (TX_OVERRIDES(T, Explorer, episode_end)) {
+      v.episode_end = [](void* self, double ret) {
+        auto* h = static_cast<ExplorerHolder*>(self);
+        guarded_void(h, "episode_end", [&] { h->impl->episode_end(ret); });
+      };
+    }
+    v.get_extension = holder_extension<ExplorerHolder>;
+    return v;
+  }();
+  return &vt;
+}
+
+template <class T>
+const void* vtable_of() {
+  constexpr tx_kind kind = kind_of<T>();
+  if constexpr (kind == TX_KIND_ENV) return env_vtable<T>();
+  else if constexpr (kind == TX_KIND_LEARNER) return learner_vtable<T>();
+  else if constexpr (kind == TX_KIND_MODEL) return model_vtable<T>();
+  else if constexpr (kind == TX_KIND_PLANNER) return planner_vtable<T>();
+  else return explorer_vtable<T>();
+}
+
+// The features a class offers by what it overrides, then its own.
+template <class T>
+std::vector<std::string> features_of(const Info& info) {
+  std::vector<std::string> f;
+  constexpr tx_kind kind = kind_of<T>();
+  if constexpr (kind == TX_KIND_ENV) {
+    if constexpr (env_has_realtime<T>()) f.push_back(TX_FEATURE_ENV_REALTIME);
+  } else if constexpr (kind == TX_KIND_LEARNER) {
+    if constexpr (learner_is_ensemble<T>()) f.push_back(TX_FEATURE_LEARNER_ENSEMBLE);
+    for (const auto& p : info.params)
+      if (p.name == "feature_drop" && p.type == TX_PARAM_REAL) f.push_back(TX_FEATURE_LEARNER_FEATURE_DROP);
+  } else if constexpr (kind == TX_KIND_MODEL) {
+    if constexpr (TX_OVERRIDES(T, Model, distribution)) f.push_back(TX_FEATURE_MODEL_DISTRIBUTION);
+  } else if constexpr (kind == TX_KIND_EXPLORER) {
+    if constexpr (TX_OVERRIDES(T, Explorer, planning_bonus)) f.push_back(TX_FEATURE_EXPLORER_PLANNING_BONUS);
+    if constexpr (TX_OVERRIDES(T, Explorer, episode_end)) f.push_back(TX_FEATURE_EXPLORER_EPISODE_END);
+  }
+  for (const auto& own : info.features)
+    if (std::find(f.begin(), f.end(), own) == f.end()) f.push_back(own);
+  return f;
+}
+
+template <class T>
+tx_status create(const tx_create_args* args, void** out, tx_error* err) {
+  return guarded(err, [&] {
+    if (!args || !args->host) throw InvalidArgument("create: no arguments or host");
+    if (!TX_HAS_FIELD(args, tx_create_args, num_overrides))
+      throw Error(TX_ERR_ABI, "create: tx_create_args from an older host is too small");
+    const auto& schema = schema_of<T>();
+    validate_params(args->host->params, args->params, schema, name_of<T>());
+    Context ctx(args, &schema);
+    auto impl = std::make_unique<T>(ctx);
+    auto fill = [&](HolderBase& h) {
+      h.host = ctx.host();
+      h.name = name_of<T>();
+    };
+    constexpr tx_kind kind = kind_of<T>();
+    if constexpr (kind == TX_KIND_ENV) {
+      auto h = std::make_unique<EnvHolder>();
+      fill(*h);
+      EnvSpec spec = impl->spec();
+      if (spec.name.empty()) spec.name = name_of<T>();
+      h->spec.assign(spec);
+      h->impl = std::move(impl);
+      *out = h.release();
+    } else if constexpr (kind == TX_KIND_LEARNER) {
+      auto h = std::make_unique<LearnerHolder>();
+      fill(*h);
+      h->impl = std::move(impl);
+      *out = h.release();
+    } else if constexpr (kind == TX_KIND_MODEL) {
+      const EnvSpec& e = ctx.env();
+      auto h = std::make_unique<ModelHolder>();
+      fill(*h);
+      h->impl = std::move(impl);
+      h->num_features = e.num_features();
+      h->num_actions = e.num_actions();
+      h->history_length = ctx.history_length();
+      *out = h.release();
+    } else if constexpr (kind == TX_KIND_PLANNER) {
+      auto h = std::make_unique<PlannerHolder>();
+      fill(*h);
+      h->impl = std::move(impl);
+      h->num_actions = ctx.env().num_actions();
+      h->history_length = ctx.history_length();
+      *out = h.release();
+    } else {
+      auto h = std::make_unique<ExplorerHolder>();
+      fill(*h);
+      h->impl = std::move(impl);
+      *out = h.release();
+    }
+  });
+}
+
+template <class T>
+using holder_of = std::conditional_t<
+    kind_of<T>() == TX_KIND_ENV, EnvHolder,
+    std::conditional_t<kind_of<T>() == TX_KIND_LEARNER, LearnerHolder,
+                       std::conditional_t<kind_of<T>() == TX_KIND_MODEL, ModelHolder,
+                                          std::conditional_t<kind_of<T>() == TX_KIND_PLANNER, PlannerHolder,
+                                                             ExplorerHolder>>>>;
+
+}  // namespace detail
+
+// The object behind an ABI instance of class T, for the functions of an
+// extension struct that T::extension() hands out.
+template <class T>
+T& plugin_of(void* instance) {
+  return static_cast<T&>(*static_cast<detail::holder_of<T>*>(instance)->impl);
+}
+template <class T>
+const T& plugin_of(const void* instance) {
+  return static_cast<const T&>(*static_cast<const detail::holder_of<T>*>(instance)->impl);
+}
+
+}  // namespace tx

@@ -1,0 +1,487 @@
+/*
+ * FROZEN COPY of texplore/abi.h as released at ABI 1.0 (commit d01592b).
+ * Never edit: test/abi builds fixture plugins and a layout table from it to
+ * prove that the current host still loads and runs 1.0 binaries and that no
+ * 1.0 field moved. The current header is sdk/include/texplore/abi.h.
+ *
+ * texplore/abi.h -- the stable C ABI between the texplore host and its plugins.
+ *
+ * Rules (see docs/architecture.md and docs/plugin-guide.md):
+ *  - A plugin library exports exactly one symbol, TX_ENTRY_SYMBOL, of type
+ *    tx_entry_fn. Nothing else in the library may run before it, so keep
+ *    static initialisation trivial (function-local statics only).
+ *  - Versioning is major.minor. A different major is refused by both sides.
+ *    Within a major, structs only grow: every struct that may grow starts with
+ *    `struct_size`, fields and function pointers are only appended, and a
+ *    reader never touches a field that lies beyond the size the writer set.
+ *  - Arrays of growable structs travel with an explicit element stride.
+ *  - Only C types cross. Memory is freed by the side that allocated it.
+ *    Pointers returned by a plugin stay valid for the lifetime of the object
+ *    that returned them unless the function says otherwise.
+ *  - Every fallible call returns tx_status and, on failure, writes a
+ *    NUL-terminated message into the caller's tx_error.
+ *  - Thread safety is stated per function:
+ *      [any]    callable from many threads at once on one instance;
+ *      [const]  callable concurrently with other [const] and [any] calls on
+ *               the same instance, never concurrently with a mutating call;
+ *      [single] the caller serialises all calls on this instance.
+ *
+ * This header is C99 and C++17 clean; a test compiles it as both.
+ */
+#ifndef TEXPLORE_ABI_H
+#define TEXPLORE_ABI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TX_ABI_MAJOR 1
+#define TX_ABI_MINOR 0
+#define TX_ENTRY_SYMBOL "texplore_plugin_entry"
+#define TX_ERROR_CAPACITY 1024
+
+#if defined(_WIN32)
+#define TX_EXPORT __declspec(dllexport)
+#else
+#define TX_EXPORT __attribute__((visibility("default")))
+#endif
+
+/* ------------------------------------------------------------------ */
+/* Status and errors                                                   */
+/* ------------------------------------------------------------------ */
+
+typedef enum tx_status {
+  TX_OK = 0,
+  TX_ERR_INVALID_ARGUMENT = 1, /* e.g. an action index out of range       */
+  TX_ERR_PARAMETER = 2,        /* a parameter refused; message names key  */
+  TX_ERR_STATE = 3,            /* call not valid in the object's state    */
+  TX_ERR_BUFFER_TOO_SMALL = 4, /* required size reported, nothing written */
+  TX_ERR_UNSUPPORTED = 5,      /* optional capability not offered         */
+  TX_ERR_ABI = 6,              /* version or struct-size mismatch         */
+  TX_ERR_NOT_FOUND = 7,        /* e.g. no plugin of that name             */
+  TX_ERR_INTERNAL = 8          /* a bug or an exception inside the plugin */
+} tx_status;
+
+/* Caller-owned buffer for one error message. The callee writes a
+ * NUL-terminated string of at most TX_ERROR_CAPACITY-1 bytes. */
+typedef struct tx_error {
+  char text[TX_ERROR_CAPACITY];
+} tx_error;
+
+/* ------------------------------------------------------------------ */
+/* Plugin kinds                                                        */
+/* ------------------------------------------------------------------ */
+
+typedef enum tx_kind {
+  TX_KIND_ENV = 1,      /* an environment (the book's domains)            */
+  TX_KIND_LEARNER = 2,  /* a supervised learner (tree, forest, table)     */
+  TX_KIND_MODEL = 3,    /* an MDP model built from experiences            */
+  TX_KIND_PLANNER = 4,  /* computes action values on a model              */
+  TX_KIND_EXPLORER = 5  /* shapes planning and picks the action           */
+} tx_kind;
+
+/* ------------------------------------------------------------------ */
+/* Random streams                                                      */
+/* ------------------------------------------------------------------ */
+
+/* State of a xoshiro256** generator. Frozen layout (never grows). The SDK and
+ * the host both implement the same generator over it, so a stream seeded by
+ * the host continues identically inside a plugin. Caller-owned: a function
+ * that takes a tx_rng* advances it and is otherwise stateless w.r.t. it,
+ * which is what makes concurrent [const] queries reproducible. */
+typedef struct tx_rng {
+  uint64_t s[4];
+} tx_rng;
+
+/* ------------------------------------------------------------------ */
+/* Parameters: a read-only view of the plugin's YAML node              */
+/* ------------------------------------------------------------------ */
+
+typedef struct tx_param_node tx_param_node; /* opaque, owned by the host */
+
+typedef enum tx_node_type {
+  TX_NODE_NULL = 0,
+  TX_NODE_SCALAR = 1,
+  TX_NODE_LIST = 2,
+  TX_NODE_MAP = 3
+} tx_node_type;
+
+/* All functions are [any]; nodes live as long as the object they were given
+ * to (the host keeps them alive), so a plugin may keep node pointers. */
+typedef struct tx_params_api {
+  uint32_t struct_size;
+  tx_node_type (*type)(const tx_param_node* node);
+  /* Text of a scalar ("" for non-scalars). */
+  const char* (*scalar)(const tx_param_node* node);
+  /* Number of elements of a list or entries of a map; 0 otherwise. */
+  size_t (*size)(const tx_param_node* node);
+  /* i-th list element or i-th map value; NULL when out of range. */
+  const tx_param_node* (*at)(const tx_param_node* node, size_t index);
+  /* i-th map key; NULL when not a map or out of range. */
+  const char* (*key_at)(const tx_param_node* node, size_t index);
+  /* Map lookup; NULL when absent or not a map. */
+  const tx_param_node* (*get)(const tx_param_node* node, const char* key);
+  /* "file.yaml:LINE:COL" of the node, for error messages. */
+  const char* (*location)(const tx_param_node* node);
+  /* Dotted path from the document root, e.g. "agent.model.params.trees". */
+  const char* (*path)(const tx_param_node* node);
+  /* "file.yaml:LINE:COL" of the i-th map key (where an unknown key is). */
+  const char* (*key_location)(const tx_param_node* node, size_t index);
+} tx_params_api;
+
+/* Parameter schema, used by the host to validate YAML before create() and by
+ * `texplore describe` to document the plugin. */
+typedef enum tx_param_type {
+  TX_PARAM_INT = 1,
+  TX_PARAM_REAL = 2,
+  TX_PARAM_BOOL = 3,
+  TX_PARAM_STRING = 4,
+  TX_PARAM_INT_LIST = 5,
+  TX_PARAM_REAL_LIST = 6,
+  TX_PARAM_STRING_LIST = 7,
+  TX_PARAM_NODE = 8 /* any YAML subtree, validated by the plugin itself */
+} tx_param_type;
+
+typedef struct tx_param_spec {
+  uint32_t struct_size;
+  const char* name;
+  tx_param_type type;
+  const char* default_value; /* YAML text of the default; NULL = required */
+  const char* description;
+  uint8_t has_min, has_max; /* numeric bounds, inclusive; also list items */
+  double min, max;
+  const char* choices; /* for strings: "a|b|c", or NULL for free text */
+} tx_param_spec;
+
+/* ------------------------------------------------------------------ */
+/* Shared value types                                                  */
+/* ------------------------------------------------------------------ */
+
+typedef struct tx_feature_spec {
+  uint32_t struct_size;
+  const char* name;
+  double min, max;    /* reported bounds: discretisation, UCT tables */
+  uint8_t is_integer; /* whole-valued feature stored as double */
+} tx_feature_spec;
+
+/* Everything an agent may know about an environment before acting. */
+typedef struct tx_env_spec {
+  uint32_t struct_size;
+  const char* name;
+  uint32_t num_features;
+  const tx_feature_spec* features;
+  uint32_t feature_stride; /* bytes between consecutive features */
+  uint32_t num_actions;
+  const char* const* action_names;
+  double reward_min, reward_max; /* one-step reward bounds */
+  double discount;               /* the discount the book used */
+  uint8_t episodic;              /* 0 for continuing tasks */
+  uint32_t max_steps;            /* the env's own episode cap; 0 = none */
+  double action_rate_hz;         /* natural control rate; 0 = untimed */
+  uint8_t has_realtime;          /* the real-time functions are offered */
+} tx_env_spec;
+
+/* One transition <s, h, a, s', r, terminal>. `history` holds the actions
+ * taken before `action`, most recent first; history_length may be 0. */
+typedef struct tx_experience {
+  uint32_t struct_size;
+  const double* state;
+  const uint32_t* history;
+  uint32_t history_length;
+  uint32_t action;
+  const double* next_state;
+  double reward;
+  uint8_t terminal;
+} tx_experience;
+
+/* One weighted outcome of a scalar prediction. Frozen layout. */
+typedef struct tx_outcome {
+  double value;
+  double probability;
+} tx_outcome;
+
+typedef struct tx_step_result {
+  uint32_t struct_size; /* set by the caller */
+  double reward;
+  uint8_t terminated; /* reached a terminal state of the MDP */
+  uint8_t truncated;  /* stopped by a time limit, not terminal */
+} tx_step_result;
+
+/* Per-prediction statistics a model exposes to explorers. */
+typedef struct tx_model_stats {
+  uint32_t struct_size; /* set by the caller */
+  uint32_t members;     /* ensemble size (1 for a single model) */
+  double variance;      /* sum over features of the members' variance */
+  double disagreement;  /* KL divergence summed over features and ordered
+                         * member pairs, book Eq. 19 */
+  double novelty;       /* normalised L1 distance to nearest training input */
+  double visits;        /* training examples seen for this input (if known) */
+} tx_model_stats;
+
+typedef struct tx_model_sample {
+  uint32_t struct_size; /* set by the caller */
+  double reward;
+  uint8_t terminal;
+} tx_model_sample;
+
+/* ------------------------------------------------------------------ */
+/* Objects made by plugins, seen from another plugin                   */
+/* ------------------------------------------------------------------ */
+
+/* A handle to an object of any kind. `vtable` points at the kind's vtable
+ * struct, `instance` is its `self`. `host_ref` belongs to the host: it keeps
+ * the object's library loaded. Release it only with tx_host.destroy_object. */
+typedef struct tx_object {
+  uint32_t struct_size;
+  tx_kind kind;
+  const void* vtable;
+  void* instance;
+  void* host_ref;
+} tx_object;
+
+struct tx_host;
+
+typedef struct tx_create_args {
+  uint32_t struct_size;
+  const struct tx_host* host;
+  const tx_param_node* params; /* the plugin's parameter map (maybe empty) */
+  uint64_t seed;               /* the object's own random stream seed */
+  const char* instance_name;   /* e.g. "agent.model", for messages */
+  /* For models, planners and explorers: the environment they act in. */
+  const tx_env_spec* env;
+  uint32_t history_length; /* k, the number of past actions in inputs */
+  /* For learners: the inputs they will see. */
+  uint32_t num_inputs;
+  const tx_feature_spec* inputs;
+  uint32_t input_stride;
+  /* "key=yaml-value" pairs applied over `params` before validation; lets a
+   * forest pass its feature-drop probability down to its trees. */
+  const char* const* overrides;
+  uint32_t num_overrides;
+} tx_create_args;
+
+/* ------------------------------------------------------------------ */
+/* Host services                                                       */
+/* ------------------------------------------------------------------ */
+
+typedef enum tx_log_level {
+  TX_LOG_DEBUG = 0,
+  TX_LOG_INFO = 1,
+  TX_LOG_WARNING = 2,
+  TX_LOG_ERROR = 3
+} tx_log_level;
+
+typedef struct tx_host {
+  uint32_t struct_size;
+  uint16_t abi_major, abi_minor;
+  void* host_data; /* first argument of every service below */
+  const tx_params_api* params;
+  /* [any] Emit a log line attributed to `source`. */
+  void (*log)(void* host_data, tx_log_level level, const char* source,
+              const char* message);
+  /* [any] Monotonic nanoseconds. Virtual (advancing per step) in the
+   * deterministic mode, so plugins that consult it stay reproducible. */
+  uint64_t (*now_ns)(void* host_data);
+  /* [any] Initialise a random stream from a seed and a stream id; equal
+   * inputs give equal streams, different ids independent streams. */
+  void (*rng_init)(void* host_data, uint64_t seed, uint64_t stream,
+                   tx_rng* out);
+  /* [any] Create another plugin's object by kind and name, validating
+   * args->params against its schema. On success *out is filled. */
+  tx_status (*create_object)(void* host_data, tx_kind kind, const char* name,
+                             const tx_create_args* args, tx_object* out,
+                             tx_error* err);
+  /* [const on src] Deep copy; the copy is independent of the original. */
+  tx_status (*copy_object)(void* host_data, const tx_object* src,
+                           tx_object* out, tx_error* err);
+  /* [single] Destroy through the owning plugin and release its library. */
+  void (*destroy_object)(void* host_data, tx_object* obj);
+} tx_host;
+
+/* ------------------------------------------------------------------ */
+/* Vtables, one per kind. Every function takes the instance first.     */
+/* ------------------------------------------------------------------ */
+
+typedef struct tx_env_vtable {
+  uint32_t struct_size;
+  /* [single] */
+  void (*destroy)(void* self);
+  /* [const] Independent deep copy (including the RNG and pending state). */
+  tx_status (*copy)(const void* self, void** out, tx_error* err);
+  /* [const] Valid for the object's lifetime. */
+  const tx_env_spec* (*spec)(const void* self);
+  /* [single] Start an episode from a start state drawn with `seed`;
+   * writes num_features doubles to `observation`. */
+  tx_status (*reset)(void* self, uint64_t seed, double* observation,
+                     tx_error* err);
+  /* [single] Apply `action`; an index >= num_actions is refused with
+   * TX_ERR_INVALID_ARGUMENT and changes nothing. After a step that
+   * terminated or truncated the episode, step is refused with TX_ERR_STATE
+   * until the next reset. */
+  tx_status (*step)(void* self, uint32_t action, double* observation,
+                    tx_step_result* result, tx_error* err);
+  /* [single] The book's seed experiences (possibly none). The array and the
+   * vectors it points to stay valid until the next call or destroy. */
+  tx_status (*seed_experiences)(void* self, const tx_experience** out,
+                                uint32_t* count, uint32_t* stride,
+                                tx_error* err);
+  /* Real time (only when spec->has_realtime; NULL otherwise). The world
+   * advances every 1/action_rate_hz seconds on its own clock and holds the
+   * last submitted action when none arrives in time. */
+  /* [single] Start the clock from the current state. */
+  tx_status (*realtime_start)(void* self, tx_error* err);
+  /* [any] Latch the action applied at the next tick. */
+  tx_status (*realtime_submit)(void* self, uint32_t action, tx_error* err);
+  /* [single] Block until a tick newer than *tick happened or `timeout_ns`
+   * passed. On a tick: *ticked = 1, writes its observation, result and the
+   * action it applied, and sets *tick to its number. On timeout: *ticked = 0
+   * and nothing else is written. */
+  tx_status (*realtime_wait)(void* self, uint64_t timeout_ns, uint64_t* tick,
+                             double* observation, tx_step_result* result,
+                             uint32_t* applied_action, uint8_t* ticked,
+                             tx_error* err);
+  /* [single] Stop the clock; the env is then stepped by `step` again. */
+  void (*realtime_stop)(void* self);
+} tx_env_vtable;
+
+typedef struct tx_learner_vtable {
+  uint32_t struct_size;
+  void (*destroy)(void* self);                                     /* [single] */
+  tx_status (*copy)(const void* self, void** out, tx_error* err);  /* [const]  */
+  /* [single] Train on `count` examples: inputs row-major (count x
+   * num_inputs), outputs one scalar each. */
+  tx_status (*update)(void* self, const double* inputs, const double* outputs,
+                      uint32_t count, tx_error* err);
+  /* [const] Distribution over the output for `input`. If more than
+   * `capacity` outcomes exist, returns TX_ERR_BUFFER_TOO_SMALL with *count
+   * set to the number needed. An untrained learner returns *count = 0. */
+  tx_status (*predict)(const void* self, const double* input,
+                       tx_outcome* outcomes, uint32_t capacity,
+                       uint32_t* count, tx_error* err);
+  /* [const] One draw from the predicted distribution (a forest asks one
+   * randomly chosen member). *ok = 0 when the learner has no prediction. */
+  tx_status (*sample)(const void* self, const double* input, tx_rng* rng,
+                      double* out, uint8_t* ok, tx_error* err);
+  /* [const] Ensemble size; 1 for a single learner. */
+  uint32_t (*num_members)(const void* self);
+  /* [const] As predict, for one member. */
+  tx_status (*predict_member)(const void* self, uint32_t member,
+                              const double* input, tx_outcome* outcomes,
+                              uint32_t capacity, uint32_t* count,
+                              tx_error* err);
+} tx_learner_vtable;
+
+typedef struct tx_model_vtable {
+  uint32_t struct_size;
+  void (*destroy)(void* self);                                     /* [single] */
+  tx_status (*copy)(const void* self, void** out, tx_error* err);  /* [const]  */
+  /* [single] Learn from experiences (seed experiences arrive here too). */
+  tx_status (*update)(void* self, const tx_experience* experiences,
+                      uint32_t count, uint32_t stride, tx_error* err);
+  /* [const] Sample <s', r, terminal> for (s, h, a); history most recent
+   * first, history_length <= the k given at create. *known = 0 when the
+   * model has no prediction (then nothing else is written). */
+  tx_status (*sample)(const void* self, const double* state,
+                      const uint32_t* history, uint32_t history_length,
+                      uint32_t action, tx_rng* rng, double* next_state,
+                      tx_model_sample* out, uint8_t* known, tx_error* err);
+  /* [const] Statistics of the prediction for (s, h, a). */
+  tx_status (*stats)(const void* self, const double* state,
+                     const uint32_t* history, uint32_t history_length,
+                     uint32_t action, tx_model_stats* out, tx_error* err);
+  /* [const] Optional (NULL or TX_ERR_UNSUPPORTED): the full distribution,
+   * for exact planners. Each outcome is written as (num_features + 3)
+   * doubles: probability, reward, terminal (0/1), s'[0..n-1]. Capacity and
+   * *count are in outcomes; TX_ERR_BUFFER_TOO_SMALL as for learners. */
+  tx_status (*distribution)(const void* self, const double* state,
+                            const uint32_t* history, uint32_t history_length,
+                            uint32_t action, double* outcomes,
+                            uint32_t capacity, uint32_t* count,
+                            tx_error* err);
+} tx_model_vtable;
+
+/* Work limits for one planning call. */
+typedef struct tx_plan_budget {
+  uint32_t struct_size;
+  uint64_t max_rollouts; /* 0 = no limit (then deadline_ns must be set) */
+  uint64_t deadline_ns;  /* absolute, on tx_host.now_ns; 0 = no deadline */
+} tx_plan_budget;
+
+typedef struct tx_planner_vtable {
+  uint32_t struct_size;
+  void (*destroy)(void* self);                                     /* [single] */
+  tx_status (*copy)(const void* self, void** out, tx_error* err);  /* [const]  */
+  /* [any] Improve the values around (s, h) on `model` within `budget`.
+   * Concurrent calls on one planner are allowed (parallel rollouts); the
+   * caller keeps `model` alive for the duration of the call. `explorer`
+   * (may be NULL) adds its planning reward bonus. *rollouts = work done. */
+  tx_status (*plan)(void* self, const tx_object* model,
+                    const tx_object* explorer, const double* state,
+                    const uint32_t* history, uint32_t history_length,
+                    const tx_plan_budget* budget, tx_rng* rng,
+                    uint64_t* rollouts, tx_error* err);
+  /* [any] Current action values at (s, h): writes num_actions doubles. */
+  tx_status (*action_values)(const void* self, const double* state,
+                             const uint32_t* history, uint32_t history_length,
+                             double* values, tx_error* err);
+  /* [any] The model changed: lower confidence (UCT-RESET, Alg. A.2). */
+  void (*model_changed)(void* self);
+} tx_planner_vtable;
+
+typedef struct tx_explorer_vtable {
+  uint32_t struct_size;
+  void (*destroy)(void* self);                                     /* [single] */
+  tx_status (*copy)(const void* self, void** out, tx_error* err);  /* [const]  */
+  /* [const] Pick the action from the action values at state s. */
+  tx_status (*choose)(const void* self, const double* state,
+                      const double* values, uint32_t num_actions, tx_rng* rng,
+                      uint32_t* action, tx_error* err);
+  /* [const] Optional (NULL or TX_ERR_UNSUPPORTED = none): reward bonus added during planning. */
+  tx_status (*planning_bonus)(const void* self, const tx_model_stats* stats,
+                              double* bonus, tx_error* err);
+  /* [single] Optional (NULL = ignore): feedback at the end of an episode. */
+  void (*episode_end)(void* self, double episode_return);
+} tx_explorer_vtable;
+
+/* ------------------------------------------------------------------ */
+/* Library descriptor and entry point                                  */
+/* ------------------------------------------------------------------ */
+
+typedef struct tx_factory {
+  uint32_t struct_size;
+  tx_kind kind;
+  const char* name;        /* unique across all loaded plugins */
+  const char* version;     /* the plugin's own version, "MAJOR.MINOR.PATCH" */
+  const char* description; /* one paragraph; says where it departs from the book */
+  uint32_t num_params;
+  const tx_param_spec* params;
+  uint32_t param_stride;
+  const void* vtable; /* the kind's vtable */
+  /* [any] Make an instance. Parameters were validated against the schema;
+   * the plugin still refuses semantic errors naming the key. */
+  tx_status (*create)(const tx_create_args* args, void** instance,
+                      tx_error* err);
+} tx_factory;
+
+typedef struct tx_library {
+  uint32_t struct_size;
+  uint16_t abi_major, abi_minor; /* the ABI the plugin was built against */
+  const char* library_name;
+  uint32_t num_factories;
+  const tx_factory* factories;
+  uint32_t factory_stride;
+} tx_library;
+
+/* The one exported symbol. Called with the host's services; returns the
+ * library descriptor, or NULL with `err` filled (e.g. when host->abi_major
+ * differs from the plugin's). Must not be called concurrently. */
+typedef const tx_library* (*tx_entry_fn)(const tx_host* host, tx_error* err);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* TEXPLORE_ABI_H */
