@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -213,6 +214,17 @@ inline std::vector<std::string> flow_list(const std::string& text) {
 }
 }  // namespace parse
 
+// A bound or value as a user wrote it: whole numbers in full, others to 10
+// significant digits.
+inline std::string number_text(double v) {
+  char buf[64];
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9.2e18)
+    std::snprintf(buf, sizeof(buf), "%lld", static_cast<long long>(v));
+  else
+    std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+
 // Typed, schema-aware reader over a tx_param_node map.
 class Params {
  public:
@@ -379,11 +391,8 @@ class Params {
   void check_range(const std::string& key, double v) const {
     const ParamDef* d = find(key);
     if (!d) return;
-    std::ostringstream why;
-    if (d->has_min && v < d->min) why << "value " << v << " is below the minimum " << d->min;
-    else if (d->has_max && v > d->max) why << "value " << v << " is above the maximum " << d->max;
-    else return;
-    fail(key, why.str());
+    if (d->has_min && v < d->min) fail(key, "value " + number_text(v) + " is below the minimum " + number_text(d->min));
+    if (d->has_max && v > d->max) fail(key, "value " + number_text(v) + " is above the maximum " + number_text(d->max));
   }
   static bool in_choices(const std::string& choices, const std::string& v) {
     std::stringstream ss(choices);
