@@ -28,11 +28,16 @@ class ValueIteration final : public tx::Planner {
       p.fail("nbins", e.what());
     }
     const uint64_t na = spec_.actions.size();
-    histories_ = 1;
-    for (uint32_t i = 0; i < k_; ++i) histories_ *= (na + 1);
     const uint64_t limit = static_cast<uint64_t>(p.get_int("max_states"));
+    // Stop multiplying before (na + 1)^k wraps around (k is unbounded in the ABI).
+    bool too_many_histories = false;
+    histories_ = 1;
+    for (uint32_t i = 0; i < k_ && !too_many_histories; ++i) {
+      if (histories_ > limit / (na + 1)) too_many_histories = true;
+      else histories_ *= (na + 1);
+    }
     const uint64_t cells = disc_.size();
-    if (cells == UINT64_MAX || cells > limit / histories_)
+    if (too_many_histories || cells == UINT64_MAX || cells > limit / histories_)
       p.fail("max_states", "the discretized state-history space has more than " + std::to_string(limit) +
                                " states; lower nbins or raise max_states");
     states_ = cells * histories_;
@@ -78,7 +83,7 @@ class ValueIteration final : public tx::Planner {
       q = q_;
     }
     std::vector<double> s(n), dist, next(n);
-    std::vector<uint32_t> h(k_);
+    std::vector<uint32_t> h(k_), next_history(k_);
     uint32_t sweeps_allowed = max_sweeps_;
     if (budget.max_rollouts) sweeps_allowed = static_cast<uint32_t>(std::min<uint64_t>(budget.max_rollouts, max_sweeps_));
     uint64_t sweeps = 0;
@@ -88,7 +93,8 @@ class ValueIteration final : public tx::Planner {
       for (uint64_t idx = 0; idx < states_; ++idx) {
         uint32_t hl = decode(idx, s.data(), h.data());
         for (uint32_t a = 0; a < na; ++a) {
-          const double v = backup(model, explorer, s.data(), h.data(), hl, a, q, dist, next, rng);
+          const double v = backup(model, explorer, s.data(), h.data(), hl, a, q, dist, next,
+                                  next_history.data(), rng);
           double& cell = q[idx * na + a];
           delta = std::max(delta, std::fabs(v - cell));
           cell = v;
@@ -147,10 +153,10 @@ class ValueIteration final : public tx::Planner {
   }
   double backup(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* s, const uint32_t* h,
                 uint32_t hl, uint32_t a, const std::vector<double>& q, std::vector<double>& dist,
-                std::vector<double>& next, tx::Rng& rng) const {
+                std::vector<double>& next, uint32_t* h2, tx::Rng& rng) const {
     const uint32_t n = spec_.num_features();
-    // History after taking a: a first, then the older ones, cut to k.
-    uint32_t h2[16];
+    // History after taking a: a first, then the older ones, cut to k. The
+    // ABI sets no bound on k, so h2 has room for k actions, not a fixed few.
     uint32_t hl2 = 0;
     if (k_ > 0) {
       h2[hl2++] = a;
