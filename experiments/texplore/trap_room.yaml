@@ -2,7 +2,7 @@
 # TEXPLORE with independent features. The book: 30 trials, 300 episodes,
 # 20-episode window; with arcs TEXPLORE converges to the optimum -9.0, without
 # them to -26.5. Book settings: m = 5 trees, w = 0.55, f = 0.2, gamma 0.998,
-# one goal seed. Facts compared against (domains.md): the exact optimum -8.78;
+# one goal seed. Facts compared against (docs/domains/trap_room.md): the exact optimum -8.78;
 # the independent-feature model's optimal policy scores -24.87 in the true
 # dynamics. Not given by the book: 100 UCT rollouts per step (deterministic
 # mode), max_depth 200 (the code's) and what a rollout that reaches it is

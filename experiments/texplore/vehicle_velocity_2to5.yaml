@@ -2,12 +2,13 @@
 # the brake's actuator lag, TEXPLORE with k = 2 past actions, in real time at
 # 10 Hz. The book ran it on the physical car (5 trials): every trial learned
 # the task within 11 episodes, 4 of 5 within 7. Here the simulated car of
-# domains.md 1 runs on its own wall clock (the env's real-time mode, 100 ms
+# docs/domains/vehicle_velocity.md runs on its own wall clock (the env's real-time mode, 100 ms
 # per step, the last action held), so the agent acts at 10 Hz whether or not
 # it has finished thinking: RTMBA (Alg. A.1) plans and learns in the
 # background. Book settings: lambda 0.05, m = 5 trees, w = 0.6, f = 0.2, k = 2,
 # no seeds, gamma 0.95. UCT's value discretization is the code's for a fixed
-# target pair (DES-VEL 12, CURR-VEL 120, brake 10, throttle 4; domains.md 1.5).
+# target pair (DES-VEL 12, CURR-VEL 120, brake 10, throttle 4;
+# docs/domains/vehicle_velocity.md).
 name: vehicle_velocity_2to5
 env: {name: vehicle_velocity, params: {targets: 2to5}}
 agent:

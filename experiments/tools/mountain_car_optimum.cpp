@@ -1,5 +1,5 @@
 // The optimum that Mountain Car learning curves are compared against: value
-// iteration on a fine grid of the true dynamics (domains.md section 3, the
+// iteration on a fine grid of the true dynamics (docs/domains/mountain_car.md, the
 // 2015 code's form: position moves with the old velocity, push noise
 // U[-0.5, 0.5) in stochastic mode), then the greedy policy on that value
 // function simulated from the env's start distribution. Undiscounted return

@@ -1,7 +1,7 @@
 // A reference return for Vehicle Velocity Control from 2 to 5 m/s (book
 // Sec. 5.6; docs/results.md compares the learning curves against it). The
 // dynamics are deterministic once the start is drawn; only the start
-// throttle target is random (U{0, 0.1, ..., 0.4}, domains.md 1.4). For each
+// throttle target is random (U{0, 0.1, ..., 0.4}, docs/domains/vehicle_velocity.md). For each
 // of those five starts, a beam search over action sequences runs on the env
 // plugin itself, loaded through the ABI and copied per branch, so the
 // reference uses exactly the dynamics the agent faces. Candidates with the

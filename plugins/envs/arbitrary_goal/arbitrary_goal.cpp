@@ -20,8 +20,8 @@ class ArbitraryGoal : public txenv::goal_grid::Family {
             "seed), so the id says which version of the task this is but nothing about where its "
             "goal lies until it has been found. Start uniform over the other cells. Not in the "
             "original code: grid size 11 x 11 [DISAGREE/CHOICE], pi, action order EAST, WEST, "
-            "NORTH, SOUTH, cap 1000 and discount 0.99 are the [CHOICE]s of domains.md section "
-            "10. No seeds.",
+            "NORTH, SOUTH, cap 1000 and discount 0.99 are [CHOICE]s. "
+            "No seeds.",
             txenv::goal_grid::family_params(txenv::goal_grid::Variant::arbitrary)};
   }
 };

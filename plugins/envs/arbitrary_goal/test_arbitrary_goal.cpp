@@ -1,4 +1,4 @@
-// Arbitrary Goal facts from domains.md section 10 (book Table B.12).
+// Arbitrary Goal facts from docs/domains/arbitrary_goal.md (book Table B.12).
 #include <map>
 #include <set>
 

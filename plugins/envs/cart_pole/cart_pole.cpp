@@ -1,4 +1,4 @@
-// Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; domains.md 4).
+// Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; docs/domains/cart_pole.md).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -55,7 +55,8 @@ class CartPole : public tx::Env {
   static tx::Info info() {
     return {
         "cart_pole", "1.0.0",
-        "Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; domains.md 4): CART-POS, "
+        "Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; "
+        "docs/domains/cart_pole.md): CART-POS, "
         "CART-VEL, POLE-POS (rad), POLE-VEL, continuous; LEFT = -10 N, RIGHT = +10 N; g = 9.8, "
         "cart 1.0 kg, pole 0.1 kg, half-length 0.5 m; Euler step tau = 0.02 s (50 Hz) in the "
         "code's order (x and theta advance with the old velocities); theta wrapped into "
@@ -138,7 +139,7 @@ class CartPole : public tx::Env {
   }
 
  private:
-  // One Euler step of domains.md 4.2.
+  // One Euler step of docs/domains/cart_pole.md.
   tx::StepResult apply(State& s, uint32_t action, tx::Rng& rng) const {
     double f = action == 1 ? kForce : -kForce;
     if (stochastic_) f += kForce * rng.uniform(-0.5, 0.5);

@@ -1,4 +1,4 @@
-// Cart-Pole through the real ABI, checked against domains.md section 4.
+// Cart-Pole through the real ABI, checked against docs/domains/cart_pole.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,7 +22,7 @@ std::string start_yaml(const V4& s, const std::string& extra = "") {
   return buf;
 }
 
-// domains.md 4.2, written out independently of the plugin.
+// The step of docs/domains/cart_pole.md, written out independently of the plugin.
 V4 expected(const V4& s, double force) {
   const double g = 9.8, mp = 0.1, M = 1.1, l = 0.5, tau = 0.02, pi = std::acos(-1.0);
   double x = s[0], xd = s[1], th = s[2], thd = s[3];

@@ -1,6 +1,7 @@
 // Sensor Goal and Arbitrary Goal (book Section 6.3.2, Tables 6.4 / B.11 /
 // B.12): a grid with a new random goal cell every episode. Not in the
-// original code; the details are the [CHOICE]s of domains.md section 10.
+// original code; the details are the [CHOICE]s of docs/domains/sensor_goal.md
+// and docs/domains/arbitrary_goal.md.
 // Header-only, SDK headers only; the two plugin folders instantiate it.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Shared grid-world mechanics for the book's 4-action grid domains
-// (docs: /work/shared/domains.md section 0.5). Header-only, SDK headers only;
+// (docs/domains.md, "Grid-world conventions"). Header-only, SDK headers only;
 // not a plugin. Several env plugins include it: only ever ADD to it.
 //
 // Coordinates are (ROW, COL) with ROW 0 the south row: NORTH = ROW+1,

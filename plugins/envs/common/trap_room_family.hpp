@@ -1,6 +1,6 @@
 // The Trap Room family of the book's Section 5.5 (Table 5.6 / B.6): Trap
 // Room, No Trap Room and Independent Feature Trap Room. Not in the original
-// code; the 7 x 9 layout is domains.md section 6.2's [CHOICE], built so that
+// code; the 7 x 9 layout is a [CHOICE] (docs/domains/trap_room.md), built so that
 // every fact the book states holds. Header-only, SDK headers only; each of
 // the three plugin folders instantiates one variant.
 #pragma once
@@ -84,7 +84,7 @@ class Family : public tx::Env {
     if (stochastic_ && rng_.bernoulli(0.2)) {
       const int side = rng_.bernoulli(0.5) ? 1 : -1;
       if (variant_ == Variant::independent_feature) {
-        // Section 6.4 of domains.md: the intended axis always moves; the
+        // docs/domains/independent_feature_trap_room.md: the intended axis always moves; the
         // other axis moves -1/+1 with 0.1 each, so each feature's change is
         // independent of the other's.
         if (dr == 0) dr = side; else dc = side;

@@ -1,10 +1,11 @@
-// The Two Room family of the book (domains.md section 5): Two Room (Section
+// The Two Room family of the book (docs/domains/two_rooms.md,
+// delayed_gridworld.md, multi_goal.md): Two Room (Section
 // 6.4), Delayed Gridworld (Section 5.3.2) and Multi-Goal (Section 5.3.2).
 // One world, three plugins (two_rooms, delayed_gridworld, multi_goal), each a
 // thin wrapper choosing its schema and defaults. Header-only, SDK headers
 // only; not a plugin.
 //
-// Layout (domains.md 5.1, verified by flood fill in the code: 51 reachable
+// Layout (docs/domains/two_rooms.md, verified by flood fill in the code: 51 reachable
 // cells = the book's "51 states"), ROW 0 = south:
 //
 //   COL:   0   1   2   3   4   5   6   7   8   9  10
@@ -185,7 +186,7 @@ class World {
   }
 
   // The seed experiences of Section 5.3.2 / the code, each with its intended
-  // outcome (domains.md 5.3 [CHOICE]). With a delay, the history is the
+  // outcome [CHOICE] (docs/domains/delayed_gridworld.md). With a delay, the history is the
   // queue pre-filled with the seed action (d copies), so the executed action
   // equals the recorded one.
   tx::Experience seed(int row, int col, grid::Dir a, Goal goal) const {

@@ -1,4 +1,5 @@
-// Delayed Gridworld (book Section 5.3.2, Table 5.5/B.5; domains.md 5.1-5.3).
+// Delayed Gridworld (book Section 5.3.2, Table 5.5/B.5;
+// docs/domains/delayed_gridworld.md).
 // The grid, noise and seeds are shared with two_rooms and multi_goal in
 // common/two_room_family.hpp.
 #include <memory>
@@ -26,7 +27,8 @@ class DelayedGridworld : public tr::WorldEnv<DelayedGridworld> {
   static tx::Info info() {
     return {
         "delayed_gridworld", "1.0.0",
-        "Delayed Gridworld of the book's Section 5.3.2 (Table 5.5/B.5; domains.md 5.1-5.3): the "
+        "Delayed Gridworld of the book's Section 5.3.2 (Table 5.5/B.5; "
+        "docs/domains/delayed_gridworld.md): the "
         "Two Room grid (5 x 11, ROW 0 = south, doorway (2,5), goal (1,1), start uniform over "
         "the right room, 0.8/0.1/0.1 moves, -1 per step, 0 on entering the goal) with every "
         "action delayed `delay` steps (default 2): a FIFO of pending actions, filled with "
@@ -35,7 +37,7 @@ class DelayedGridworld : public tr::WorldEnv<DelayedGridworld> {
         "does not move on the first `delay` steps. Pending actions are discarded at reset. "
         "[DISAGREE] A step executing a placeholder costs -1 like every step, as the book says "
         "(`placeholder_reward: code` pays 0 as the code does). Seeds: the book's two (entering "
-        "the doorway, reaching the goal), generated with the intended outcome (domains.md 5.3 "
+        "the doorway, reaching the goal), generated with the intended outcome ("
         "[CHOICE]; the code draws them through its noisy step); each carries the queue "
         "pre-filled with the seed action as its history (`delay` copies, most recent first), "
         "so the executed action equals the recorded one. Actions in the code's order NORTH, "

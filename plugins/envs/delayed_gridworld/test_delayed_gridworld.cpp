@@ -1,4 +1,5 @@
-// Delayed Gridworld through the real ABI, checked against domains.md 5.3.
+// Delayed Gridworld through the real ABI, checked against
+// docs/domains/delayed_gridworld.md.
 #include <gtest/gtest.h>
 
 #include <map>

@@ -1,5 +1,5 @@
 // Four Rooms (book Table 2.2 sizes it only: 100 states, 4 actions). Facts:
-// domains.md section 12 (the code's FourRooms with negReward = true).
+// docs/domains/four_rooms.md (the code's FourRooms with negReward = true).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -18,7 +18,7 @@ namespace grid = txenv::grid;
 constexpr int kSize = 11;
 constexpr int kGoalRow = 1, kGoalCol = 10;
 
-// The 11 x 11 map of domains.md 12.1 (ROW 0 = south). '#' cells are walled
+// The 11 x 11 map of docs/domains/four_rooms.md (ROW 0 = south). '#' cells are walled
 // off on every side, so the doorways become 1-cell corridors.
 grid::Walls four_rooms_walls() {
   grid::Walls w(kSize, kSize);

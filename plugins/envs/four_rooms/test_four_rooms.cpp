@@ -1,4 +1,4 @@
-// Four Rooms facts from domains.md section 12.
+// Four Rooms facts from docs/domains/four_rooms.md.
 #include <set>
 
 #include "../common/env_testing.hpp"

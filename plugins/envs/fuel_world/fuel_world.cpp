@@ -1,5 +1,5 @@
 // Fuel World (book Section 5.1.2, Tables 5.1/5.2/B.2, Section 6.3.2;
-// domains.md 2).
+// docs/domains/fuel_world.md).
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -64,7 +64,8 @@ class FuelWorld : public tx::Env {
   static tx::Info info() {
     return {
         "fuel_world", "1.0.0",
-        "Fuel World of the book's Section 5.1.2 (Tables 5.1/5.2/B.2; domains.md 2): a 21 x 31 "
+        "Fuel World of the book's Section 5.1.2 (Tables 5.1/5.2/B.2; "
+        "docs/domains/fuel_world.md): a 21 x 31 "
         "grid without interior walls (ROW 0..20, COL 0..30, NORTH = ROW+1) and a FUEL level "
         "(0..60), all integer. Start ROW ~ U{7..12}, COL ~ U{0..4}, FUEL ~ U{14..18}; goal "
         "(11,24) terminal. Each step: FUEL - 1; acting from a fuel-station row (ROW 0 or 20) "
@@ -109,7 +110,7 @@ class FuelWorld : public tx::Env {
              .one_of("book|code"),
          tx::param::string("station_cost", "replace",
                            "replace: acting from a station row pays R(x) instead of the move "
-                           "cost (the code, domains.md 2.3); add: R(x) plus the move cost.")
+                           "cost (the code); add: R(x) plus the move cost.")
              .one_of("replace|add"),
          tx::param::string("seeds", "book",
                            "book: 8 seeds (the code's 4 drawn twice); code: 4 seeds: at the goal "
@@ -194,7 +195,7 @@ class FuelWorld : public tx::Env {
     return base - (col % 5) * a;
   }
 
-  // One step of domains.md 2.3, in the code's order of operations.
+  // One step of docs/domains/fuel_world.md, in the code's order of operations.
   tx::StepResult apply(Cell& c, int dir, tx::Rng& rng) const {
     tx::StepResult r;
     if (terminal(c)) {  // only reachable for the goal seed: nothing happens

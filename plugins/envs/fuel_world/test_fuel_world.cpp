@@ -1,4 +1,4 @@
-// Fuel World through the real ABI, checked against domains.md section 2.
+// Fuel World through the real ABI, checked against docs/domains/fuel_world.md.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -89,7 +89,7 @@ TEST(FuelWorld, StationCostsByColumnAndRow) {
 }
 
 TEST(FuelWorld, VerifiedCodeExamples) {
-  // domains.md 2.5: (0, 26, 32) NORTH: r = -22, FUEL 51 (an NE slip gave (1, 27)).
+  // Checked on the code: (0, 26, 32) NORTH: r = -22, FUEL 51 (an NE slip gave (1, 27)).
   auto [o1, r1] = step_from(0, 26, 32, "NORTH");
   EXPECT_EQ(r1.reward, -22);
   EXPECT_EQ(o1, (V3{1, 26, 51}));

@@ -21,7 +21,7 @@ class IndependentFeatureTrapRoom : public txenv::trap_room::Family {
             "axis always changes by 1 and the other by -1/0/+1 with 0.1/0.8/0.1, independently; "
             "at the boundary each coordinate is clipped separately. Discount 0.998, one goal "
             "seed, cap 1000. Layout, action order (N, E, S, W), boundary clipping and the "
-            "intended-outcome seed are the [CHOICE]s of domains.md section 6; computed optimum "
+            "intended-outcome seed are [CHOICE]s; computed optimum "
             "-8.71.",
             txenv::trap_room::family_params()};
   }

@@ -1,4 +1,5 @@
-// Independent Feature Trap Room facts from domains.md section 6.4.
+// Independent Feature Trap Room facts from
+// docs/domains/independent_feature_trap_room.md.
 #include "../common/env_testing.hpp"
 
 #include "texplore/conformance.hpp"

@@ -1,6 +1,6 @@
 // Light World (Konidaris and Barto 2007; book Section 6.2.2, Table 6.3 /
 // B.10) and the episodic variant of Section 6.3.2 used for LEO. Facts:
-// domains.md section 9 (rooms, movement and object rules from the code).
+// docs/domains/light_world.md (rooms, movement and object rules from the code).
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -16,7 +16,7 @@ namespace {
 namespace grid = txenv::grid;
 
 // Room geometry, H x W including the boundary; (y, x) with y = 0 the south
-// wall and x = 0 the west wall (domains.md 9.3).
+// wall and x = 0 the west wall (docs/domains/light_world.md).
 struct Room {
   int h, w;
   bool has_key;
@@ -65,7 +65,7 @@ class LightWorld : public tx::Env {
     return {
         "light_world", "1.0.0",
         "Light World (Konidaris and Barto 2007; book Section 6.2.2, Table B.10), with the room "
-        "layouts, movement and object rules of the original code (domains.md 9): four rooms "
+        "layouts, movement and object rules of the original code: four rooms "
         "visited cyclically, each with a lock, a door and (except room 2) a key redrawn "
         "uniformly in the interior on every reset and room entry. PICKUP on the key takes it, "
         "PRESS on the lock with the key opens the door, moving out through the open door "

@@ -1,4 +1,4 @@
-// Light World facts from domains.md section 9 (book Section 6.2.2, Table
+// Light World facts from docs/domains/light_world.md (book Section 6.2.2, Table
 // B.10; the episodic LEO variant of Section 6.3.2).
 #include <cmath>
 #include <set>
@@ -16,7 +16,7 @@ constexpr uint32_t E = 0, W = 1, N = 2, S = 3, PRESS = 4, PICKUP = 5;
 enum F { ID = 0, X = 1, Y = 2, KEY = 3, LOCKED = 4, RED = 5, GREEN = 9, BLUE = 13 };
 enum Side { SE = 0, SW = 1, SN = 2, SS = 3 };  // offsets within a colour block
 
-// The test's own copy of the room table (domains.md 9.3).
+// The test's own copy of the room table (docs/domains/light_world.md).
 struct Room { int h, w, lock_y, lock_x, door_y, door_x; uint32_t exit; int entry_y, entry_x; };
 const Room kRoom[4] = {{8, 7, 2, 6, 5, 6, E, 3, 0},
                        {6, 5, 0, 3, 0, 1, S, 7, 1},

@@ -1,4 +1,4 @@
-// Mountain Car (book Sections 5.2.2 and 5.4.2, Table 5.3/B.3; domains.md 3).
+// Mountain Car (book Sections 5.2.2 and 5.4.2, Table 5.3/B.3; docs/domains/mountain_car.md).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -49,12 +49,13 @@ class MountainCar : public tx::Env {
   static tx::Info info() {
     return {
         "mountain_car", "1.0.0",
-        "Mountain Car (book Sections 5.2.2/5.4.2, Table 5.3/B.3; domains.md 3): POSITION in "
+        "Mountain Car (book Sections 5.2.2/5.4.2, Table 5.3/B.3; "
+        "docs/domains/mountain_car.md): POSITION in "
         "[-1.2, 0.6], VELOCITY in [-0.07, 0.07], both continuous; push f = -1, +1 or 0; "
         "v' = clip(v + 0.001 f - 0.0025 cos(3p), +-0.07); p' = p + v; at the left wall "
         "(unclipped p' < -1.2 with v' < 0) v' = 0; p' clipped to [-1.2, 0.6]. Reward -1 per "
         "step, 0 on the step reaching p >= 0.6 (terminal). Where the book is silent the 2015 "
-        "code is followed, as the [CHOICE] of domains.md 3.2 says: the position update uses "
+        "code is followed [CHOICE]: the position update uses "
         "the OLD velocity (`position_update: new_velocity` gives HEAD's / Sutton and Barto's "
         "form), every reset draws p ~ U[-1.2, 0.59), v ~ U[-0.07, 0.07) also without noise "
         "(HEAD's deterministic start is `start: [0, 0]`), force noise U[-0.5, 0.5) is added "
@@ -112,7 +113,7 @@ class MountainCar : public tx::Env {
     if (fixed_start_) {
       car_ = start_;
     } else {
-      // 2015 code: always random, whatever the noise setting (domains.md 3.2).
+      // 2015 code: always random, whatever the noise setting (docs/domains/mountain_car.md).
       car_.p = rng_.uniform(kMinPos, 0.59);
       car_.v = rng_.uniform(-kMaxVel, kMaxVel);
     }
@@ -156,7 +157,7 @@ class MountainCar : public tx::Env {
     return 0;
   }
 
-  // One step of domains.md 3.1, in the code's order of operations.
+  // One step of docs/domains/mountain_car.md, in the code's order of operations.
   tx::StepResult apply(Car& c, double f, tx::Rng& rng) const {
     if (stochastic_) f += rng.uniform(-0.5, 0.5);
     double v = std::clamp(c.v + 0.001 * f - 0.0025 * std::cos(3 * c.p), -kMaxVel, kMaxVel);

@@ -1,4 +1,4 @@
-// Mountain Car through the real ABI, checked against domains.md section 3.
+// Mountain Car through the real ABI, checked against docs/domains/mountain_car.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,7 +21,7 @@ std::string start_yaml(double p, double v, const std::string& extra = "") {
   return buf;
 }
 
-// The equations of domains.md 3.1, written out independently.
+// The equations of docs/domains/mountain_car.md, written out independently.
 struct Expected {
   double p, v;
   bool terminal;

@@ -1,4 +1,4 @@
-// Multi-Goal (book Section 5.3.2, Figs 5.16/5.17; domains.md 5.1, 5.2, 5.4).
+// Multi-Goal (book Section 5.3.2, Figs 5.16/5.17; docs/domains/multi_goal.md).
 // The grid, noise and seeds are shared with two_rooms and delayed_gridworld
 // in common/two_room_family.hpp.
 #include <memory>
@@ -27,7 +27,8 @@ class MultiGoal : public tr::WorldEnv<MultiGoal> {
   static tx::Info info() {
     return {
         "multi_goal", "1.0.0",
-        "Multi-Goal of the book's Section 5.3.2 (Figs 5.16/5.17; domains.md 5.4): the Two Room "
+        "Multi-Goal of the book's Section 5.3.2 (Figs 5.16/5.17; "
+        "docs/domains/multi_goal.md): the Two Room "
         "grid (5 x 11, ROW 0 = south, doorway (2,5), start uniform over the right room, "
         "0.8/0.1/0.1 moves, -1 per step) with two goal cells, G = (1,1) and g2 = (4,1); at each "
         "reset one of them is drawn as the active goal with probability 0.5. The active goal "
@@ -35,9 +36,9 @@ class MultiGoal : public tr::WorldEnv<MultiGoal> {
         "is an ordinary -1 step. Actions take effect immediately (no delay), in the code's "
         "order NORTH, SOUTH, EAST, WEST. The book gives no seeds for this task, so there are "
         "none by default [DISAGREE: the code's class has 3; `seeds: code` gives them with their "
-        "intended outcomes (domains.md 5.3 [CHOICE])]. Discount 0.99 and the 1000-step cap are "
+        "intended outcomes [CHOICE]]. Discount 0.99 and the 1000-step cap are "
         "the code's (the book states neither). Untimed. The code never wires this variant to a "
-        "runner; everything here follows domains.md 5.4.",
+        "runner; everything here follows docs/domains/multi_goal.md.",
         {tr::stochastic_param(),
          tx::param::string("goal", "random",
                            "Active goal: random = G or g2 with probability 0.5 each episode "

@@ -1,4 +1,4 @@
-// Multi-Goal through the real ABI, checked against domains.md 5.4.
+// Multi-Goal through the real ABI, checked against docs/domains/multi_goal.md.
 #include <gtest/gtest.h>
 
 #include <utility>

@@ -14,7 +14,7 @@ class NoTrapRoom : public txenv::trap_room::Family {
             "start (0,0), goal (3,4)) with no traps, so every non-goal step pays -1 and entering "
             "the goal pays 0 and ends the episode. Moves: 0.8 intended, 0.1 each perpendicular. "
             "Discount 0.998, one goal seed, cap 1000. Layout, action order (N, E, S, W) and the "
-            "intended-outcome seed are the [CHOICE]s of domains.md section 6 (the book's figure "
+            "intended-outcome seed are [CHOICE]s shared with trap_room (the book's figure "
             "is not available); computed optimum -7.73.",
             txenv::trap_room::family_params()};
   }

@@ -1,4 +1,4 @@
-// No Trap Room facts from domains.md section 6.3 (book Section 5.5).
+// No Trap Room facts from docs/domains/no_trap_room.md (book Section 5.5).
 #include "../common/env_testing.hpp"
 
 #include "texplore/conformance.hpp"

@@ -1,6 +1,6 @@
 // Penalty Kick (book Section 6.1.2, Table 6.2 / B.9): the book's task ran in
 // Webots and on a real Nao, neither of which is available; this is the
-// kinematic surrogate of domains.md section 8.2 [CHOICE], which keeps the
+// kinematic surrogate of docs/domains/penalty_kick.md [CHOICE], which keeps the
 // task's structure (a haystack: few scoring state-actions, falls next to the
 // hard ones) and its stated sizes.
 #include <cmath>
@@ -39,8 +39,8 @@ class PenaltyKick : public tx::Env {
   static tx::Info info() {
     return {
         "penalty_kick", "1.0.0",
-        "Penalty Kick of the book's Section 6.1.2 (Table B.9) as a kinematic SURROGATE [CHOICE, "
-        "domains.md 8.2]: the book's Webots/Nao simulator is not available. Each episode is one "
+        "Penalty Kick of the book's Section 6.1.2 (Table B.9) as a kinematic SURROGATE "
+        "[CHOICE]: the book's Webots/Nao simulator is not available. Each episode is one "
         "kick attempt; the ball's lateral offset b is drawn uniformly (by length) from 0-34 mm "
         "or 74-130 mm left of the mark (offsets in between cannot be scored from). State: X = "
         "floor(round(20 + 0.9 b) / 2), the ball's image column in 2-pixel bins of a 160-pixel "

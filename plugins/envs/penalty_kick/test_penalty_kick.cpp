@@ -1,4 +1,4 @@
-// Penalty Kick surrogate facts from domains.md section 8 (book Table B.9).
+// Penalty Kick surrogate facts from docs/domains/penalty_kick.md (book Table B.9).
 #include <cmath>
 #include <sstream>
 

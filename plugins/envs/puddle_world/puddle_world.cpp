@@ -1,6 +1,6 @@
 // Puddle World (Sutton 1996). The book only sizes it (Tables 2.1 / 2.2:
 // about 400 discrete states, 4 actions) and the original code has none; the
-// dynamics are the usual literature ones, domains.md section 13 [CHOICE].
+// dynamics are the usual literature ones [CHOICE] (docs/domains/puddle_world.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -46,7 +46,7 @@ class PuddleWorld : public tx::Env {
     return {
         "puddle_world", "1.0.0",
         "Puddle World (Sutton 1996); the book only sizes it (Tables 2.1/2.2) and the original "
-        "code has none, so the dynamics are the usual literature ones [CHOICE, domains.md 13]. "
+        "code has none, so the dynamics are the usual literature ones [CHOICE]. "
         "State (x, y) in [0, 1]^2, continuous. Actions move 0.05 NORTH, EAST, SOUTH or WEST "
         "(order [CHOICE]) plus Gaussian noise (sd 0.01) per coordinate, clipped to the unit "
         "square. Reward -1 per step minus 400 (0.1 - d) for each puddle whose segment, "

@@ -1,4 +1,4 @@
-// Puddle World facts from domains.md section 13.
+// Puddle World facts from docs/domains/puddle_world.md.
 #include <cmath>
 
 #include "../common/env_testing.hpp"

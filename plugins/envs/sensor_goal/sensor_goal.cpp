@@ -19,7 +19,7 @@ class SensorGoal : public txenv::goal_grid::Family {
             "Not in the original code: grid size 11 x 11 (the text says 11 x 12, the counts imply "
             "11 x 11) [DISAGREE/CHOICE], the sensor definition, action order EAST, WEST, NORTH, "
             "SOUTH (the book's listing), cap 1000 and discount 0.99 (not stated) are the "
-            "[CHOICE]s of domains.md section 10. No seeds.",
+            "[CHOICE]s. No seeds.",
             txenv::goal_grid::family_params(txenv::goal_grid::Variant::sensor)};
   }
 };

@@ -1,4 +1,4 @@
-// Sensor Goal facts from domains.md section 10 (book Table B.11).
+// Sensor Goal facts from docs/domains/sensor_goal.md (book Table B.11).
 #include <set>
 
 #include "../common/env_testing.hpp"

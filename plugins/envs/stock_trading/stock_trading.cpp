@@ -1,5 +1,5 @@
 // Stock Trading (Strehl et al. 2007; book Section 6.4, Table 6.6 / B.13).
-// Facts: domains.md section 11.
+// Facts: docs/domains/stock_trading.md.
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -1,4 +1,4 @@
-// Stock Trading facts from domains.md section 11 (book Table B.13).
+// Stock Trading facts from docs/domains/stock_trading.md (book Table B.13).
 #include "../common/env_testing.hpp"
 
 #include "texplore/conformance.hpp"

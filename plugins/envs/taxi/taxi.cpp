@@ -1,6 +1,6 @@
 // Taxi (Dietterich 1998; book Section 2.2.3, 6.1.2, 6.4, Table 6.1 / B.8).
-// Facts: domains.md section 7. Map and walls use the shared grid model of
-// domains.md 0.5 (ROW 0 = south).
+// Facts: docs/domains/taxi.md. Map and walls use the shared grid model of
+// docs/domains.md (ROW 0 = south).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -63,7 +63,7 @@ class Taxi : public tx::Env {
         "landmarks, destination uniform over the others. Departures: features and actions are in "
         "the BOOK's order by default (X, Y, PASSENGER, DESTINATION; EAST, WEST, NORTH, SOUTH, "
         "PICK-UP, DROP-OFF) [DISAGREE, ordering: code gives ROW, COL, ... and N, S, E, W, ...]; "
-        "the classic DETERMINISTIC Taxi by default [CHOICE of domains.md 7.4]: stochastic: true "
+        "the classic DETERMINISTIC Taxi by default [CHOICE]: stochastic: true "
         "gives the code's default mode (0.8/0.1/0.1 slips and a fickle passenger whose "
         "destination changes with probability 0.3 on the taxi's first successful move after a "
         "pick-up). No seeds by default (Section 6.1.2); seeds: landmarks gives the 8 of Section "

@@ -1,4 +1,4 @@
-// Taxi facts from domains.md section 7 (book Table B.8).
+// Taxi facts from docs/domains/taxi.md (book Table B.8).
 #include <deque>
 #include <set>
 #include <tuple>

@@ -1,4 +1,4 @@
-// Trap Room facts from domains.md section 6 (book Section 5.5, Table B.6).
+// Trap Room facts from docs/domains/trap_room.md (book Section 5.5, Table B.6).
 #include "../common/env_testing.hpp"
 
 #include "texplore/conformance.hpp"

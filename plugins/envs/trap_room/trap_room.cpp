@@ -16,8 +16,8 @@ class TrapRoom : public txenv::trap_room::Family {
             "above the goal and (5,3): entering a trap pays -250 instead of -1 and does not end "
             "the episode; every other step -1. Moves: 0.8 intended, 0.1 each perpendicular; the "
             "boundary blocks. Discount 0.998, one goal seed (from (3,3) EAST, r = 0, terminal), "
-            "cap 1000. The book's figure is not available: the layout is the [CHOICE] of "
-            "domains.md section 6.2, chosen to fit every stated fact (63 cells, a trap north of "
+            "cap 1000. The book's figure is not available: the layout is a [CHOICE] "
+            "chosen to fit every stated fact (63 cells, a trap north of "
             "the goal, the optimal route entering the goal horizontally; exact optimum -8.78 vs "
             "the book's -9.0). Action order NORTH, EAST, SOUTH, WEST as the book lists them "
             "[CHOICE]; the seed uses the intended outcome [CHOICE].",

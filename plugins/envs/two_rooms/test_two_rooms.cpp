@@ -1,5 +1,5 @@
 // Two Room through the real ABI (texplore::Runtime), checked against
-// domains.md sections 0.5, 5.1, 5.2 and 5.5.
+// docs/domains/two_rooms.md and the grid conventions of docs/domains.md.
 #include <gtest/gtest.h>
 
 #include <map>

@@ -1,4 +1,4 @@
-// Two Room (book Section 6.4; domains.md 5.1, 5.2, 5.5). The grid, noise and
+// Two Room (book Section 6.4; docs/domains/two_rooms.md). The grid, noise and
 // seeds are shared with delayed_gridworld and multi_goal in
 // common/two_room_family.hpp.
 #include <memory>
@@ -23,7 +23,7 @@ class TwoRooms : public tr::WorldEnv<TwoRooms> {
   static tx::Info info() {
     return {
         "two_rooms", "1.0.0",
-        "Two Room of the book's Section 6.4 (domains.md 5.1/5.2/5.5): a 5 x 11 grid (ROW 0 = "
+        "Two Room of the book's Section 6.4 (docs/domains/two_rooms.md): a 5 x 11 grid (ROW 0 = "
         "south) of two 5 x 5 rooms joined by a doorway at (2,5); column 5 is wall elsewhere; 51 "
         "reachable cells. Start uniform over the right room (ROW ~ U{0..4}, COL ~ U{6..10}); goal "
         "(1,1), terminal; reward -1 per step, 0 on the step entering the goal. Moves succeed with "
@@ -34,7 +34,7 @@ class TwoRooms : public tr::WorldEnv<TwoRooms> {
         "and the 1000-step cap are the code's (the book states neither). Seeds: none by default, "
         "as the book (making it a haystack domain) [DISAGREE: the code always gives its 2 seeds; "
         "`seeds: code` gives them, each with its intended outcome as for Delayed Gridworld "
-        "(domains.md 5.3 [CHOICE])]. Untimed (action_rate_hz 0).",
+        "(docs/domains/delayed_gridworld.md [CHOICE])]. Untimed (action_rate_hz 0).",
         {tr::stochastic_param(),
          tx::param::string("seeds", "book",
                            "Seed experiences. book = none (Section 6.4); none = none; code = the "

@@ -1,5 +1,5 @@
-// Vehicle Velocity Control through the real ABI, checked against domains.md
-// section 1, including the real-time mode (run under TSan to check races).
+// Vehicle Velocity Control through the real ABI, checked against
+// docs/domains/vehicle_velocity.md, including the real-time mode (run under TSan to check races).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +23,8 @@ constexpr uint32_t NOOP = 0, ACC_UP = 1, ACC_DOWN = 2, BRAKE_UP = 3, BRAKE_DOWN 
 // Book feature order.
 constexpr int DES = 0, CUR = 1, BRK = 2, ACC = 3;
 
-// An independent model of domains.md 1.3 (round-to-0.1 pedals).
+// An independent model of the step in docs/domains/vehicle_velocity.md
+// (round-to-0.1 pedals).
 struct Sim {
   double vstar, v, T, B, theta, beta = 0, u = 0;
   bool lag;
@@ -115,8 +116,8 @@ TEST(VehicleVelocity, DynamicsMatchTheEquations) {
 }
 
 TEST(VehicleVelocity, BrakeLagStepResponse) {
-  // The model's response to a 0 -> 1 and a 0 -> 0.5 target (domains.md 1.3,
-  // verified on the code): slow to start, fast, then slow.
+  // The model's response to a 0 -> 1 and a 0 -> 0.5 target (docs/domains/
+  // vehicle_velocity.md, verified on the code): slow to start, fast, then slow.
   Sim s{0, 0, 0, 1.0, 0, 0, 0, true};
   const double expected[] = {0, 0.09, 0.24, 0.43, 0.63, 0.82, 0.99, 1.0};
   for (double e : expected) {

@@ -1,5 +1,5 @@
 // Vehicle Velocity Control (book Sections 2.4, 5.1.1-5.4.1 and 5.6, Tables
-// 2.3/B.1/B.7; domains.md 1), with the real-time mode of the book's RTMBA
+// 2.3/B.1/B.7; docs/domains/vehicle_velocity.md), with the real-time mode of the book's RTMBA
 // experiments (Chapter 3): the world advances on its own clock whether or not
 // the agent has answered.
 #include <algorithm>
@@ -25,7 +25,7 @@ constexpr double kMaxVel = 12.0, kMaxThrottle = 0.4, kMaxBrake = 1.0;
 constexpr double kCoastVel = 3.1;
 enum Action : uint32_t { NO_OP = 0, ACC_UP = 1, ACC_DOWN = 2, BRAKE_UP = 3, BRAKE_DOWN = 4 };
 
-// Observed and hidden state (domains.md 1.1).
+// Observed and hidden state (docs/domains/vehicle_velocity.md).
 struct Car {
   double target_vel = 0, vel = 0;
   double throttle_target = 0, brake_target = 0;  // T, B: what the agent observes
@@ -78,7 +78,8 @@ class VehicleVelocity : public tx::Env {
   static tx::Info info() {
     return {
         "vehicle_velocity", "1.0.0",
-        "Vehicle Velocity Control of the book's Section 2.4 (Tables 2.3/B.1/B.7; domains.md 1): "
+        "Vehicle Velocity Control of the book's Section 2.4 (Tables 2.3/B.1/B.7; "
+        "docs/domains/vehicle_velocity.md): "
         "4 continuous features DES-VEL and CURR-VEL (m/s, [0, 12]), BRAKE ([0, 1]) and "
         "ACCELERATOR ([0, 0.4]), the DESIRED pedal positions; actions NO-OP, ACC-UP, ACC-DOWN, "
         "BRAKE-UP, BRAKE-DOWN move them by 0.1 (and release the other pedal). Reward "
@@ -89,7 +90,7 @@ class VehicleVelocity : public tx::Env {
         "changes the targets, so an action shows in the velocity two observations later. No "
         "terminal state: episodes are exactly 100 steps (truncated). Start: T ~ U{0..4}/10, "
         "B = 0. [CHOICE] `targets: random` (DES-VEL, CURR-VEL ~ U{0..11}, the code's "
-        "carrandom) for the simulated experiments, as domains.md 1.4 chooses from the state "
+        "carrandom) for the simulated experiments, chosen from the book's state "
         "counts; `2to5` is the book's physical-car task of Section 5.6 (absent from the code), "
         "`2to7`/`7to2` the code's fixed pairs. Brake lag on by default as in the book's "
         "experiments (the code needs --lag). [DISAGREE] Feature order: the book's DES-VEL, "
@@ -108,7 +109,7 @@ class VehicleVelocity : public tx::Env {
         "are refused while the clock runs.",
         {tx::param::string("targets", "random",
                            "Target and start velocities: random = DES-VEL and CURR-VEL each "
-                           "~ U{0..11} m/s per episode (the code's carrandom, domains.md 1.4 "
+                           "~ U{0..11} m/s per episode (the code's carrandom "
                            "[CHOICE]); 2to5 = from 2 to 5 m/s (the book's physical car, Section "
                            "5.6, Table B.7); 2to7 and 7to2 = the code's car2to7 / car7to2.")
              .one_of("random|2to5|2to7|7to2"),
@@ -308,7 +309,7 @@ class VehicleVelocity : public tx::Env {
     return std::round(std::clamp(current + delta, 0.0, hi) * 10.0) / 10.0;
   }
 
-  // One 0.1 s step in the order of domains.md 1.3; returns the reward.
+  // One 0.1 s step in the order of docs/domains/vehicle_velocity.md; returns the reward.
   double transition(Car& c, uint32_t action) const {
     const double reward = -10.0 * std::fabs(c.vel - c.target_vel);
     if (cfg_.brake_lag) {

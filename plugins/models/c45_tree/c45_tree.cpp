@@ -254,8 +254,8 @@ class C45Tree final : public tx::Learner {
         "false side); equal gains go to the lower input index, numeric before categorical, lower "
         "threshold. feature_drop (Alg. A.4's f) is drawn per node position from the seed and the "
         "node's path, so a position keeps its candidate inputs for the tree's lifetime, and if "
-        "every input was dropped one stays [CHOICE]. min_examples_to_split and max_depth are given "
-        "by neither the book nor domains.md [CHOICE].";
+        "every input was dropped one stays [CHOICE]. min_examples_to_split and max_depth are not "
+        "given by the book [CHOICE].";
     i.params = {
         tx::param::real("feature_drop", "0",
                         "Probability f that each input is left out of a node's split candidates "
