@@ -11,3 +11,8 @@ add_subdirectory(experiments)
 add_test(NAME layout.plugins_include_only_sdk
   COMMAND bash -c "! grep -rlE '#include *[<\"]texplore/core/' plugins --include=*.cpp --include=*.hpp | grep -v -e '/test_[^/]*$' -e '/env_testing.hpp$'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Docs, plugin descriptions and comments stand alone: nothing may point at a
+# file outside the repository (test/docs_stand_alone.sh lists the patterns).
+add_test(NAME layout.docs_stand_alone
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_stand_alone.sh ${PROJECT_SOURCE_DIR})
