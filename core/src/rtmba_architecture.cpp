@@ -74,26 +74,39 @@ class UpdateList {
     }
     cv_.notify_one();
   }
-  // Waits for experiences (or stop); returns them all.
-  std::vector<tx::Experience> take(const std::atomic<bool>& stop) {
+  // Waits for experiences and moves them all into `out`; false once closed.
+  bool take(std::vector<tx::Experience>& out) {
     std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait(lock, [&] { return !list_.empty() || stop.load(); });
-    std::vector<tx::Experience> out;
+    cv_.wait(lock, [&] { return !list_.empty() || closed_; });
+    if (closed_) return false;
+    out.clear();
     out.swap(list_);
-    return out;
+    return true;
   }
-  void wake() { cv_.notify_all(); }
+  // Ends the waits of take(), now and later. `closed_` changes only under the
+  // mutex the wait's predicate reads: a waiter that has found it false is
+  // then already asleep when the notification comes, so none is lost.
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    cv_.notify_all();
+  }
 
  private:
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<tx::Experience> list_;
+  bool closed_ = false;
 };
 
 struct Background {
   SharedModel model;
   AgentState state;
   UpdateList updates;
+  // Polled by the act loop and the slices; the model thread waits on the
+  // update list instead, which request_stop() closes.
   std::atomic<bool> stop{false};
   std::atomic<uint64_t> rollouts{0};
   std::atomic<uint64_t> model_updates{0};
@@ -101,11 +114,16 @@ struct Background {
   std::string error;
 
   explicit Background(tx::Object m) : model(std::move(m)) {}
-  void fail(const std::string& what) {
-    std::lock_guard<std::mutex> lock(error_mutex);
-    if (error.empty()) error = what;
+  void request_stop() {
     stop.store(true);
-    updates.wake();
+    updates.close();
+  }
+  void fail(const std::string& what) {
+    {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (error.empty()) error = what;
+    }
+    request_stop();
   }
 };
 
@@ -188,11 +206,8 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   // Model learning thread (Alg. A.1 lines 10-21).
   std::thread model_thread([&] {
     try {
-      while (!bg.stop.load()) {
-        auto batch = bg.updates.take(bg.stop);
-        if (batch.empty()) continue;
-        learn(batch);
-      }
+      std::vector<tx::Experience> batch;
+      while (bg.updates.take(batch)) learn(batch);
     } catch (const std::exception& e) {
       bg.fail(std::string("model learning: ") + e.what());
     }
@@ -314,8 +329,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
     bg.fail(e.what());
   }
 
-  bg.stop.store(true);
-  bg.updates.wake();
+  bg.request_stop();
   model_thread.join();
   arena.execute([&] { slices.wait(); });
   while (live_chains.load(std::memory_order_acquire) > 0) std::this_thread::yield();

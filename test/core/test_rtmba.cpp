@@ -1,0 +1,59 @@
+// RTMBA's guarantees (Alg. A.1): stopping always ends the model thread.
+// Whole trials with real plugins and fixtures loaded through the ABI.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "texplore/core/config.hpp"
+#include "texplore/core/runner.hpp"
+#include "texplore/core/runtime.hpp"
+
+namespace {
+
+using namespace texplore;
+
+// TSan makes every trial many times slower; a tenth of the trials keeps the
+// test well inside its ctest TIMEOUT there.
+#if defined(__SANITIZE_THREAD__)
+#define TEXPLORE_TEST_UNDER_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define TEXPLORE_TEST_UNDER_TSAN 1
+#endif
+#endif
+#ifdef TEXPLORE_TEST_UNDER_TSAN
+constexpr int kStartStopTrials = 300;
+#else
+constexpr int kStartStopTrials = 3000;
+#endif
+
+// A stop that the model thread's wait could miss hangs join() for good. The
+// window is a few instructions wide, so it takes many stops, each at another
+// moment of the model thread's loop, to hit: 1-3 steps at 10 kHz, and model
+// updates of a random 0-300 us, spread the last update's end around the stop.
+// ctest's TIMEOUT turns a hang into a failure.
+TEST(Rtmba, RealTimeTrialStartsAndStopsThousandsOfTimes) {
+  Runtime::Options o;
+  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
+  Runtime rt(o);
+  std::vector<Config> configs;
+  for (int steps = 1; steps <= 3; ++steps)
+    configs.push_back(parse_config(
+        "env: two_rooms\n"
+        "agent:\n"
+        "  model: {name: slow_model, params: {delay_ms: 0, jitter_us: 300}}\n"
+        "  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
+        "  explorer: greedy\n"
+        "architecture: {type: rtmba, deterministic: false, action_rate_hz: 10000, planning_threads: 1,\n"
+        "               planning_slice: 0.0001}\n"
+        "experiment: {episodes: 1, max_steps: " + std::to_string(steps) + ", seed: 5}\n",
+        "exp.yaml"));
+  for (int i = 0; i < kStartStopTrials; ++i) {
+    const TrialResult r = run_trial(rt, configs[i % 3], static_cast<uint32_t>(i), nullptr, nullptr);
+    ASSERT_FALSE(r.failed) << "trial " << i << ": " << r.error;
+    ASSERT_EQ(r.episodes.size(), 1u) << "trial " << i;
+  }
+}
+
+}  // namespace
