@@ -22,27 +22,11 @@
 #include <mutex>
 #include <thread>
 
+#include "shared_model.hpp"
 #include "trial_context.hpp"
 
 namespace texplore::detail {
 namespace {
-
-class SharedModel {
- public:
-  explicit SharedModel(tx::Object model) : current_(std::make_shared<tx::Object>(std::move(model))) {}
-  std::shared_ptr<const tx::Object> get() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return current_;
-  }
-  void set(std::shared_ptr<const tx::Object> m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    current_ = std::move(m);
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::shared_ptr<const tx::Object> current_;
-};
 
 // agentState of Table 3.1: where planning rollouts start from.
 class AgentState {
@@ -102,7 +86,7 @@ class UpdateList {
 };
 
 struct Background {
-  SharedModel model;
+  SharedModel<tx::Object> model;
   AgentState state;
   UpdateList updates;
   // Polled by the act loop and the slices; the model thread waits on the
@@ -140,8 +124,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   auto learn = [&](const std::vector<tx::Experience>& batch) {
     auto copy = std::make_shared<tx::Object>(*bg.model.get());  // line 15: tmpModel <- M.COPY
     tx::ModelRef(*copy).update(batch);                           // line 16
-    ctx.planner.model_changed();                                 // line 18: UCT-RESET
-    bg.model.set(std::move(copy));                               // line 19: swap
+    bg.model.replace(std::move(copy), ctx.planner);              // lines 18-19: swap in, then UCT-RESET
     bg.model_updates.fetch_add(1);
   };
 

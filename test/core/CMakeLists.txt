@@ -11,6 +11,8 @@ target_compile_definitions(test_core PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEXPLORE_CORE_FIXTURE_DIR="${TEXPLORE_CORE_FIXTURE_DIR}")
+# The RTMBA tests' own sources use core's internal headers.
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # A stop that the architecture misses hangs its trial: these tests get a
 # timeout well above their run time (a few seconds; under a minute with TSan)
 # so that a hang fails them. ctest includes this script after the one with

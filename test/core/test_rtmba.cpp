@@ -1,10 +1,14 @@
-// RTMBA's guarantees (Alg. A.1): stopping always ends the model thread.
-// Whole trials with real plugins and fixtures loaded through the ABI.
+// RTMBA's guarantees (Alg. A.1): stopping always ends the model thread; a
+// new model is current before the planner is reset. Whole trials with real
+// plugins and fixtures loaded through the ABI, and the internal piece that
+// carries the second guarantee.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "shared_model.hpp"
 #include "texplore/core/config.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
@@ -54,6 +58,27 @@ TEST(Rtmba, RealTimeTrialStartsAndStopsThousandsOfTimes) {
     ASSERT_FALSE(r.failed) << "trial " << i << ": " << r.error;
     ASSERT_EQ(r.episodes.size(), 1u) << "trial " << i;
   }
+}
+
+// Records which model is current each time it is told the model changed.
+struct RecordingPlanner {
+  const detail::SharedModel<int>& model;
+  std::vector<int> current_at_reset;
+  void model_changed() { current_at_reset.push_back(*model.get()); }
+};
+
+// Alg. A.1 lines 18-19: a slice that starts after UCT-RESET must plan on the
+// new model, so the swap comes first. Reset first, the planner would see the
+// old model current (1, then 2).
+TEST(RtmbaSharedModel, NewModelIsCurrentWhenThePlannerIsReset) {
+  detail::SharedModel<int> model(1);
+  RecordingPlanner planner{model, {}};
+  const std::shared_ptr<const int> held = model.get();
+  model.replace(std::make_shared<const int>(2), planner);
+  model.replace(std::make_shared<const int>(3), planner);
+  EXPECT_EQ(planner.current_at_reset, (std::vector<int>{2, 3}));
+  EXPECT_EQ(*model.get(), 3);
+  EXPECT_EQ(*held, 1) << "a slice's model outlives its replacement";
 }
 
 }  // namespace
