@@ -1,9 +1,12 @@
 // RTMBA, the book's Algorithm A.1: acting, model learning and planning in
-// parallel. The act loop runs on its own thread at the action rate and never
-// waits for a model update or a rollout: it reads the planner's current
-// values and returns. Model learning updates a copy of the model and swaps it
-// in (line 15-19); planning runs short slices of rollouts from the agent's
-// latest state on a TBB task arena (line 22-25).
+// parallel. The act loop runs on its own thread at the action rate and,
+// within an episode, never waits for a model update or a rollout: it reads
+// the planner's current values and returns. Model learning updates a copy of
+// the model and swaps it in (line 15-19); planning runs short slices of
+// rollouts from the agent's latest state on a TBB task arena (line 22-25).
+// The one wait the act loop has is at an episode's end: the explorer's
+// episode_end is [single], so the act thread lets the slices in flight finish
+// and holds new ones back for that call (PlanningGate).
 //
 // oneTBB 2021.8 does not preempt running tasks, so the act loop is a plain
 // thread, TBB's parallelism is capped to the planning threads, and planning
@@ -22,6 +25,7 @@
 #include <mutex>
 #include <thread>
 
+#include "planning_gate.hpp"
 #include "shared_model.hpp"
 #include "trial_context.hpp"
 
@@ -89,6 +93,7 @@ struct Background {
   SharedModel<tx::Object> model;
   AgentState state;
   UpdateList updates;
+  PlanningGate planning;
   // Polled by the act loop and the slices; the model thread waits on the
   // update list instead, which request_stop() closes.
   std::atomic<bool> stop{false};
@@ -197,7 +202,8 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   });
 
   // Planning slices on their own arena (lines 22-26). Each slice re-enqueues
-  // itself until stop; nothing ever blocks the act thread.
+  // itself until stop and never blocks; it skips its turn while the act
+  // thread holds the planning gate for episode_end.
   const int threads = static_cast<int>(arch.planning_threads);
   // Make sure the planning arena gets its workers; several concurrent
   // real-time trials (run --jobs) then compete for cores, not for workers.
@@ -218,6 +224,14 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       live_chains.fetch_sub(1, std::memory_order_release);
       return;
     }
+    if (!bg.planning.enter()) {
+      // The act thread is waiting to call episode_end; it reopens the gate
+      // right after, and a slice that waited here would hold a worker.
+      std::this_thread::yield();
+      slices.run([&slice, stream] { slice(stream); });
+      return;
+    }
+    std::string failure;
     try {
       thread_local std::vector<double> ps;
       thread_local std::vector<uint32_t> ph;
@@ -228,7 +242,11 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
                                       static_cast<uint32_t>(ph.size()), 0,
                                       ctx.runtime.now_ns() + slice_ns, rng);
     } catch (const std::exception& e) {
-      bg.fail(std::string("planning: ") + e.what());
+      failure = std::string("planning: ") + e.what();
+    }
+    bg.planning.leave();
+    if (!failure.empty()) {
+      bg.fail(failure);
       live_chains.fetch_sub(1, std::memory_order_release);
       return;
     }
@@ -296,7 +314,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
       }
       if (realtime_env) ctx.env.realtime_stop();
-      ctx.explorer.episode_end(rec.episode_return);
+      // [single]: no slice may be inside plan(), where planners call the
+      // explorer's planning_bonus.
+      bg.planning.exclusive([&] { ctx.explorer.episode_end(rec.episode_return); });
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;

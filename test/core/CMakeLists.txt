@@ -3,10 +3,12 @@ texplore_add_plugin(bad_action_explorer SOURCES fixtures/bad_action_explorer.cpp
   OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
 texplore_add_plugin(slow_model SOURCES fixtures/slow_model.cpp FIXTURE
   OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
+texplore_add_plugin(overlap_checking_explorer SOURCES fixtures/overlap_checking_explorer.cpp FIXTURE
+  OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
 
 texplore_add_test(test_core
   SOURCES test_config.cpp test_runtime.cpp test_runner.cpp test_cli.cpp test_rtmba.cpp
-  DEPENDS texplore bad_action_explorer slow_model)
+  DEPENDS texplore bad_action_explorer slow_model overlap_checking_explorer)
 target_compile_definitions(test_core PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

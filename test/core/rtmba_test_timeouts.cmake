@@ -3,7 +3,8 @@
 # executable was not built) is left alone rather than made an error.
 cmake_policy(PUSH)
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST); ctest scripts start with old policies
-foreach(name Rtmba.RealTimeTrialStartsAndStopsThousandsOfTimes)
+foreach(name Rtmba.RealTimeTrialStartsAndStopsThousandsOfTimes Rtmba.RealTimeEpisodeEndNeverOverlapsPlanning
+             RtmbaPlanningGate.ExclusiveCallWaitsForSlicesInFlightAndHoldsNewOnesBack)
   if(name IN_LIST test_core_TESTS)
     set_tests_properties(${name} PROPERTIES TIMEOUT 120)
   endif()

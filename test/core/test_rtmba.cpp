@@ -1,13 +1,17 @@
-// RTMBA's guarantees (Alg. A.1): stopping always ends the model thread; a
-// new model is current before the planner is reset. Whole trials with real
-// plugins and fixtures loaded through the ABI, and the internal piece that
-// carries the second guarantee.
+// RTMBA's guarantees (docs/architecture.md, Alg. A.1): stopping always ends
+// the model thread; a new model is current before the planner is reset; the
+// explorer's [single] episode_end never runs while a planning slice plans.
+// Whole trials with real plugins and fixtures loaded through the ABI, and the
+// two internal pieces that carry the last two guarantees.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "planning_gate.hpp"
 #include "shared_model.hpp"
 #include "texplore/core/config.hpp"
 #include "texplore/core/runner.hpp"
@@ -60,6 +64,33 @@ TEST(Rtmba, RealTimeTrialStartsAndStopsThousandsOfTimes) {
   }
 }
 
+// episode_end is [single]: the act thread must not call it while a planning
+// slice runs value_iteration, which calls the explorer's planning_bonus for
+// every state-action it backs up. The fixture explorer fails the trial on
+// any overlap; with two planning threads sweeping without pause, a 2 ms
+// episode_end that ran beside them would be caught in nearly every episode.
+TEST(Rtmba, RealTimeEpisodeEndNeverOverlapsPlanning) {
+  Runtime::Options o;
+  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
+  Runtime rt(o);
+  const Config cfg = parse_config(
+      "env: two_rooms\n"
+      "agent:\n"
+      "  model: tabular_model\n"
+      "  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
+      "  explorer: {name: overlap_checking_explorer, params: {hold_us: 2000}}\n"
+      "architecture: {type: rtmba, deterministic: false, action_rate_hz: 1000, planning_threads: 2,\n"
+      "               planning_slice: 0.001}\n"
+      "experiment: {episodes: 8, max_steps: 10, seed: 11}\n",
+      "exp.yaml");
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.episodes.size(), 8u);
+  uint64_t rollouts = 0;
+  for (const auto& e : r.episodes) rollouts += e.rollouts;
+  EXPECT_GT(rollouts, 0u) << "planning ran";
+}
+
 // Records which model is current each time it is told the model changed.
 struct RecordingPlanner {
   const detail::SharedModel<int>& model;
@@ -79,6 +110,33 @@ TEST(RtmbaSharedModel, NewModelIsCurrentWhenThePlannerIsReset) {
   EXPECT_EQ(planner.current_at_reset, (std::vector<int>{2, 3}));
   EXPECT_EQ(*model.get(), 3);
   EXPECT_EQ(*held, 1) << "a slice's model outlives its replacement";
+}
+
+// The act thread's exclusive call waits for the slice in flight and refuses
+// new ones until it is done. No sleeps: the test watches the gate close by
+// polling enter(), and the slice it holds open decides when the call may run.
+TEST(RtmbaPlanningGate, ExclusiveCallWaitsForSlicesInFlightAndHoldsNewOnesBack) {
+  detail::PlanningGate gate;
+  ASSERT_TRUE(gate.enter());  // a slice in flight
+  std::atomic<bool> slice_done{false}, call_ran{false};
+  bool slice_done_in_call = false, refused_in_call = false;
+  std::thread act([&] {
+    gate.exclusive([&] {
+      slice_done_in_call = slice_done.load();
+      refused_in_call = !gate.enter();
+      call_ran = true;
+    });
+  });
+  while (gate.enter()) gate.leave();  // until the act thread closes the gate
+  EXPECT_FALSE(call_ran.load()) << "the call must wait for the slice in flight";
+  slice_done = true;
+  gate.leave();
+  act.join();
+  EXPECT_TRUE(call_ran.load());
+  EXPECT_TRUE(slice_done_in_call);
+  EXPECT_TRUE(refused_in_call) << "no slice may start during the call";
+  ASSERT_TRUE(gate.enter()) << "the gate reopens after the call";
+  gate.leave();
 }
 
 }  // namespace
