@@ -21,7 +21,7 @@ namespace {
 
 using namespace texplore;
 
-// TSan makes every trial many times slower; a tenth of the trials keeps the
+// TSan makes every trial many times slower; a third of the trials keeps the
 // test well inside its ctest TIMEOUT there.
 #if defined(__SANITIZE_THREAD__)
 #define TEXPLORE_TEST_UNDER_TSAN 1
@@ -31,7 +31,7 @@ using namespace texplore;
 #endif
 #endif
 #ifdef TEXPLORE_TEST_UNDER_TSAN
-constexpr int kStartStopTrials = 300;
+constexpr int kStartStopTrials = 1000;
 #else
 constexpr int kStartStopTrials = 3000;
 #endif
