@@ -1,9 +1,12 @@
 // RTMBA, the book's Algorithm A.1: acting, model learning and planning in
-// parallel. The act loop runs on its own thread at the action rate and never
-// waits for a model update or a rollout: it reads the planner's current
-// values and returns. Model learning updates a copy of the model and swaps it
-// in (line 15-19); planning runs short slices of rollouts from the agent's
-// latest state on a TBB task arena (line 22-25).
+// parallel. The act loop runs on its own thread at the action rate and,
+// within an episode, never waits for a model update or a rollout: it reads
+// the planner's current values and returns. Model learning updates a copy of
+// the model and swaps it in (line 15-19); planning runs short slices of
+// rollouts from the agent's latest state on a TBB task arena (line 22-25).
+// The one wait the act loop has is at an episode's end: the explorer's
+// episode_end is [single], so the act thread lets the slices in flight finish
+// and holds new ones back for that call (PlanningGate).
 //
 // oneTBB 2021.8 does not preempt running tasks, so the act loop is a plain
 // thread, TBB's parallelism is capped to the planning threads, and planning
@@ -22,27 +25,12 @@
 #include <mutex>
 #include <thread>
 
+#include "planning_gate.hpp"
+#include "shared_model.hpp"
 #include "trial_context.hpp"
 
 namespace texplore::detail {
 namespace {
-
-class SharedModel {
- public:
-  explicit SharedModel(tx::Object model) : current_(std::make_shared<tx::Object>(std::move(model))) {}
-  std::shared_ptr<const tx::Object> get() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return current_;
-  }
-  void set(std::shared_ptr<const tx::Object> m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    current_ = std::move(m);
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::shared_ptr<const tx::Object> current_;
-};
 
 // agentState of Table 3.1: where planning rollouts start from.
 class AgentState {
@@ -74,26 +62,40 @@ class UpdateList {
     }
     cv_.notify_one();
   }
-  // Waits for experiences (or stop); returns them all.
-  std::vector<tx::Experience> take(const std::atomic<bool>& stop) {
+  // Waits for experiences and moves them all into `out`; false once closed.
+  bool take(std::vector<tx::Experience>& out) {
     std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait(lock, [&] { return !list_.empty() || stop.load(); });
-    std::vector<tx::Experience> out;
+    cv_.wait(lock, [&] { return !list_.empty() || closed_; });
+    if (closed_) return false;
+    out.clear();
     out.swap(list_);
-    return out;
+    return true;
   }
-  void wake() { cv_.notify_all(); }
+  // Ends the waits of take(), now and later. `closed_` changes only under the
+  // mutex the wait's predicate reads: a waiter that has found it false is
+  // then already asleep when the notification comes, so none is lost.
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    cv_.notify_all();
+  }
 
  private:
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<tx::Experience> list_;
+  bool closed_ = false;
 };
 
 struct Background {
-  SharedModel model;
+  SharedModel<tx::Object> model;
   AgentState state;
   UpdateList updates;
+  PlanningGate planning;
+  // Polled by the act loop and the slices; the model thread waits on the
+  // update list instead, which request_stop() closes.
   std::atomic<bool> stop{false};
   std::atomic<uint64_t> rollouts{0};
   std::atomic<uint64_t> model_updates{0};
@@ -101,11 +103,16 @@ struct Background {
   std::string error;
 
   explicit Background(tx::Object m) : model(std::move(m)) {}
-  void fail(const std::string& what) {
-    std::lock_guard<std::mutex> lock(error_mutex);
-    if (error.empty()) error = what;
+  void request_stop() {
     stop.store(true);
-    updates.wake();
+    updates.close();
+  }
+  void fail(const std::string& what) {
+    {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (error.empty()) error = what;
+    }
+    request_stop();
   }
 };
 
@@ -122,8 +129,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   auto learn = [&](const std::vector<tx::Experience>& batch) {
     auto copy = std::make_shared<tx::Object>(*bg.model.get());  // line 15: tmpModel <- M.COPY
     tx::ModelRef(*copy).update(batch);                           // line 16
-    ctx.planner.model_changed();                                 // line 18: UCT-RESET
-    bg.model.set(std::move(copy));                               // line 19: swap
+    bg.model.replace(std::move(copy), ctx.planner);              // lines 18-19: swap in, then UCT-RESET
     bg.model_updates.fetch_add(1);
   };
 
@@ -188,18 +194,16 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   // Model learning thread (Alg. A.1 lines 10-21).
   std::thread model_thread([&] {
     try {
-      while (!bg.stop.load()) {
-        auto batch = bg.updates.take(bg.stop);
-        if (batch.empty()) continue;
-        learn(batch);
-      }
+      std::vector<tx::Experience> batch;
+      while (bg.updates.take(batch)) learn(batch);
     } catch (const std::exception& e) {
       bg.fail(std::string("model learning: ") + e.what());
     }
   });
 
   // Planning slices on their own arena (lines 22-26). Each slice re-enqueues
-  // itself until stop; nothing ever blocks the act thread.
+  // itself until stop and never blocks; it skips its turn while the act
+  // thread holds the planning gate for episode_end.
   const int threads = static_cast<int>(arch.planning_threads);
   // Make sure the planning arena gets its workers; several concurrent
   // real-time trials (run --jobs) then compete for cores, not for workers.
@@ -220,6 +224,14 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       live_chains.fetch_sub(1, std::memory_order_release);
       return;
     }
+    if (!bg.planning.enter()) {
+      // The act thread is waiting to call episode_end; it reopens the gate
+      // right after, and a slice that waited here would hold a worker.
+      std::this_thread::yield();
+      slices.run([&slice, stream] { slice(stream); });
+      return;
+    }
+    std::string failure;
     try {
       thread_local std::vector<double> ps;
       thread_local std::vector<uint32_t> ph;
@@ -230,7 +242,11 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
                                       static_cast<uint32_t>(ph.size()), 0,
                                       ctx.session.now_ns() + slice_ns, rng);
     } catch (const std::exception& e) {
-      bg.fail(std::string("planning: ") + e.what());
+      failure = std::string("planning: ") + e.what();
+    }
+    bg.planning.leave();
+    if (!failure.empty()) {
+      bg.fail(failure);
       live_chains.fetch_sub(1, std::memory_order_release);
       return;
     }
@@ -298,7 +314,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
       }
       if (realtime_env) ctx.env.realtime_stop();
-      ctx.explorer.episode_end(rec.episode_return);
+      // [single]: no slice may be inside plan(), where planners call the
+      // explorer's planning_bonus.
+      bg.planning.exclusive([&] { ctx.explorer.episode_end(rec.episode_return); });
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;
@@ -314,8 +332,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
     bg.fail(e.what());
   }
 
-  bg.stop.store(true);
-  bg.updates.wake();
+  bg.request_stop();
   model_thread.join();
   arena.execute([&] { slices.wait(); });
   while (live_chains.load(std::memory_order_acquire) > 0) std::this_thread::yield();
