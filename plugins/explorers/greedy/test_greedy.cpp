@@ -112,26 +112,15 @@ TEST(Greedy, EpisodeFeedbackChangesNothing) {
   EXPECT_EQ(choices(), before);
 }
 
-// Greedy adds nothing to the planner's backups: the vtable says so
-// (TX_ERR_UNSUPPORTED), and the SDK view reads that as a bonus of 0.
+// Greedy adds nothing to the planner's backups: the capability is absent
+// (a NULL planning_bonus, abi.h 1.1), and the SDK view reads that as no bonus.
 TEST(Greedy, OffersNoPlanningBonus) {
   Greedy g;
   const tx_object* o = g.object.c();
   const auto* vt = static_cast<const tx_explorer_vtable*>(o->vtable);
-  ASSERT_NE(vt->planning_bonus, nullptr);
-  for (double novelty : {0.0, 1.0}) {
-    tx_model_stats stats{};
-    stats.struct_size = sizeof(stats);
-    stats.members = 5;
-    stats.variance = 2.0;
-    stats.disagreement = 0.5;
-    stats.novelty = novelty;
-    stats.visits = 0;
-    double bonus = 123.0;
-    tx_error err{};
-    EXPECT_EQ(vt->planning_bonus(o->instance, &stats, &bonus, &err), TX_ERR_UNSUPPORTED);
-    EXPECT_EQ(g.ref().planning_bonus({5, 2.0, 0.5, novelty, 0.0}), 0.0);
-  }
+  EXPECT_EQ(vt->planning_bonus, nullptr);
+  EXPECT_FALSE(g.ref().has_bonus());
+  for (double novelty : {0.0, 1.0}) EXPECT_EQ(g.ref().planning_bonus({5, 2.0, 0.5, novelty, 0.0}), 0.0);
 }
 
 TEST(Greedy, HasNoParameters) {
