@@ -1,11 +1,52 @@
-add_library(texplore_core STATIC
+# The host side, in three libraries whose dependencies point one way:
+#
+#   texplore_lab  ──>  texplore_run  ──>  texplore_host  ──>  texplore_sdk
+#   (experiments)      (an agent run)     (plugins, ABI)      (headers)
+#
+# All three share core/include/texplore/core; which header belongs to which
+# library is listed in docs/architecture.md. No source of a library includes
+# a header of a library to its left.
+
+# texplore_host: loader, registry, host services and parameter trees -- what
+# a plugin's tests and the conformance suites need, installed as a shared
+# library. yaml-cpp, Boost.DLL and libdl stay private: no public header names
+# them, so nothing of them reaches a consumer's link line or find_package.
+add_library(texplore_host SHARED
   src/param_tree.cpp
   src/runtime.cpp
+)
+add_library(TexploreSDK::host ALIAS texplore_host)
+target_include_directories(texplore_host PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(texplore_host PRIVATE BOOST_DLL_USE_STD_FS)
+target_link_libraries(texplore_host
+  PUBLIC texplore_sdk
+  PRIVATE $<BUILD_INTERFACE:texplore_warnings> yaml-cpp ${CMAKE_DL_LIBS})
+# Fully linked: a call into texplore_run or texplore_lab would fail here.
+target_link_options(texplore_host PRIVATE "LINKER:-z,defs")
+set_target_properties(texplore_host PROPERTIES EXPORT_NAME host
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+install(TARGETS texplore_host EXPORT TexploreSDKTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/texplore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# texplore_run: one agent run -- YAML composition, the runner, the sequential
+# architecture and RTMBA (on oneTBB).
+add_library(texplore_run STATIC
   src/config.cpp
   src/compose.cpp
   src/runner.cpp
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp
+)
+target_link_libraries(texplore_run
+  PUBLIC texplore_host
+  PRIVATE texplore_warnings TBB::tbb Threads::Threads)
+
+# texplore_lab: experiments -- sweeps, parallel and resumable trials, result
+# files, progress, plots, summaries, the book's figures, MPI.
+add_library(texplore_lab STATIC
   src/results.cpp
   src/sweep.cpp
   src/progress.cpp
@@ -13,38 +54,27 @@ add_library(texplore_core STATIC
   src/result_folder.cpp
   src/plot.cpp
   src/summarize.cpp
+  src/book.cpp
   src/mpi.cpp
 )
-add_library(TexploreSDK::core ALIAS texplore_core)
-target_include_directories(texplore_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_definitions(texplore_core PRIVATE BOOST_DLL_USE_STD_FS)
-target_link_libraries(texplore_core
-  PUBLIC texplore_sdk yaml-cpp TBB::tbb Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:texplore_warnings> ${CMAKE_DL_LIBS})
-set_target_properties(texplore_core PROPERTIES EXPORT_NAME core)
-install(TARGETS texplore_core EXPORT TexploreSDKTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/texplore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-
-# Experiments at scale: `texplore sweep` distributes trials over MPI ranks
-# when OpenMPI (or another MPI) is installed; without it the same commands run
-# on one machine. MPI is linked only into the build tree's programs and, for an
-# installed core, by its library files (no find_package(MPI) needed there).
-find_package(MPI COMPONENTS C QUIET)
-if(MPI_C_FOUND)
-  message(STATUS "texplore: MPI found (${MPI_C_LIBRARIES}): 'texplore sweep' can run under mpirun")
-  target_compile_definitions(texplore_core PRIVATE TEXPLORE_WITH_MPI)
-  target_link_libraries(texplore_core PRIVATE $<BUILD_INTERFACE:MPI::MPI_C>)
-  foreach(lib IN LISTS MPI_C_LIBRARIES)
-    set_property(TARGET texplore_core APPEND PROPERTY INTERFACE_LINK_LIBRARIES "$<INSTALL_INTERFACE:${lib}>")
-  endforeach()
-else()
-  message(STATUS "texplore: MPI not found: 'texplore sweep' runs on one machine only")
-endif()
-set(TEXPLORE_WITH_MPI ${MPI_C_FOUND} CACHE INTERNAL "texplore_core was built with MPI")
+target_link_libraries(texplore_lab
+  PUBLIC texplore_run
+  PRIVATE texplore_warnings yaml-cpp Threads::Threads)
 # `texplore reproduce` finds the book's experiments in the source tree too.
-target_compile_definitions(texplore_core PRIVATE
+target_compile_definitions(texplore_lab PRIVATE
   TEXPLORE_SOURCE_BOOK_DIR="${PROJECT_SOURCE_DIR}/experiments/book")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/book
   DESTINATION ${CMAKE_INSTALL_DATADIR}/texplore/experiments OPTIONAL)
+
+# Experiments at scale: `texplore sweep` distributes trials over MPI ranks
+# when OpenMPI (or another MPI) is installed; without it the same commands run
+# on one machine. Only texplore_lab, which is not installed, links MPI.
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  message(STATUS "texplore: MPI found (${MPI_C_LIBRARIES}): 'texplore sweep' can run under mpirun")
+  target_compile_definitions(texplore_lab PRIVATE TEXPLORE_WITH_MPI)
+  target_link_libraries(texplore_lab PRIVATE MPI::MPI_C)
+else()
+  message(STATUS "texplore: MPI not found: 'texplore sweep' runs on one machine only")
+endif()
+set(TEXPLORE_WITH_MPI ${MPI_C_FOUND} CACHE INTERNAL "texplore_lab was built with MPI")

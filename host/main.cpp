@@ -14,8 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "texplore/core/book.hpp"
 #include "texplore/core/config.hpp"
 #include "texplore/core/experiment.hpp"
+#include "texplore/core/mpi.hpp"
+#include "texplore/core/plot.hpp"
 #include "texplore/core/results.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
@@ -335,19 +338,14 @@ int cmd_check(const Args& a) {
     return 0;
   }
   const SweepPlan plan = plan_from_args(a);
-  for (const auto& run : plan.runs) {
-    const Config& cfg = run.config;
-    Runtime rt(runtime_options(a));
-    load_config_plugins(rt, cfg);
-    Agent agent;
-    try {
-      agent = compose(rt, cfg, trial_seed(cfg, 0));
-    } catch (const tx::Error& e) {
-      if (!plan.is_sweep) throw;
-      throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
-    }
-    std::cout << cfg.file << ": ok: " << (plan.is_sweep ? "run " + run.name + ": " : "") << "env " << cfg.env.name
-              << " (" << agent.spec.num_features() << " features, " << agent.spec.num_actions()
+  ExperimentOptions o;
+  o.plugin_paths = a.plugin_paths;
+  const std::vector<RunCheck> checks = check_plan(plan, o);
+  for (size_t i = 0; i < plan.runs.size(); ++i) {
+    const Config& cfg = plan.runs[i].config;
+    const tx::EnvSpec& spec = checks.at(i).spec;
+    std::cout << cfg.file << ": ok: " << (plan.is_sweep ? "run " + checks[i].run + ": " : "") << "env "
+              << cfg.env.name << " (" << spec.num_features() << " features, " << spec.num_actions()
               << " actions), model " << cfg.model.name << ", planner " << cfg.planner.name << ", explorer "
               << cfg.explorer.name << "; " << cfg.experiment.trials << " trials x " << cfg.experiment.episodes
               << " episodes -> " << cfg.experiment.output << "\n";

@@ -14,6 +14,9 @@
 #include <sstream>
 #include <thread>
 
+#include "scheduler.hpp"
+#include "texplore/core/mpi.hpp"
+#include "texplore/core/progress.hpp"
 #include "texplore/core/results.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
@@ -112,6 +115,24 @@ std::string spec_json(const tx::EnvSpec& s) {
   return os.str();
 }
 
+Runtime::Options runtime_options(const ExperimentOptions& o) {
+  Runtime::Options ro;
+  ro.extra_paths = o.plugin_paths;
+  return ro;
+}
+
+// Composes `run` once on `rt`, so every parameter is checked by its plugin;
+// in a sweep, an error names the run.
+tx::EnvSpec compose_once(Runtime& rt, const SweepPlan& plan, const SweepRun& run) {
+  load_config_plugins(rt, run.config);
+  try {
+    return compose(rt, run.config, trial_seed(run.config, 0)).spec;
+  } catch (const tx::Error& e) {
+    if (!plan.is_sweep) throw;
+    throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
+  }
+}
+
 std::string yaml_node_json(const YAML::Node& n);
 
 class Store {
@@ -132,19 +153,9 @@ class Store {
       st.rel = plan.is_sweep ? run.name : ".";
       st.dir = plan.is_sweep ? root + "/" + run.name : root;
       st.settings = run.assignments;
-      // Compose once, so every parameter of every run is checked by its
-      // plugin before anything is written or run.
-      Runtime::Options ro;
-      ro.extra_paths = o.plugin_paths;
-      Runtime rt(ro);
-      load_config_plugins(rt, run.config);
-      try {
-        Agent agent = compose(rt, run.config, trial_seed(run.config, 0));
-        st.spec_json = spec_json(agent.spec);
-      } catch (const tx::Error& e) {
-        if (!plan.is_sweep) throw;
-        throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
-      }
+      // Every run is checked before anything is written or run.
+      Runtime rt(runtime_options(o));
+      st.spec_json = spec_json(compose_once(rt, plan, run));
       Config out = run.config;
       out.experiment.output = st.dir;
       st.resolved = "# texplore: the resolved configuration of run '" + run.name + "'" +
@@ -513,19 +524,13 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
 
 }  // namespace
 
-void check_plan(const SweepPlan& plan, const ExperimentOptions& o) {
+std::vector<RunCheck> check_plan(const SweepPlan& plan, const ExperimentOptions& o) {
+  std::vector<RunCheck> checks;
   for (const auto& run : plan.runs) {
-    Runtime::Options ro;
-    ro.extra_paths = o.plugin_paths;
-    Runtime rt(ro);
-    load_config_plugins(rt, run.config);
-    try {
-      Agent agent = compose(rt, run.config, trial_seed(run.config, 0));
-    } catch (const tx::Error& e) {
-      if (!plan.is_sweep) throw;
-      throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
-    }
+    Runtime rt(runtime_options(o));
+    checks.push_back({run.name, compose_once(rt, plan, run)});
   }
+  return checks;
 }
 
 ExperimentOutcome run_experiment(const SweepPlan& plan, const ExperimentOptions& o) {
@@ -542,9 +547,7 @@ ExperimentOutcome resume_experiment(const std::string& dir, const ExperimentOpti
     for (uint32_t t = 0; t < r.config.experiment.trials; ++t) good += r.done(t) ? 1 : 0;
   // Compose every run once, so a plugin that went missing is reported now.
   for (const auto& r : store.runs) {
-    Runtime::Options ro;
-    ro.extra_paths = o.plugin_paths;
-    Runtime rt(ro);
+    Runtime rt(runtime_options(o));
     load_config_plugins(rt, r.config);
     Agent agent = compose(rt, r.config, trial_seed(r.config, 0));
   }

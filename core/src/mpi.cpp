@@ -20,7 +20,9 @@
 #include <sstream>
 #include <thread>
 
-#include "texplore/core/experiment.hpp"
+#include "texplore/core/mpi.hpp"
+
+#include "scheduler.hpp"
 #include "texplore/sdk/error.hpp"
 
 #ifdef TEXPLORE_WITH_MPI

@@ -27,10 +27,9 @@ std::string join_path(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-}  // namespace
-
-std::shared_ptr<const ParamNode> param_tree_from_yaml(const YAML::Node& node,
-                                                      const std::string& file,
+// yaml-cpp stays behind this file: no public header names its types, so
+// the host library links it privately.
+std::shared_ptr<const ParamNode> param_tree_from_yaml(const YAML::Node& node, const std::string& file,
                                                       const std::string& path) {
   auto out = std::make_shared<ParamNode>();
   out->location = location_of(node.Mark(), file);
@@ -74,6 +73,8 @@ std::shared_ptr<const ParamNode> param_tree_from_yaml(const YAML::Node& node,
   }
   return out;
 }
+
+}  // namespace
 
 std::shared_ptr<const ParamNode> parse_param_text(const std::string& text,
                                                   const std::string& origin) {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "texplore/core/experiment.hpp"
 #include "texplore/sdk/error.hpp"
 
 namespace fs = std::filesystem;

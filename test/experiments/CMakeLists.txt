@@ -7,7 +7,7 @@ find_program(TEXPLORE_MPIRUN NAMES mpirun mpiexec)
 find_program(TEXPLORE_GNUPLOT NAMES gnuplot)
 texplore_add_test(test_experiments
   SOURCES test_sweep.cpp test_experiment.cpp test_faults.cpp test_plot.cpp test_summarize.cpp test_mpi.cpp
-  DEPENDS texplore flaky_env)
+  DEPENDS texplore flaky_env LIBRARIES yaml-cpp)  # test_experiment reads index.json
 target_compile_definitions(test_experiments PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -7,6 +7,7 @@
 
 #include "helpers.hpp"
 #include "texplore/core/experiment.hpp"
+#include "texplore/core/progress.hpp"
 #include "texplore/core/results.hpp"
 #include "texplore/core/runtime.hpp"
 #include "texplore/sdk/error.hpp"

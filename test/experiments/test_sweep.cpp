@@ -116,6 +116,19 @@ TEST(Sweep, UnknownPluginParameterIsRejectedWhenComposed) {
   }
 }
 
+TEST(Sweep, CheckPlanDescribesEveryRunInOrder) {
+  const SweepPlan p = parse_sweep(std::string(kBase) + "sweep:\n  env.params.stochastic: [true, false]\n", "sweep.yaml");
+  const std::vector<RunCheck> checks = check_plan(p, {});
+  ASSERT_EQ(checks.size(), 2u);
+  EXPECT_EQ(checks[0].run, "stochastic=true");
+  EXPECT_EQ(checks[1].run, "stochastic=false");
+  for (const RunCheck& c : checks) {
+    EXPECT_EQ(c.spec.name, "two_rooms");
+    EXPECT_EQ(c.spec.num_features(), 2u);
+    EXPECT_EQ(c.spec.num_actions(), 4u);
+  }
+}
+
 TEST(Sweep, BadValueNamesTheSweepValue) {
   const std::string e = error_of(std::string(kBase) + "sweep:\n  experiment.trials: [2, lots]\n");
   EXPECT_NE(e.find("sweep.yaml:8:26"), std::string::npos) << e;

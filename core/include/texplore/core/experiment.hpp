@@ -13,15 +13,13 @@
 #pragma once
 
 #include <atomic>
-#include <cstdint>
-#include <functional>
+#include <cstddef>
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "texplore/core/progress.hpp"
-#include "texplore/core/results.hpp"
 #include "texplore/core/sweep.hpp"
+#include "texplore/sdk/spec.hpp"
 
 namespace texplore {
 
@@ -49,9 +47,17 @@ struct ExperimentOutcome {
   int exit_code() const { return interrupted ? 130 : failed ? 3 : 0; }
 };
 
+// What composing one run showed: the environment it runs on.
+struct RunCheck {
+  std::string run;   // the run's name (SweepRun::name)
+  tx::EnvSpec spec;  // the environment as its plugin describes it
+};
+
 // Loads plugins and composes every run once (so every parameter is checked
-// before anything is written). Throws tx::Error naming the file and line.
-void check_plan(const SweepPlan& plan, const ExperimentOptions& options);
+// before anything is written); run_experiment() does the same first. Throws
+// tx::Error naming the file and line (and the run, for a sweep). Returns one
+// entry per run of the plan, in its order.
+std::vector<RunCheck> check_plan(const SweepPlan& plan, const ExperimentOptions& options);
 
 // Runs a planned experiment into plan.output. Refuses a folder that holds an
 // unfinished experiment (resume it instead).
@@ -67,84 +73,4 @@ struct FolderState {
 };
 FolderState inspect_experiment(const std::string& dir);
 
-// ---- plots (texplore plot) --------------------------------------------------
-struct PlotOptions {
-  uint32_t window = 0;  // 0 = the run's plot.window
-  bool svg = true, png = true;
-  std::string gnuplot = "gnuplot";
-  std::ostream* out = &std::cout;
-};
-struct PlotOutcome {
-  std::vector<std::string> files;  // images, data, scripts and report.html
-  std::string report;              // <dir>/report.html
-};
-// Draws learning curves (mean with 95% CI band over a sliding window),
-// cumulative-reward curves and, for runs that recorded visits, state-visit
-// heat maps, as PNG and SVG through gnuplot, plus an HTML report. Throws
-// tx::Error when the folder holds no results or gnuplot fails.
-PlotOutcome plot_experiment(const std::string& dir, const PlotOptions& options);
-
-// ---- book figures (texplore reproduce) --------------------------------------
-struct BookFigure {
-  std::string id;     // "fig6_18"
-  std::string file;   // its YAML
-  std::string title;  // the file's description
-};
-// The folders searched for experiments/book (installed share dir, the source
-// tree, the current folder) and what is in them.
-std::vector<BookFigure> book_figures();
-// Finds "6.18", "fig6.18", "fig6_18", "fig6_18_two_rooms" or a path.
-BookFigure find_book_figure(const std::string& name);
-
-// ---- MPI (texplore built with MPI and launched by mpirun) -------------------
-namespace mpi {
-bool compiled();
-// Initialises MPI when this process was started by mpirun/mpiexec (and the
-// world has more than one rank). Returns whether MPI is in use.
-bool init_if_launched(int* argc, char*** argv);
-bool active();
-int rank();
-int size();
-void finalize();
-// The local rank and how many ranks share this host (for the default --jobs).
-int local_size();
-// Ranks other than 0: receive the experiment from rank 0, run the trials it
-// hands out and send them back. Returns the exit status.
-int serve(const ExperimentOptions& options);
-// Rank 0: tell the other ranks there is nothing to run (after an error).
-void cancel();
-}  // namespace mpi
-
 }  // namespace texplore
-
-// ---- internal: shared by the local and the MPI schedulers -------------------
-namespace texplore::detail {
-
-struct Task {
-  uint32_t run = 0;
-  uint32_t trial = 0;
-};
-
-// Runs one trial of `config` on a Runtime of its own (the virtual clock of
-// deterministic mode is per Runtime, so concurrent trials repeat exactly as
-// sequential ones). Plugin loading or running failures give a failed record.
-TrialRecord execute_trial(const Config& config, uint32_t trial, const std::vector<std::string>& plugin_paths,
-                          const std::atomic<bool>* stop, const EpisodeCallback& on_episode,
-                          const std::string& worker, const std::function<void(const std::string&)>& warn);
-
-// Whether a result is a trial cut short by a stop (not saved, run again on resume).
-bool interrupted(const Config& config, const TrialResult& result, const std::atomic<bool>* stop);
-
-// Rank 0's side of the MPI protocol.
-struct RemoteHooks {
-  std::function<bool(Task&)> take;                                      // next task; false: none
-  std::function<void(const Task&, const std::string& trial_text)> result;  // a finished trial
-  std::function<void(const Task&, bool interrupted)> lost;                 // a trial that did not finish
-  std::function<void(const Task&)> started;
-  std::function<void(uint32_t run, const EpisodeRecord&)> episode;
-};
-void mpi_send_plan(const std::vector<std::string>& names, const std::vector<std::string>& resolved);
-// Handles every pending message; returns true once every other rank is done.
-bool mpi_poll(const RemoteHooks& hooks, bool stopping);
-
-}  // namespace texplore::detail

@@ -9,10 +9,6 @@
 
 #include "texplore/abi.h"
 
-namespace YAML {
-class Node;
-}
-
 namespace texplore {
 
 // Always held by shared_ptr (make_shared), so a raw tx_param_node* handed back
@@ -34,11 +30,8 @@ class ParamNode : public std::enable_shared_from_this<ParamNode> {
   }
 };
 
-// Converts a yaml-cpp node (keeping 1-based line:col locations).
-std::shared_ptr<const ParamNode> param_tree_from_yaml(const YAML::Node& node,
-                                                      const std::string& file,
-                                                      const std::string& path);
-// Parses YAML text; throws tx::Error "origin:line:col: cause" when malformed.
+// Parses YAML text, keeping every node's 1-based line:col; throws tx::Error
+// "origin:line:col: cause" when malformed.
 std::shared_ptr<const ParamNode> parse_param_text(const std::string& text,
                                                   const std::string& origin);
 // A copy of `base` (a map or null) with "key=value" overrides applied; the
