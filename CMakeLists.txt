@@ -42,6 +42,8 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# CLI11 parses the texplore command line (subcommands, options, help).
+find_package(CLI11 CONFIG REQUIRED)
 if(TEXPLORE_BUILD_TESTS)
   # Before any add_subdirectory: plugin folders register tests too.
   enable_testing()

@@ -1,6 +1,8 @@
 // texplore: the command-line host. Loads plugins through the C ABI, composes
-// agents from YAML and runs them.
+// agents from YAML and runs them. CLI11 parses the command line.
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <csignal>
@@ -10,7 +12,9 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -161,40 +165,125 @@ const char* kDescribeHelp =
     "Shows a plugin's kind, version, file, description and every parameter\n"
     "with its type, default, range and meaning.\n";
 
+// What the command line gave, as CLI11 parsed it.
 struct Args {
   std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
+  std::map<std::string, std::string> options;  // the valued options given (last one wins)
   std::vector<std::string> plugin_paths;
-  bool help = false, quiet = false, problems = false, list = false;
+  bool quiet = false, problems = false, list = false;
 };
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& valued) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    const std::string s = argv[i];
-    if (s == "--help" || s == "-h") a.help = true;
-    else if (s == "--quiet" || s == "-q") a.quiet = true;
-    else if (s == "--problems") a.problems = true;
-    else if (s == "--list") a.list = true;
-    else if (s == "--plugin-path") {
-      if (i + 1 >= argc) throw UsageError("--plugin-path needs a folder");
-      a.plugin_paths.push_back(argv[++i]);
-    } else if (s.rfind("--", 0) == 0) {
-      bool known = false;
-      for (const auto& v : valued) known = known || v == s;
-      if (!known) throw UsageError("unknown option '" + s + "'");
-      if (i + 1 >= argc) throw UsageError(s + " needs a value");
-      a.options[s] = argv[++i];
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
+std::shared_ptr<CLI::FormatterLambda> help_text(const char* text) {
+  return std::make_shared<CLI::FormatterLambda>(
+      [text](const CLI::App*, std::string, CLI::AppFormatMode) { return std::string(text); });
 }
+
+// The grammar of the command line: every command with its options, and the
+// help text `texplore <command> --help` prints. Values are checked by the
+// commands, so a bad value gets the same message wherever it appears.
+class CommandLine {
+ public:
+  CommandLine() {
+    app_.formatter(help_text(kMainHelp));
+    app_.require_subcommand(0, 1);
+    app_.add_flag("--version", version_);
+    CLI::App* help = app_.add_subcommand("help");
+    help->formatter(help_text(kMainHelp));
+    help->add_option("command", help_topic_);
+
+    CLI::App* run = command("run", kRunHelp);
+    experiment_options(run);
+    valued(run, "--resume", "DIR");
+    CLI::App* sweep = command("sweep", kSweepHelp);
+    experiment_options(sweep);
+    valued(sweep, "--resume", "DIR");
+    sweep->add_flag("--list", args_.list);
+    CLI::App* reproduce = command("reproduce", kReproduceHelp);
+    experiment_options(reproduce);
+    valued(reproduce, "--resume", "DIR");  // refused with a pointer to `run --resume`
+    reproduce->add_flag("--list", args_.list);
+
+    CLI::App* plot = command("plot", kPlotHelp);
+    valued(plot, "--window", "N");
+    valued(plot, "--format", "FORMATS");
+    valued(plot, "--gnuplot", "PROGRAM");
+    valued(command("summarize", kSummarizeHelp), "--episodes", "RANGE");
+    plugin_path(command("check", kCheckHelp));
+    CLI::App* plugins = command("plugins", kPluginsHelp);
+    plugin_path(plugins);
+    plugins->add_flag("--problems", args_.problems);
+    plugin_path(command("describe", kDescribeHelp));
+  }
+
+  // Throws CLI::CallForHelp for --help, another CLI::ParseError for a
+  // malformed line, UsageError for an option the command does not have.
+  void parse(int argc, char** argv) {
+    app_.parse(argc, argv);
+    if (const CLI::App* c = selected())
+      for (const std::string& arg : c->remaining())
+        if (arg != "--") throw UsageError("unknown option '" + arg + "'");
+  }
+
+  // The command given ("" when none was recognised).
+  std::string command_name() const {
+    const CLI::App* c = selected();
+    return c ? c->get_name() : "";
+  }
+  bool version() const { return version_; }
+  const Args& args() const { return args_; }
+  // The help text of the command given (or the main one).
+  std::string help() const { return app_.help(); }
+  // What `texplore help [COMMAND]` prints.
+  std::string help_topic() const {
+    if (help_topic_.empty()) return kMainHelp;
+    const auto it = help_texts_.find(help_topic_);
+    if (it == help_texts_.end()) throw UsageError("unknown command '" + help_topic_ + "'");
+    return it->second;
+  }
+
+ private:
+  const CLI::App* selected() const {
+    const auto chosen = app_.get_subcommands();
+    return chosen.empty() ? nullptr : chosen.front();
+  }
+
+  CLI::App* command(const char* name, const char* help) {
+    CLI::App* c = app_.add_subcommand(name);
+    c->formatter(help_text(help));
+    help_texts_[name] = help;
+    // Unknown options are collected and reported by parse() in our words.
+    c->allow_extras();
+    c->add_option("arguments", args_.positional);
+    return c;
+  }
+
+  void valued(CLI::App* c, const std::string& name, const char* value_name) {
+    c->add_option_function<std::string>(name, [this, name](const std::string& v) { args_.options[name] = v; })
+        ->type_name(value_name)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  }
+
+  void plugin_path(CLI::App* c) {
+    c->add_option("--plugin-path", args_.plugin_paths)->type_name("DIR")->allow_extra_args(false);
+  }
+
+  void experiment_options(CLI::App* c) {
+    valued(c, "--output", "DIR");
+    for (const char* name : {"--trials", "--episodes", "--seed", "--jobs"}) valued(c, name, "N");
+    plugin_path(c);
+    c->add_flag("-q,--quiet", args_.quiet);
+  }
+
+  CLI::App app_{"texplore"};
+  Args args_;
+  bool version_ = false;
+  std::string help_topic_;
+  std::map<std::string, std::string> help_texts_;
+};
 
 uint64_t option_uint(const Args& a, const std::string& key, uint64_t def) {
   auto it = a.options.find(key);
@@ -232,10 +321,6 @@ void install_signal_handlers() {
 }
 
 int cmd_plugins(const Args& a) {
-  if (a.help) {
-    std::cout << kPluginsHelp;
-    return 0;
-  }
   if (!a.positional.empty()) throw UsageError("plugins takes no arguments");
   Runtime rt(runtime_options(a));
   const auto plugins = rt.plugins();
@@ -260,10 +345,6 @@ int cmd_plugins(const Args& a) {
 }
 
 int cmd_describe(const Args& a) {
-  if (a.help) {
-    std::cout << kDescribeHelp;
-    return 0;
-  }
   if (a.positional.size() != 1) throw UsageError("describe takes one plugin name");
   Runtime rt(runtime_options(a));
   const PluginInfo* p = rt.find(a.positional[0]);
@@ -294,8 +375,6 @@ int cmd_describe(const Args& a) {
   }
   return 0;
 }
-
-const std::vector<std::string> kRunOptions = {"--output", "--trials", "--episodes", "--seed", "--jobs", "--resume"};
 
 ExperimentOptions experiment_options(const Args& a) {
   ExperimentOptions o;
@@ -333,10 +412,6 @@ SweepPlan plan_from_args(const Args& a) {
 }
 
 int cmd_check(const Args& a) {
-  if (a.help) {
-    std::cout << kCheckHelp;
-    return 0;
-  }
   const SweepPlan plan = plan_from_args(a);
   ExperimentOptions o;
   o.plugin_paths = a.plugin_paths;
@@ -368,19 +443,7 @@ int run_or_resume(const Args& a) {
   return run_experiment(plan, o).exit_code();
 }
 
-int cmd_run(const Args& a) {
-  if (a.help) {
-    std::cout << kRunHelp;
-    return 0;
-  }
-  return run_or_resume(a);
-}
-
 int cmd_sweep(const Args& a) {
-  if (a.help) {
-    std::cout << kSweepHelp;
-    return 0;
-  }
   if (a.list) {
     const SweepPlan plan = plan_from_args(a);
     for (const auto& run : plan.runs) {
@@ -410,10 +473,6 @@ PlotOptions plot_options(const Args& a) {
 }
 
 int cmd_plot(const Args& a) {
-  if (a.help) {
-    std::cout << kPlotHelp;
-    return 0;
-  }
   if (a.positional.size() != 1) throw UsageError("expected one experiment folder");
   const PlotOptions p = plot_options(a);
   const PlotOutcome out = plot_experiment(a.positional[0], p);
@@ -426,10 +485,6 @@ int cmd_plot(const Args& a) {
 }
 
 int cmd_summarize(const Args& a) {
-  if (a.help) {
-    std::cout << kSummarizeHelp;
-    return 0;
-  }
   if (a.positional.size() != 1) throw UsageError("expected one experiment folder");
   const std::string range = a.options.count("--episodes") ? a.options.at("--episodes") : "1-";
   try {
@@ -442,10 +497,6 @@ int cmd_summarize(const Args& a) {
 }
 
 int cmd_reproduce(const Args& a) {
-  if (a.help) {
-    std::cout << kReproduceHelp;
-    return 0;
-  }
   if (a.list) {
     const auto figs = book_figures();
     if (figs.empty()) throw tx::Error(TX_ERR_NOT_FOUND, "no book experiments found (experiments/book)");
@@ -467,6 +518,17 @@ int cmd_reproduce(const Args& a) {
   return out.exit_code();
 }
 
+int run_command(const std::string& cmd, const Args& a) {
+  if (cmd == "run") return run_or_resume(a);
+  if (cmd == "sweep") return cmd_sweep(a);
+  if (cmd == "reproduce") return cmd_reproduce(a);
+  if (cmd == "plot") return cmd_plot(a);
+  if (cmd == "summarize") return cmd_summarize(a);
+  if (cmd == "check") return cmd_check(a);
+  if (cmd == "plugins") return cmd_plugins(a);
+  return cmd_describe(a);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -481,13 +543,15 @@ int main(int argc, char** argv) {
     std::cerr << kMainHelp;
     return 2;
   }
-  const std::string cmd = argv[1];
+  CommandLine line;
   if (mpi::active() && mpi::rank() > 0) {
     // The other ranks only compute the trials rank 0 hands out.
+    const std::string cmd = argv[1];
     if (cmd != "run" && cmd != "sweep" && cmd != "reproduce") return 0;
     ExperimentOptions o;
     try {
-      o = experiment_options(parse_args(argc, argv, 2, kRunOptions));
+      line.parse(argc, argv);
+      o = experiment_options(line.args());
     } catch (const std::exception&) {
       o.stop = &g_stop;  // rank 0 reports the usage error and cancels
     }
@@ -495,25 +559,36 @@ int main(int argc, char** argv) {
     return mpi::serve(o);
   }
   try {
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << kMainHelp;
-      return 0;
+    line.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << line.help();
+    return 0;
+  } catch (const std::exception& e) {  // CLI::ParseError or UsageError
+    mpi::cancel();
+    const std::string cmd = line.command_name();
+    if (cmd.empty()) {
+      std::cerr << "texplore: unknown command '" << argv[1] << "'\n" << kMainHelp;
+    } else {
+      std::cerr << "texplore " << cmd << ": " << e.what() << " (see 'texplore " << cmd << " --help')\n";
     }
-    if (cmd == "--version") {
-      std::cout << "texplore 0.1.0 (ABI " << TX_ABI_MAJOR << "." << TX_ABI_MINOR << ")"
-                << (mpi::compiled() ? " with MPI" : "") << "\n";
-      return 0;
-    }
-    if (cmd == "run") return cmd_run(parse_args(argc, argv, 2, kRunOptions));
-    if (cmd == "sweep") return cmd_sweep(parse_args(argc, argv, 2, kRunOptions));
-    if (cmd == "reproduce") return cmd_reproduce(parse_args(argc, argv, 2, kRunOptions));
-    if (cmd == "plot") return cmd_plot(parse_args(argc, argv, 2, {"--window", "--format", "--gnuplot"}));
-    if (cmd == "summarize") return cmd_summarize(parse_args(argc, argv, 2, {"--episodes"}));
-    if (cmd == "check") return cmd_check(parse_args(argc, argv, 2, {}));
-    if (cmd == "plugins") return cmd_plugins(parse_args(argc, argv, 2, {}));
-    if (cmd == "describe") return cmd_describe(parse_args(argc, argv, 2, {}));
-    std::cerr << "texplore: unknown command '" << cmd << "'\n" << kMainHelp;
     return 2;
+  }
+  const std::string cmd = line.command_name();
+  if (line.version()) {
+    std::cout << "texplore 0.1.0 (ABI " << TX_ABI_MAJOR << "." << TX_ABI_MINOR << ")"
+              << (mpi::compiled() ? " with MPI" : "") << "\n";
+    return 0;
+  }
+  if (cmd.empty()) {  // e.g. only "--"
+    std::cerr << "texplore: unknown command '" << argv[1] << "'\n" << kMainHelp;
+    return 2;
+  }
+  try {
+    if (cmd == "help") {
+      std::cout << line.help_topic();
+      return 0;
+    }
+    return run_command(cmd, line.args());
   } catch (const UsageError& e) {
     mpi::cancel();
     std::cerr << "texplore " << cmd << ": " << e.what() << " (see 'texplore " << cmd << " --help')\n";

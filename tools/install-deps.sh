@@ -8,6 +8,7 @@ packages=(
   libtbb-dev                # oneTBB 2021.8: planning arenas, parallel trials
   libyaml-cpp-dev           # yaml-cpp 0.7: experiment composition
   libeigen3-dev             # Eigen 3.4: M5 leaf regressions
+  libcli11-dev              # CLI11 2.1 (header-only): the texplore command line
   libgtest-dev libgmock-dev # GoogleTest 1.12
   libbenchmark-dev          # Google Benchmark 1.7
   openmpi-bin libopenmpi-dev # OpenMPI 4.1: texplore sweep over many machines (optional)

@@ -154,6 +154,26 @@ INSTANTIATE_TEST_SUITE_P(
                 "nothere.so: no such plugin file"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 
+TEST_F(Cli, HelpCommandShowsACommandsHelp) {
+  const CliRun r = texplore("help check");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output.rfind("usage: texplore check FILE.yaml", 0), 0u) << r.output;
+  EXPECT_EQ(texplore("help frobnicate").status, 2);
+}
+
+// Errors the command-line parser finds keep the one-line style of ours.
+TEST_F(Cli, ParserErrorsAreOneLineNamingTheCommand) {
+  for (const char* args : {"run x.yaml --trials", "run x.yaml --bogus 1", "check x.yaml --quiet",
+                           "describe --plugin-path"}) {
+    const CliRun r = texplore(args);
+    const std::string cmd = std::string(args).substr(0, std::string(args).find(' '));
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_TRUE(one_line(r.output)) << args << ": " << r.output;
+    EXPECT_EQ(r.output.rfind("texplore " + cmd + ": ", 0), 0u) << r.output;
+    EXPECT_NE(r.output.find("(see 'texplore " + cmd + " --help')"), std::string::npos) << r.output;
+  }
+}
+
 TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(texplore("").status, 2);
   EXPECT_EQ(texplore("frobnicate").status, 2);
