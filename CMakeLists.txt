@@ -67,10 +67,13 @@ endif()
 include(CMakePackageConfigHelpers)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/TexploreSDKConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+# Where the package says the host and the built-in plugins are (the plugin
+# folder is fixed: the host looks in <its bin>/../lib/texplore/plugins).
+set(TEXPLORE_INSTALL_PLUGINDIR lib/texplore/plugins)
 configure_package_config_file(sdk/cmake/TexploreSDKConfig.cmake
   ${CMAKE_BINARY_DIR}/TexploreSDKConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TexploreSDK
-  PATH_VARS CMAKE_INSTALL_BINDIR)
+  PATH_VARS CMAKE_INSTALL_BINDIR TEXPLORE_INSTALL_PLUGINDIR)
 install(FILES ${CMAKE_BINARY_DIR}/TexploreSDKConfig.cmake sdk/cmake/TexploreSDKFunctions.cmake
   sdk/cmake/texplore_plugin.map ${CMAKE_BINARY_DIR}/TexploreSDKConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TexploreSDK)

@@ -1,14 +1,17 @@
-# find_package(TexploreSDK) -- headers, texplore_add_plugin(), the host
-# library and the conformance suites (TexploreSDK::conformance) for testing a
-# plugin. Configured at install time (configure_package_config_file).
+# find_package(TexploreSDK) -- headers (TexploreSDK::sdk), texplore_add_plugin(),
+# the host library (TexploreSDK::host, a shared library) and the conformance
+# suites (TexploreSDK::conformance) for testing a plugin, plus
+#   TEXPLORE_EXECUTABLE   the installed `texplore`
+#   TEXPLORE_PLUGIN_DIR   its built-in plugin folder
+# The suites are GoogleTest code: find_package(GTest) and link GTest::gtest_main
+# with them. Configured at install time (configure_package_config_file).
 @PACKAGE_INIT@
+# Before any find_package(): another package's config may set PACKAGE_PREFIX_DIR.
+set_and_check(TEXPLORE_EXECUTABLE "@PACKAGE_CMAKE_INSTALL_BINDIR@/texplore")
+set_and_check(TEXPLORE_PLUGIN_DIR "@PACKAGE_TEXPLORE_INSTALL_PLUGINDIR@")
 include(CMakeFindDependencyMacro)
+# The conformance suites run plugin queries on several threads.
 find_dependency(Threads)
-find_dependency(yaml-cpp)
-find_dependency(TBB)
-# The conformance suites are GoogleTest code; bring GoogleTest when present.
-find_package(GTest QUIET)
 include(${CMAKE_CURRENT_LIST_DIR}/TexploreSDKTargets.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/TexploreSDKFunctions.cmake)
-set(TEXPLORE_EXECUTABLE "@PACKAGE_CMAKE_INSTALL_BINDIR@/texplore")
-set(TEXPLORE_PLUGIN_DIR "${PACKAGE_PREFIX_DIR}/lib/texplore/plugins")
+check_required_components(TexploreSDK)

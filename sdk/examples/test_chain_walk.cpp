@@ -10,6 +10,8 @@
 TEXPLORE_ENV_CONFORMANCE(ChainWalkConformance, "chain_walk", "{}");
 TEXPLORE_ENV_CONFORMANCE(ChainWalkLongSlipperyConformance, "chain_walk",
                          "{length: 12, slip: 0.5, max_steps: 50}");
+// A built-in model (from the host's plugin folder) learns from the chain.
+TEXPLORE_MODEL_CONFORMANCE(TabularModelOnChainWalk, "tabular_model", "{}", "chain_walk", "{}", 0);
 
 namespace {
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Out-of-tree check of the SDK: install the current build tree into a fresh
-# prefix, build sdk/examples against it with find_package(TexploreSDK), run
-# the example's own conformance test, and load the resulting plugin with the
+# prefix, build sdk/examples against it with find_package(TexploreSDK), check
+# that the package points into the prefix and brings no yaml-cpp, TBB or MPI,
+# run the example's own tests, and load the resulting plugin with the
 # installed host (`texplore plugins`, `texplore describe`).
 set -euo pipefail
 
@@ -36,6 +37,7 @@ step "install $build_tree into $prefix"
 [[ -x "$prefix/bin/texplore" ]] || fail "no bin/texplore in the installed prefix"
 [[ -f "$prefix/include/texplore/abi.h" ]] || fail "abi.h not installed"
 [[ -f "$prefix/include/texplore/conformance.hpp" ]] || fail "conformance.hpp not installed"
+compgen -G "$prefix/lib*/libtexplore_host.so" > /dev/null || fail "libtexplore_host.so not installed"
 
 step "configure $example against the installed SDK"
 configure=("$cmake" -S "$example" -B "$work/build" -G "$generator"
@@ -48,9 +50,35 @@ fi
 "${configure[@]}" > "$work/configure.log" 2>&1 ||
   { cat "$work/configure.log" >&2; fail "configuring the example failed"; }
 
+step "TEXPLORE_EXECUTABLE and TEXPLORE_PLUGIN_DIR point into the prefix"
+# The example prints both ("-- chain_walk: NAME=value") when it configures.
+package_path() {
+  sed -n "s/^-- chain_walk: $1=//p" "$work/configure.log" | tail -n 1
+}
+same_path() { [[ -n "$1" && "$(realpath -m "$1")" == "$(realpath -m "$2")" ]]; }
+executable=$(package_path TEXPLORE_EXECUTABLE)
+plugin_dir_var=$(package_path TEXPLORE_PLUGIN_DIR)
+same_path "$executable" "$prefix/bin/texplore" ||
+  fail "TEXPLORE_EXECUTABLE is '$executable', not $prefix/bin/texplore"
+same_path "$plugin_dir_var" "$prefix/lib/texplore/plugins" ||
+  fail "TEXPLORE_PLUGIN_DIR is '$plugin_dir_var', not $prefix/lib/texplore/plugins"
+echo "$executable"
+echo "$plugin_dir_var"
+
 step "build the example"
 "$cmake" --build "$work/build" -j2 > "$work/build.log" 2>&1 ||
   { cat "$work/build.log" >&2; fail "building the example failed"; }
+
+step "the package brings no yaml-cpp, TBB or MPI"
+# Neither found (CMakeCache.txt) nor on any compile or link line (build.ninja,
+# or link.txt and flags.make for the Makefile generators).
+found=$(grep -Ei '^(yaml-cpp|tbb|mpi)[^:=]*:' "$work/build/CMakeCache.txt" || true)
+[[ -z "$found" ]] || fail "configuring against the SDK found: $(echo $found)"
+build_files=()
+while IFS= read -r f; do build_files+=("$f"); done < <(find "$work/build" -name build.ninja -o -name link.txt -o -name flags.make)
+[[ ${#build_files[@]} -gt 0 ]] || fail "no build.ninja or link.txt in $work/build"
+leaked=$(grep -hEio 'yaml-cpp|tbb|libmpi|openmpi' "${build_files[@]}" | sort -u || true)
+[[ -z "$leaked" ]] || fail "the example's build uses $(echo $leaked) (see ${build_files[*]})"
 
 plugin_dir="$work/build/plugins"
 plugin="$plugin_dir/tx_chain_walk.so"
