@@ -29,6 +29,7 @@
 #include "texplore/core/summarize.hpp"
 #include "texplore/core/sweep.hpp"
 #include "texplore/sdk/error.hpp"
+#include "texplore/sdk/params.hpp"
 
 namespace fs = std::filesystem;
 using namespace texplore;
@@ -354,8 +355,15 @@ int cmd_describe(const Args& a) {
     throw tx::Error(TX_ERR_NOT_FOUND, "unknown plugin '" + a.positional[0] + "' (known: " + known + ")");
   }
   std::cout << p->name << " (" << kind_name(p->kind) << ", version " << p->version << ")\n"
-            << "file: " << p->file << "\n\n"
-            << p->description << "\n\nparameters:\n";
+            << "file: " << p->file << "\n"
+            << "library: " << p->library << ", built for ABI " << p->abi_major << "." << p->abi_minor << "\n";
+  if (!p->id.empty()) std::cout << "id: " << p->id << "\n";
+  if (!p->features.empty()) {
+    std::cout << "features:";
+    for (const auto& f : p->features) std::cout << " " << f;
+    std::cout << "\n";
+  }
+  std::cout << "\n" << p->description << "\n\nparameters:\n";
   if (p->params.empty()) std::cout << "  (none)\n";
   for (const auto& d : p->params) {
     std::cout << "  " << d.name << " (" << tx::param_type_name(d.type);
@@ -364,9 +372,9 @@ int cmd_describe(const Args& a) {
     if (d.has_min || d.has_max) {
       std::ostringstream r;
       r << (d.has_min ? "[" : "(");
-      if (d.has_min) r << d.min; else r << "-inf";
+      if (d.has_min) r << tx::number_text(d.min); else r << "-inf";
       r << ", ";
-      if (d.has_max) r << d.max; else r << "inf";
+      if (d.has_max) r << tx::number_text(d.max); else r << "inf";
       r << (d.has_max ? "]" : ")");
       std::cout << ", range " << r.str();
     }

@@ -20,10 +20,11 @@ ctest --test-dir build-ci --output-on-failure -j"$jobs" --timeout 600
 # The sanitizer passes build every plugin (tests load them all) but only the
 # test programs that exercise the host, the ABI boundary and the concurrent
 # parts, so the whole script stays well inside CI's time on 2 cores.
-asan_tests=(test_core test_loader test_abi_layout test_conformance_reference test_texplore_model
-            test_uct_planner test_random_forest test_m5_tree test_c45_tree test_two_rooms test_mountain_car)
-tsan_tests=(test_core test_conformance_reference test_texplore_model test_uct_planner test_random_forest
-            test_vehicle_velocity test_experiments)
+asan_tests=(test_core test_loader test_boundary test_abi_layout test_abi10_compat test_conformance_reference
+            test_texplore_model test_uct_planner test_random_forest test_m5_tree test_c45_tree test_two_rooms
+            test_mountain_car)
+tsan_tests=(test_core test_boundary test_conformance_reference test_texplore_model test_uct_planner
+            test_random_forest test_vehicle_velocity test_experiments)
 if [[ $sanitizers == 1 ]]; then
   step "build (ASan+UBSan)"
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTEXPLORE_WERROR=ON \

@@ -28,23 +28,50 @@ namespace texplore {
 
 namespace detail {
 
-TrialRecord execute_trial(const Config& config, uint32_t trial, const std::vector<std::string>& plugin_paths,
+namespace {
+// The trial the calling thread runs, for the warnings of a shared Runtime.
+thread_local uint32_t current_trial = 0;
+}  // namespace
+
+struct RunRuntimes::Impl {
+  std::vector<std::string> plugin_paths;
+  std::function<void(const std::string&)> warn;
+  std::mutex mutex;
+  std::map<uint32_t, std::unique_ptr<Runtime>> loaded;
+};
+
+RunRuntimes::RunRuntimes(std::vector<std::string> plugin_paths, std::function<void(const std::string&)> warn)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->plugin_paths = std::move(plugin_paths);
+  impl_->warn = std::move(warn);
+}
+RunRuntimes::~RunRuntimes() = default;
+
+Runtime& RunRuntimes::get(uint32_t run, const Config& config) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  auto it = impl_->loaded.find(run);
+  if (it != impl_->loaded.end()) return *it->second;
+  Runtime::Options ro;
+  ro.extra_paths = impl_->plugin_paths;
+  if (impl_->warn) {
+    ro.log = [warn = impl_->warn](LogLevel level, const std::string& source, const std::string& message) {
+      static const char* names[] = {"debug", "info", "warning", "error"};
+      warn("texplore: " + std::string(names[static_cast<int>(level)]) + ": trial " +
+           std::to_string(current_trial + 1) + ": " + source + ": " + message);
+    };
+  }
+  auto rt = std::make_unique<Runtime>(ro);
+  load_config_plugins(*rt, config);
+  return *impl_->loaded.emplace(run, std::move(rt)).first->second;
+}
+
+TrialRecord execute_trial(RunRuntimes& runtimes, uint32_t run, const Config& config, uint32_t trial,
                           const std::atomic<bool>* stop, const EpisodeCallback& on_episode,
-                          const std::string& worker, const std::function<void(const std::string&)>& warn) {
+                          const std::string& worker) {
   TrialResult r;
+  current_trial = trial;
   try {
-    Runtime::Options ro;
-    ro.extra_paths = plugin_paths;
-    if (warn) {
-      ro.log = [&warn, trial](LogLevel level, const std::string& source, const std::string& message) {
-        static const char* names[] = {"debug", "info", "warning", "error"};
-        warn("texplore: " + std::string(names[static_cast<int>(level)]) + ": trial " + std::to_string(trial + 1) +
-             ": " + source + ": " + message);
-      };
-    }
-    Runtime rt(ro);
-    load_config_plugins(rt, config);
-    r = run_trial(rt, config, trial, on_episode, stop);
+    r = run_trial(runtimes.get(run, config), config, trial, on_episode, stop);
   } catch (const std::exception& e) {
     r.trial = trial;
     r.seed = trial_seed(config, trial);
@@ -401,6 +428,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   std::atomic<unsigned> threads_alive{0};
   const std::string worker = worker_name();
   auto warn = [&progress](const std::string& s) { progress.warn(s); };
+  detail::RunRuntimes runtimes(o.plugin_paths, warn);
 
   std::vector<std::thread> threads;
   const unsigned nthreads = static_cast<unsigned>(std::min<size_t>(jobs, tasks.size()));
@@ -412,7 +440,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
         progress.trial_started(t.run, t.trial);
         const Config& cfg = store.runs[t.run].config;
         auto on_episode = [&progress, &t](const EpisodeRecord& r) { progress.episode(t.run, r); };
-        TrialRecord rec = detail::execute_trial(cfg, t.trial, o.plugin_paths, stop, on_episode, worker, warn);
+        TrialRecord rec = detail::execute_trial(runtimes, t.run, cfg, t.trial, stop, on_episode, worker);
         Finished f;
         f.task = t;
         f.result = rec.result;

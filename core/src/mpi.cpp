@@ -165,6 +165,9 @@ int serve(const ExperimentOptions& o) {
   std::deque<Done> done;
   std::string events;  // PROGRESS lines not sent yet
 
+  detail::RunRuntimes runtimes(o.plugin_paths, [&worker](const std::string& s) {
+    std::fprintf(stderr, "[%s] %s\n", worker.c_str(), s.c_str());
+  });
   auto thread_main = [&] {
     while (true) {
       detail::Task t;
@@ -184,8 +187,7 @@ int serve(const ExperimentOptions& o) {
         std::lock_guard<std::mutex> lock(m);
         events += line;
       };
-      auto warn = [&worker](const std::string& s) { std::fprintf(stderr, "[%s] %s\n", worker.c_str(), s.c_str()); };
-      TrialRecord rec = detail::execute_trial(cfg, t.trial, o.plugin_paths, stop, on_episode, worker, warn);
+      TrialRecord rec = detail::execute_trial(runtimes, t.run, cfg, t.trial, stop, on_episode, worker);
       Done d;
       d.task = t;
       if (!detail::interrupted(cfg, rec.result, stop)) d.text = trial_file_text(rec);

@@ -4,6 +4,7 @@
 // slices for longer than the call itself plus the slices already running.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 
@@ -30,7 +31,8 @@ class PlanningGate {
   }
 
   // Closes the gate, waits until no slice is in flight, runs `f`, reopens.
-  // Slices in flight end at their deadline, so the wait is bounded by one
+  // Slices in flight end at their deadline or, with a planner honouring the
+  // stop condition, at their next rollout, so the wait is bounded by one
   // planning slice; slices never wait here, so this cannot deadlock with them.
   // One thread (the act thread) calls it, never from inside a slice.
   template <class F>
@@ -38,6 +40,7 @@ class PlanningGate {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       closed_ = true;
+      closing_.store(true, std::memory_order_relaxed);
       drained_.wait(lock, [&] { return in_flight_ == 0; });
     }
     struct Reopen {
@@ -45,16 +48,23 @@ class PlanningGate {
       ~Reopen() {
         std::lock_guard<std::mutex> lock(gate.mutex_);
         gate.closed_ = false;
+        gate.closing_.store(false, std::memory_order_relaxed);
       }
     } reopen{*this};
     f();
   }
+
+  // True while a call waits for (or runs without) the slices: a slice passes
+  // it to the planner as a stop condition, so the wait lasts about one
+  // rollout rather than a whole slice.
+  bool closing() const { return closing_.load(std::memory_order_relaxed); }
 
  private:
   std::mutex mutex_;
   std::condition_variable drained_;
   int in_flight_ = 0;
   bool closed_ = false;
+  std::atomic<bool> closing_{false};
 };
 
 }  // namespace texplore::detail

@@ -238,9 +238,14 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       bg.state.get(ps, ph);
       auto m = bg.model.get();
       tx::Rng rng(ctx.seed, 100 + stream);
+      // Ends at the slice's deadline, or early on a stop or an episode end.
+      auto should_stop = [](void* data) -> uint8_t {
+        const auto* b = static_cast<const Background*>(data);
+        return b->stop.load(std::memory_order_relaxed) || b->planning.closing() ? 1 : 0;
+      };
       bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, ps.data(), ph.data(),
                                       static_cast<uint32_t>(ph.size()), 0,
-                                      ctx.session.now_ns() + slice_ns, rng);
+                                      ctx.session.now_ns() + slice_ns, rng, should_stop, &bg);
     } catch (const std::exception& e) {
       failure = std::string("planning: ") + e.what();
     }

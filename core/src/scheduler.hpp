@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,30 @@ struct Task {
   uint32_t trial = 0;
 };
 
-// Runs one trial of `config` on a Runtime of its own (the virtual clock of
-// deterministic mode is per Runtime, so concurrent trials repeat exactly as
-// sequential ones). Plugin loading or running failures give a failed record.
-TrialRecord execute_trial(const Config& config, uint32_t trial, const std::vector<std::string>& plugin_paths,
+// The loaders of an experiment: one Runtime per run, created on its first
+// trial and shared by all its trials, each of which runs in a session of
+// its own (its own clock: concurrent deterministic trials repeat exactly as
+// sequential ones). Per run rather than per process, so runs of a sweep may
+// load different builds of one plugin (`file:`). [any]
+class RunRuntimes {
+ public:
+  // `warn` receives the plugins' warnings, prefixed with the trial.
+  RunRuntimes(std::vector<std::string> plugin_paths, std::function<void(const std::string&)> warn);
+  ~RunRuntimes();
+  // The loaded Runtime of run `run`; throws as load_config_plugins does
+  // (and tries again on the next call).
+  Runtime& get(uint32_t run, const Config& config);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Runs one trial of run `run`. Plugin loading or running failures give a
+// failed record.
+TrialRecord execute_trial(RunRuntimes& runtimes, uint32_t run, const Config& config, uint32_t trial,
                           const std::atomic<bool>* stop, const EpisodeCallback& on_episode,
-                          const std::string& worker, const std::function<void(const std::string&)>& warn);
+                          const std::string& worker);
 
 // Whether a result is a trial cut short by a stop (not saved, run again on resume).
 bool interrupted(const Config& config, const TrialResult& result, const std::atomic<bool>* stop);

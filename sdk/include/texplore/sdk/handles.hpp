@@ -374,16 +374,25 @@ class PlannerRef {
   uint64_t plan(const tx_object* model, const tx_object* explorer, const double* state,
                 const uint32_t* history, uint32_t history_length, uint64_t max_rollouts,
                 uint64_t deadline_ns, Rng& rng, const std::atomic<bool>* stop = nullptr) const {
+    if (!stop) return plan(model, explorer, state, history, history_length, max_rollouts, deadline_ns, rng, nullptr,
+                           nullptr);
+    return plan(model, explorer, state, history, history_length, max_rollouts, deadline_ns, rng,
+                [](void* data) -> uint8_t {
+                  return static_cast<const std::atomic<bool>*>(data)->load(std::memory_order_relaxed) ? 1 : 0;
+                },
+                const_cast<std::atomic<bool>*>(stop));
+  }
+  // As above with the budget's stop condition itself ([any]: polled from
+  // the planning thread).
+  uint64_t plan(const tx_object* model, const tx_object* explorer, const double* state,
+                const uint32_t* history, uint32_t history_length, uint64_t max_rollouts,
+                uint64_t deadline_ns, Rng& rng, uint8_t (*should_stop)(void*), void* stop_data) const {
     tx_plan_budget budget{};
     budget.struct_size = sizeof(budget);
     budget.max_rollouts = max_rollouts;
     budget.deadline_ns = deadline_ns;
-    if (stop) {
-      budget.stop_data = const_cast<std::atomic<bool>*>(stop);
-      budget.should_stop = [](void* data) -> uint8_t {
-        return static_cast<const std::atomic<bool>*>(data)->load(std::memory_order_relaxed) ? 1 : 0;
-      };
-    }
+    budget.should_stop = should_stop;
+    budget.stop_data = stop_data;
     uint64_t done = 0;
     tx_error err;
     check(vt_->plan(self_, model, explorer, state, history, history_length, &budget, rng.c(),
