@@ -15,21 +15,13 @@
 
 #include "texplore/sdk/error.hpp"
 #include "texplore/sdk/rng.hpp"
+#include "texplore/sdk/spec.hpp"
 
 namespace fs = std::filesystem;
 
 namespace texplore {
 
-const char* kind_name(tx_kind kind) {
-  switch (kind) {
-    case TX_KIND_ENV: return "env";
-    case TX_KIND_LEARNER: return "learner";
-    case TX_KIND_MODEL: return "model";
-    case TX_KIND_PLANNER: return "planner";
-    case TX_KIND_EXPLORER: return "explorer";
-  }
-  return "unknown";
-}
+const char* kind_name(tx_kind kind) { return tx::kind_name(kind); }
 
 // Serialises loading and unloading across every Runtime in the process:
 // concurrent trials each have a Runtime, and a library's static objects are
@@ -496,16 +488,7 @@ tx::Object Session::State::create(tx_kind kind, const std::string& name, const C
   params = apply_overrides(params, overrides, who);
   tx::validate_params(params_api(), params->c(), entry.info.params, name);
 
-  std::vector<tx_feature_spec> inputs;
-  for (const auto& f : req.inputs) {
-    tx_feature_spec c{};
-    c.struct_size = sizeof(c);
-    c.name = f.name.c_str();
-    c.min = f.min;
-    c.max = f.max;
-    c.is_integer = f.is_integer;
-    inputs.push_back(c);
-  }
+  const std::vector<tx_feature_spec> inputs = tx::features_to_c(req.inputs);
   tx_create_args args{};
   args.struct_size = sizeof(args);
   args.host = &host;

@@ -40,17 +40,6 @@ constexpr tx_kind kind_of() {
   }
 }
 
-inline const char* kind_word(tx_kind kind) {
-  switch (kind) {
-    case TX_KIND_ENV: return "env";
-    case TX_KIND_LEARNER: return "learner";
-    case TX_KIND_MODEL: return "model";
-    case TX_KIND_PLANNER: return "planner";
-    case TX_KIND_EXPLORER: return "explorer";
-  }
-  return "unknown";
-}
-
 template <class T>
 const std::vector<ParamDef>& schema_of() {
   static const std::vector<ParamDef> schema = T::info().params;
@@ -88,6 +77,23 @@ void guarded_void(const HolderBase* h, const char* fn, Body&& body) noexcept {
   }
 }
 
+// The plugin object a holder owns. Copying a holder copies everything but
+// this (left empty): the copy function fills it with the plugin's own copy.
+template <class Base>
+class PluginPtr : public std::unique_ptr<Base> {
+ public:
+  PluginPtr() = default;
+  PluginPtr(std::unique_ptr<Base> p) : std::unique_ptr<Base>(std::move(p)) {}  // NOLINT: implicit by design
+  PluginPtr(const PluginPtr&) : std::unique_ptr<Base>() {}
+  PluginPtr(PluginPtr&&) noexcept = default;
+  PluginPtr& operator=(PluginPtr&&) noexcept = default;
+  PluginPtr& operator=(const PluginPtr&) = delete;
+  PluginPtr& operator=(std::unique_ptr<Base> p) {
+    std::unique_ptr<Base>::operator=(std::move(p));
+    return *this;
+  }
+};
+
 template <class T, class Base>
 std::unique_ptr<Base> copy_of(const Base& object) {
   if constexpr (TX_OVERRIDES(T, Base, clone)) {
@@ -99,6 +105,24 @@ std::unique_ptr<Base> copy_of(const Base& object) {
                   "a plugin class must be copy-constructible or override clone()");
     return std::make_unique<T>(static_cast<const T&>(object));
   }
+}
+
+// The vtable's destroy and copy, the same for every kind.
+template <class Holder>
+void destroy_holder(void* self) {
+  auto* h = static_cast<Holder*>(self);
+  guarded_void(h, "destroy", [&] { h->impl.reset(); });
+  delete h;
+}
+
+template <class T, class Holder>
+tx_status copy_holder(const void* self, void** out, tx_error* err) {
+  return guarded(err, [&] {
+    const auto* h = static_cast<const Holder*>(self);
+    auto c = std::make_unique<Holder>(*h);  // all but the plugin object
+    c->impl = copy_of<T>(*h->impl);
+    *out = c.release();
+  });
 }
 
 template <class Holder>
@@ -132,11 +156,18 @@ inline void check_history(uint32_t given, uint32_t k) {
 
 struct EnvHolder : HolderBase {
   enum class Phase : uint8_t { before_reset, running, terminated, truncated };
-  std::unique_ptr<Env> impl;
+  PluginPtr<Env> impl;
   EnvSpecMirror spec;
   Phase phase = Phase::before_reset;
-  std::vector<Experience> seeds;
-  std::vector<tx_experience> seeds_c;
+  // What seed_experiences() last returned (valid until its next call); a
+  // copy of the env starts without it, since seeds_c points into seeds.
+  struct SeedBuffers {
+    std::vector<Experience> seeds;
+    std::vector<tx_experience> seeds_c;
+    SeedBuffers() = default;
+    SeedBuffers(const SeedBuffers&) {}
+    SeedBuffers& operator=(const SeedBuffers&) = delete;
+  } seed_buffers;
 
   void check_running(const char* fn) const {
     switch (phase) {
@@ -177,22 +208,8 @@ const tx_env_vtable* env_vtable() {
   static const tx_env_vtable vt = [] {
     tx_env_vtable v{};
     v.struct_size = sizeof(v);
-    v.destroy = [](void* self) {
-      auto* h = static_cast<EnvHolder*>(self);
-      guarded_void(h, "destroy", [&] { h->impl.reset(); });
-      delete h;
-    };
-    v.copy = [](const void* self, void** out, tx_error* err) {
-      return guarded(err, [&] {
-        const auto* h = static_cast<const EnvHolder*>(self);
-        auto c = std::make_unique<EnvHolder>();
-        static_cast<HolderBase&>(*c) = *h;
-        c->impl = copy_of<T>(*h->impl);
-        c->spec = h->spec;
-        c->phase = h->phase;
-        *out = c.release();
-      });
-    };
+    v.destroy = destroy_holder<EnvHolder>;
+    v.copy = copy_holder<T, EnvHolder>;
     v.spec = [](const void* self) { return static_cast<const EnvHolder*>(self)->spec.c(); };
     v.reset = [](void* self, uint64_t seed, double* obs, tx_error* err) {
       return guarded(err, [&] {
@@ -214,11 +231,11 @@ const tx_env_vtable* env_vtable() {
     v.seed_experiences = [](void* self, const tx_experience** out, uint32_t* count,
                             uint32_t* stride, tx_error* err) {
       return guarded(err, [&] {
-        auto* h = static_cast<EnvHolder*>(self);
-        h->seeds = h->impl->seed_experiences();
-        h->seeds_c = experiences_to_c(h->seeds);
-        *out = h->seeds_c.data();
-        *count = static_cast<uint32_t>(h->seeds_c.size());
+        auto& b = static_cast<EnvHolder*>(self)->seed_buffers;
+        b.seeds = static_cast<EnvHolder*>(self)->impl->seed_experiences();
+        b.seeds_c = experiences_to_c(b.seeds);
+        *out = b.seeds_c.data();
+        *count = static_cast<uint32_t>(b.seeds_c.size());
         *stride = sizeof(tx_experience);
       });
     };
@@ -268,7 +285,7 @@ const tx_env_vtable* env_vtable() {
 // -------------------------------------------------------------- learner --
 
 struct LearnerHolder : HolderBase {
-  std::unique_ptr<Learner> impl;
+  PluginPtr<Learner> impl;
 };
 
 inline tx_status write_outcomes(const std::vector<tx_outcome>& d, tx_outcome* out, uint32_t cap,
@@ -292,20 +309,8 @@ const tx_learner_vtable* learner_vtable() {
   static const tx_learner_vtable vt = [] {
     tx_learner_vtable v{};
     v.struct_size = sizeof(v);
-    v.destroy = [](void* self) {
-      auto* h = static_cast<LearnerHolder*>(self);
-      guarded_void(h, "destroy", [&] { h->impl.reset(); });
-      delete h;
-    };
-    v.copy = [](const void* self, void** out, tx_error* err) {
-      return guarded(err, [&] {
-        const auto* h = static_cast<const LearnerHolder*>(self);
-        auto c = std::make_unique<LearnerHolder>();
-        static_cast<HolderBase&>(*c) = *h;
-        c->impl = copy_of<T>(*h->impl);
-        *out = c.release();
-      });
-    };
+    v.destroy = destroy_holder<LearnerHolder>;
+    v.copy = copy_holder<T, LearnerHolder>;
     v.update = [](void* self, const double* in, const double* outs, uint32_t count, tx_error* err) {
       return guarded(err, [&] {
         if (count > 0 && (!in || !outs)) throw InvalidArgument("learner update: no inputs or outputs given");
@@ -359,7 +364,7 @@ const tx_learner_vtable* learner_vtable() {
 // ---------------------------------------------------------------- model --
 
 struct ModelHolder : HolderBase {
-  std::unique_ptr<Model> impl;
+  PluginPtr<Model> impl;
   uint32_t num_features = 0, num_actions = 0, history_length = 0;
 };
 
@@ -368,23 +373,8 @@ const tx_model_vtable* model_vtable() {
   static const tx_model_vtable vt = [] {
     tx_model_vtable v{};
     v.struct_size = sizeof(v);
-    v.destroy = [](void* self) {
-      auto* h = static_cast<ModelHolder*>(self);
-      guarded_void(h, "destroy", [&] { h->impl.reset(); });
-      delete h;
-    };
-    v.copy = [](const void* self, void** out, tx_error* err) {
-      return guarded(err, [&] {
-        const auto* h = static_cast<const ModelHolder*>(self);
-        auto c = std::make_unique<ModelHolder>();
-        static_cast<HolderBase&>(*c) = *h;
-        c->impl = copy_of<T>(*h->impl);
-        c->num_features = h->num_features;
-        c->num_actions = h->num_actions;
-        c->history_length = h->history_length;
-        *out = c.release();
-      });
-    };
+    v.destroy = destroy_holder<ModelHolder>;
+    v.copy = copy_holder<T, ModelHolder>;
     v.update = [](void* self, const tx_experience* exps, uint32_t count, uint32_t stride,
                   tx_error* err) {
       return guarded(err, [&] {
@@ -471,7 +461,7 @@ const tx_model_vtable* model_vtable() {
 // -------------------------------------------------------------- planner --
 
 struct PlannerHolder : HolderBase {
-  std::unique_ptr<Planner> impl;
+  PluginPtr<Planner> impl;
   uint32_t num_actions = 0, history_length = 0;
 };
 
@@ -495,22 +485,8 @@ const tx_planner_vtable* planner_vtable() {
   static const tx_planner_vtable vt = [] {
     tx_planner_vtable v{};
     v.struct_size = sizeof(v);
-    v.destroy = [](void* self) {
-      auto* h = static_cast<PlannerHolder*>(self);
-      guarded_void(h, "destroy", [&] { h->impl.reset(); });
-      delete h;
-    };
-    v.copy = [](const void* self, void** out, tx_error* err) {
-      return guarded(err, [&] {
-        const auto* h = static_cast<const PlannerHolder*>(self);
-        auto c = std::make_unique<PlannerHolder>();
-        static_cast<HolderBase&>(*c) = *h;
-        c->impl = copy_of<T>(*h->impl);
-        c->num_actions = h->num_actions;
-        c->history_length = h->history_length;
-        *out = c.release();
-      });
-    };
+    v.destroy = destroy_holder<PlannerHolder>;
+    v.copy = copy_holder<T, PlannerHolder>;
     v.plan = [](void* self, const tx_object* model, const tx_object* explorer, const double* s,
                 const uint32_t* hist, uint32_t hl, const tx_plan_budget* budget, tx_rng* rng,
                 uint64_t* rollouts, tx_error* err) {
@@ -545,7 +521,7 @@ const tx_planner_vtable* planner_vtable() {
 // ------------------------------------------------------------- explorer --
 
 struct ExplorerHolder : HolderBase {
-  std::unique_ptr<Explorer> impl;
+  PluginPtr<Explorer> impl;
 };
 
 inline ModelStats stats_from_c(const tx_model_stats* c) {
@@ -564,20 +540,8 @@ const tx_explorer_vtable* explorer_vtable() {
   static const tx_explorer_vtable vt = [] {
     tx_explorer_vtable v{};
     v.struct_size = sizeof(v);
-    v.destroy = [](void* self) {
-      auto* h = static_cast<ExplorerHolder*>(self);
-      guarded_void(h, "destroy", [&] { h->impl.reset(); });
-      delete h;
-    };
-    v.copy = [](const void* self, void** out, tx_error* err) {
-      return guarded(err, [&] {
-        const auto* h = static_cast<const ExplorerHolder*>(self);
-        auto c = std::make_unique<ExplorerHolder>();
-        static_cast<HolderBase&>(*c) = *h;
-        c->impl = copy_of<T>(*h->impl);
-        *out = c.release();
-      });
-    };
+    v.destroy = destroy_holder<ExplorerHolder>;
+    v.copy = copy_holder<T, ExplorerHolder>;
     v.choose = [](const void* self, const double* s, const double* values, uint32_t n,
                   tx_rng* rng, uint32_t* action, tx_error* err) {
       return guarded(err, [&] {

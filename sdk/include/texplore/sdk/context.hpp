@@ -115,16 +115,7 @@ class Context {
         throw Error(e.status(), params_.where(key) + ".file: " + e.what());
       }
     }
-    std::vector<tx_feature_spec> c_inputs;
-    for (const auto& f : inputs) {
-      tx_feature_spec c{};
-      c.struct_size = sizeof(c);
-      c.name = f.name.c_str();
-      c.min = f.min;
-      c.max = f.max;
-      c.is_integer = f.is_integer;
-      c_inputs.push_back(c);
-    }
+    const std::vector<tx_feature_spec> c_inputs = features_to_c(inputs);
     std::vector<const char*> ov;
     for (const auto& o : overrides) ov.push_back(o.c_str());
     // Named by the choice's YAML path, so messages and the resolved

@@ -83,7 +83,7 @@ class LibraryStore {
  private:
   static std::string default_id(tx_kind kind, const std::string& name) {
 #ifdef TEXPLORE_PLUGIN_ID_PREFIX
-    return std::string(TEXPLORE_PLUGIN_ID_PREFIX) + "." + kind_word(kind) + "." + name;
+    return std::string(TEXPLORE_PLUGIN_ID_PREFIX) + "." + kind_name(kind) + "." + name;
 #else
     (void)kind;
     (void)name;

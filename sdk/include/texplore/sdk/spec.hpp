@@ -52,6 +52,35 @@ struct ModelStats {
   double variance = 0, disagreement = 0, novelty = 0, visits = 0;
 };
 
+// "env", "learner", ...: a kind as users read it ("unknown" for a kind from
+// a newer ABI).
+inline const char* kind_name(uint32_t kind) {
+  switch (kind) {
+    case TX_KIND_ENV: return "env";
+    case TX_KIND_LEARNER: return "learner";
+    case TX_KIND_MODEL: return "model";
+    case TX_KIND_PLANNER: return "planner";
+    case TX_KIND_EXPLORER: return "explorer";
+  }
+  return "unknown";
+}
+
+// The C form of features (pointing into `features`, which must outlive it).
+inline std::vector<tx_feature_spec> features_to_c(const std::vector<Feature>& features) {
+  std::vector<tx_feature_spec> out;
+  out.reserve(features.size());
+  for (const auto& f : features) {
+    tx_feature_spec c{};
+    c.struct_size = sizeof(c);
+    c.name = f.name.c_str();
+    c.min = f.min;
+    c.max = f.max;
+    c.is_integer = f.is_integer ? 1 : 0;
+    out.push_back(c);
+  }
+  return out;
+}
+
 // Element i of a C array of growable structs with an explicit stride.
 template <class T>
 const T* strided(const T* base, uint32_t stride, uint32_t i) {
@@ -119,16 +148,7 @@ class EnvSpecMirror {
   }
   void assign(const EnvSpec& s) {
     spec_ = s;
-    features_.clear();
-    for (const auto& f : spec_.features) {
-      tx_feature_spec c{};
-      c.struct_size = sizeof(c);
-      c.name = f.name.c_str();
-      c.min = f.min;
-      c.max = f.max;
-      c.is_integer = f.is_integer ? 1 : 0;
-      features_.push_back(c);
-    }
+    features_ = features_to_c(spec_.features);
     names_.clear();
     for (const auto& a : spec_.actions) names_.push_back(a.c_str());
     c_ = tx_env_spec{};
