@@ -7,8 +7,7 @@
 // This file includes only the SDK header; it is built out of tree with
 // find_package(TexploreSDK) + texplore_add_plugin (see CMakeLists.txt).
 #include <algorithm>
-#include <memory>
-#include <string>
+#include <cstdint>
 
 #include "texplore/sdk.hpp"
 
@@ -29,7 +28,7 @@ class ChainWalk final : public tx::Env {
         "of an out-of-tree plugin (docs/plugin-guide.md). The slip stream is seeded by "
         "reset(seed) alone, so an episode is fully determined by its seed and its actions.",
         {
-            tx::param::int32("length", "5", "Number of states in the chain (states).")
+            tx::param::uint32("length", "5", "Number of states in the chain (states).")
                 .range(2, 1000000),
             tx::param::real("slip", "0.2",
                             "Probability that the other action is applied instead of the chosen "
@@ -40,38 +39,36 @@ class ChainWalk final : public tx::Env {
             tx::param::real("return_reward", "2",
                             "Reward for going back to state 0, whether by choice or by a slip "
                             "(reward units)."),
-            tx::param::uint32("max_steps", "1000",
-                               "Steps after which an episode is truncated; 0 means never "
-                               "(steps).")
-                .range(0, 4294967295.0),  // a uint32_t in the ABI's spec
+            // The SDK's shared max_steps convention (name, width, range).
+            tx::max_steps_param("1000", "Steps after which an episode is truncated; 0 means never "
+                                        "(steps)."),
         },
     };
   }
 
   explicit ChainWalk(const tx::Context& ctx)
-      : length_(ctx.params().get<int32_t>("length")),
+      : length_(ctx.params().get<uint32_t>("length")),
         slip_(ctx.params().get_real("slip")),
         goal_reward_(ctx.params().get_real("goal_reward")),
         return_reward_(ctx.params().get_real("return_reward")),
-        max_steps_(ctx.params().get<uint32_t>("max_steps")) {}
+        clock_(tx::read_max_steps(ctx.params())) {}
 
   tx::EnvSpec spec() const override {
-    tx::EnvSpec s;
-    s.name = "chain_walk";
+    tx::EnvSpec s;  // an empty name: the SDK fills in the plugin's
     s.features = {{"position", 0.0, static_cast<double>(length_ - 1), true}};
     s.actions = {"forward", "return"};
     s.reward_min = std::min({0.0, goal_reward_, return_reward_});
     s.reward_max = std::max({0.0, goal_reward_, return_reward_});
     s.discount = 0.99;  // the usual choice for this task (Dearden et al. 1998)
     s.episodic = false;
-    s.max_steps = max_steps_;
+    s.max_steps = clock_.cap();  // what the clock enforces, so the two cannot drift
     return s;
   }
 
   void reset(uint64_t seed, double* observation) override {
     rng_ = tx::Rng(seed);
     position_ = 0;
-    steps_ = 0;
+    clock_.start();
     observation[0] = position_;
   }
 
@@ -86,19 +83,17 @@ class ChainWalk final : public tx::Env {
       position_ = 0;
       r.reward = return_reward_;
     }
-    ++steps_;
-    r.truncated = max_steps_ != 0 && steps_ >= max_steps_;
+    clock_.count(r);  // truncates at max_steps; the task itself never terminates
     observation[0] = position_;
     return r;
   }
 
  private:
-  int length_;
+  uint32_t length_;
   double slip_, goal_reward_, return_reward_;
-  uint32_t max_steps_;
+  tx::EpisodeClock clock_;
   tx::Rng rng_;
-  int position_ = 0;
-  uint32_t steps_ = 0;
+  uint32_t position_ = 0;
 };
 
 }  // namespace

@@ -92,8 +92,10 @@ TEST(ChainWalk, TruncatesAtMaxSteps) {
 }
 
 TEST(ChainWalk, SpecFollowsTheParameters) {
-  tx::Object env = make("{length: 9, goal_reward: 4, return_reward: -1}");
+  tx::Object env = make("{length: 9, goal_reward: 4, return_reward: -1, max_steps: 77}");
   const tx::EnvSpec s = tx::EnvRef(env).spec();
+  EXPECT_EQ(s.name, "chain_walk") << "the SDK names a spec left unnamed after the plugin";
+  EXPECT_EQ(s.max_steps, 77u);
   ASSERT_EQ(s.num_features(), 1u);
   EXPECT_EQ(s.features[0].max, 8);
   EXPECT_TRUE(s.features[0].is_integer);
@@ -101,6 +103,14 @@ TEST(ChainWalk, SpecFollowsTheParameters) {
   EXPECT_EQ(s.reward_min, -1);
   EXPECT_EQ(s.reward_max, 4);
   EXPECT_FALSE(s.episodic);
+}
+
+TEST(ChainWalk, DeclaresTheIdItsPrefixGives) {
+  const texplore::PluginInfo* info = texplore::conformance::require_plugin(TX_KIND_ENV, "chain_walk");
+  ASSERT_NE(info, nullptr);
+  // texplore_add_plugin(... ID_PREFIX com.example) => <prefix>.<kind>.<name>.
+  EXPECT_EQ(info->id, "com.example.env.chain_walk");
+  EXPECT_TRUE(info->features.empty()) << "no real-time mode, so no feature";
 }
 
 TEST(ChainWalk, RefusesAChainOfOneState) {

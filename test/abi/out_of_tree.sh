@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Out-of-tree check of the SDK: install the current build tree into a fresh
-# prefix, build sdk/examples against it with find_package(TexploreSDK), check
-# that the package points into the prefix and brings no yaml-cpp, TBB or MPI,
-# run the example's own tests, and load the resulting plugin with the
-# installed host (`texplore plugins`, `texplore describe`).
+# prefix, build sdk/examples (an environment, chain_walk, and a learner,
+# knn_learner) against it with find_package(TexploreSDK), check that the
+# package points into the prefix and brings no yaml-cpp, TBB or MPI, load the
+# resulting plugins with the installed host (`texplore plugins`, `texplore
+# describe`, `texplore run` of each example's YAML, shortened) and run the
+# examples' own tests.
 set -euo pipefail
 
 build_tree="" example="" work="" cmake="cmake" ctest="ctest" generator="Ninja" cxx="" flags=""
@@ -51,9 +53,9 @@ fi
   { cat "$work/configure.log" >&2; fail "configuring the example failed"; }
 
 step "TEXPLORE_EXECUTABLE and TEXPLORE_PLUGIN_DIR point into the prefix"
-# The example prints both ("-- chain_walk: NAME=value") when it configures.
+# The examples print both ("-- examples: NAME=value") when they configure.
 package_path() {
-  sed -n "s/^-- chain_walk: $1=//p" "$work/configure.log" | tail -n 1
+  sed -n "s/^-- examples: $1=//p" "$work/configure.log" | tail -n 1
 }
 same_path() { [[ -n "$1" && "$(realpath -m "$1")" == "$(realpath -m "$2")" ]]; }
 executable=$(package_path TEXPLORE_EXECUTABLE)
@@ -65,9 +67,9 @@ same_path "$plugin_dir_var" "$prefix/lib/texplore/plugins" ||
 echo "$executable"
 echo "$plugin_dir_var"
 
-step "build the example"
+step "build the examples"
 "$cmake" --build "$work/build" -j2 > "$work/build.log" 2>&1 ||
-  { cat "$work/build.log" >&2; fail "building the example failed"; }
+  { cat "$work/build.log" >&2; fail "building the examples failed"; }
 
 step "the package brings no yaml-cpp, TBB or MPI"
 # Neither found (CMakeCache.txt) nor on any compile or link line (build.ninja,
@@ -81,47 +83,68 @@ leaked=$(grep -hEio 'yaml-cpp|tbb|libmpi|openmpi' "${build_files[@]}" | sort -u 
 [[ -z "$leaked" ]] || fail "the example's build uses $(echo $leaked) (see ${build_files[*]})"
 
 plugin_dir="$work/build/plugins"
-plugin="$plugin_dir/tx_chain_walk.so"
-[[ -f "$plugin" ]] || fail "the example did not produce $plugin"
-
-step "the plugin exports only the entry symbol"
-if command -v nm > /dev/null; then
-  exported=$(nm -D --defined-only "$plugin" | awk '$2 ~ /^[TDBRVW]$/ {print $3}' | sort -u)
-  [[ "$exported" == "texplore_plugin_entry" ]] ||
-    fail "tx_chain_walk.so exports more than texplore_plugin_entry: $(echo $exported)"
-fi
+# name kind: the plugins the examples build.
+plugins=("chain_walk env" "knn_learner learner")
 
 step "texplore plugins --plugin-path $plugin_dir"
 listing=$("$prefix/bin/texplore" plugins --plugin-path "$plugin_dir" 2>&1) ||
   { echo "$listing" >&2; fail "texplore plugins failed"; }
 echo "$listing"
-line=$(grep -E '(^|[[:space:]])chain_walk([[:space:]]|$)' <<< "$listing" || true)
-[[ -n "$line" ]] || fail "texplore plugins does not list chain_walk"
-grep -q 'env' <<< "$line" || fail "chain_walk is not listed as an env: $line"
-grep -q '1\.0\.0' <<< "$line" || fail "chain_walk's version 1.0.0 is not listed: $line"
-grep -q 'tx_chain_walk\.so' <<< "$line" || fail "chain_walk's file is not listed: $line"
 
-step "texplore describe chain_walk"
-description=$(TEXPLORE_PLUGIN_PATH="$plugin_dir" "$prefix/bin/texplore" describe chain_walk 2>&1) ||
-  { echo "$description" >&2; fail "texplore describe chain_walk failed"; }
-echo "$description"
-for word in length slip goal_reward return_reward max_steps Strens; do
-  grep -q "$word" <<< "$description" || fail "texplore describe does not mention '$word'"
+for entry in "${plugins[@]}"; do
+  read -r name kind <<< "$entry"
+  plugin="$plugin_dir/tx_$name.so"
+  [[ -f "$plugin" ]] || fail "the examples did not produce $plugin"
+
+  step "tx_$name.so exports only the entry symbol"
+  if command -v nm > /dev/null; then
+    exported=$(nm -D --defined-only "$plugin" | awk '$2 ~ /^[TDBRVW]$/ {print $3}' | sort -u)
+    [[ "$exported" == "texplore_plugin_entry" ]] ||
+      fail "tx_$name.so exports more than texplore_plugin_entry: $(echo $exported)"
+  fi
+
+  line=$(grep -E "(^|[[:space:]])$name([[:space:]]|\$)" <<< "$listing" || true)
+  [[ -n "$line" ]] || fail "texplore plugins does not list $name"
+  grep -q "$kind" <<< "$line" || fail "$name is not listed as a $kind: $line"
+  grep -q '1\.0\.0' <<< "$line" || fail "$name's version 1.0.0 is not listed: $line"
+  grep -q "tx_$name\.so" <<< "$line" || fail "$name's file is not listed: $line"
 done
 
-step "texplore run chain_walk.yaml (shortened to 1 trial of 2 episodes)"
-# plugins.paths in the file is relative to it: build/plugins = $work/build/plugins.
-sed -e 's/^  trials: .*/  trials: 1/' -e 's/^  episodes: .*/  episodes: 2/' \
-  -e "s#^  output: .*#  output: $work/results#" "$example/chain_walk.yaml" > "$work/chain_walk.yaml"
-(cd "$work" && "$prefix/bin/texplore" run chain_walk.yaml) > "$work/run.log" 2>&1 ||
-  { cat "$work/run.log" >&2; fail "texplore run chain_walk.yaml failed"; }
-tail -n 2 "$work/run.log"
-[[ -s "$work/results/episodes.csv" && -s "$work/results/summary.json" ]] ||
-  fail "texplore run wrote no episodes.csv / summary.json"
+# describe_mentions NAME WORD...: `texplore describe NAME` names every WORD.
+describe_mentions() {
+  local name="$1"; shift
+  step "texplore describe $name"
+  description=$(TEXPLORE_PLUGIN_PATH="$plugin_dir" "$prefix/bin/texplore" describe "$name" 2>&1) ||
+    { echo "$description" >&2; fail "texplore describe $name failed"; }
+  echo "$description"
+  for word in "$@"; do
+    grep -q "$word" <<< "$description" || fail "texplore describe $name does not mention '$word'"
+  done
+}
+describe_mentions chain_walk length slip goal_reward return_reward max_steps Strens
+describe_mentions knn_learner "k (int" max_examples eviction integer_inputs feature_drop reservoir
 
-step "the example's conformance test"
+# run_shortened FILE TRIALS EPISODES: `texplore run` of an example's YAML with
+# fewer trials and episodes, its output under $work/results/FILE.
+run_shortened() {
+  local file="$1" trials="$2" episodes="$3" out="$work/results/${1%.yaml}"
+  step "texplore run $file (shortened to $trials trial(s) of $episodes episode(s))"
+  # plugins.paths in the file is relative to it: build/plugins = $work/build/plugins.
+  sed -e "s/^  trials: .*/  trials: $trials/" -e "s/^  episodes: .*/  episodes: $episodes/" \
+    -e "s#^  output: .*#  output: $out#" "$example/$file" > "$work/$file"
+  grep -q "^  output: $out\$" "$work/$file" || fail "$file has no 'experiment: output:' line to redirect"
+  (cd "$work" && "$prefix/bin/texplore" run "$file") > "$work/run_${file%.yaml}.log" 2>&1 ||
+    { cat "$work/run_${file%.yaml}.log" >&2; fail "texplore run $file failed"; }
+  tail -n 2 "$work/run_${file%.yaml}.log"
+  [[ -s "$out/episodes.csv" && -s "$out/summary.json" ]] ||
+    fail "texplore run $file wrote no episodes.csv / summary.json"
+}
+run_shortened chain_walk.yaml 1 2
+run_shortened knn_learner.yaml 1 2
+
+step "the examples' conformance and behaviour tests"
 "$ctest" --test-dir "$work/build" --output-on-failure -j2 > "$work/ctest.log" 2>&1 ||
-  { cat "$work/ctest.log" >&2; fail "the example's conformance test failed"; }
+  { cat "$work/ctest.log" >&2; fail "the examples' tests failed"; }
 tail -n 3 "$work/ctest.log"
 
 echo "out-of-tree example: OK"
