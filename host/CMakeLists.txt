@@ -1,5 +1,5 @@
 add_executable(texplore main.cpp)
-target_link_libraries(texplore PRIVATE texplore_lab CLI11::CLI11 texplore_warnings)
+target_link_libraries(texplore PRIVATE texplore_lab texplore_conformance CLI11::CLI11 texplore_warnings)
 # The installed texplore finds libtexplore_host.so next to it, wherever the
 # prefix is moved: <prefix>/bin/../lib.
 file(RELATIVE_PATH _texplore_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})

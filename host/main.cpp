@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "texplore/conformance/checks.hpp"
 #include "texplore/core/book.hpp"
 #include "texplore/core/config.hpp"
 #include "texplore/core/experiment.hpp"
@@ -50,6 +52,7 @@ const char* kMainHelp =
     "  check FILE.yaml      validate the file, load and create every plugin, run nothing\n"
     "  plugins              list every plugin found (kind, name, version, file)\n"
     "  describe NAME        show a plugin's description and parameters\n"
+    "  conform PLUGIN       run the conformance suite of a plugin's kind on it\n"
     "\n"
     "Run 'texplore <command> --help' for a command's options.\n"
     "Plugins are searched in the built-in folder, the folders in TEXPLORE_PLUGIN_PATH\n"
@@ -165,12 +168,36 @@ const char* kDescribeHelp =
     "Shows a plugin's kind, version, file, description and every parameter\n"
     "with its type, default, range and meaning.\n";
 
+const char* kConformHelp =
+    "usage: texplore conform PLUGIN [options]\n"
+    "\n"
+    "Runs the conformance suite of the plugin's kind on it -- the checks of\n"
+    "texplore/conformance.hpp, without GoogleTest -- and prints one line per check:\n"
+    "PASS, SKIP (the check does not apply) or FAIL with the first failure, then a\n"
+    "summary. PLUGIN is a plugin library (a path: it holds a '/' or ends in .so;\n"
+    "every plugin in it is checked) or the name of a plugin on the search path.\n"
+    "Models, planners and explorers are checked in an environment, planners on a\n"
+    "model trained in it, learners on integer inputs in [0, 9].\n"
+    "\n"
+    "options:\n"
+    "  --params FILE        the plugin's parameters, a YAML map (default {})\n"
+    "  --env NAME           the environment (default two_rooms)\n"
+    "  --env-params FILE    its parameters (default {})\n"
+    "  --model NAME         the model planners plan on (default tabular_model)\n"
+    "  --model-params FILE  its parameters (default {})\n"
+    "  --history K          models: past actions in their inputs (default 0)\n"
+    "  --inputs N           learners: inputs they are trained on (default 3)\n"
+    "  --plugin-path DIR    also search DIR for plugins (repeatable)\n"
+    "  --verbose            every failure of a failed check, with its file:line\n"
+    "exit status: 0 every check passed or was skipped, 1 a check failed or bad\n"
+    "             input, 2 usage error\n";
+
 // What the command line gave, as CLI11 parsed it.
 struct Args {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;  // the valued options given (last one wins)
   std::vector<std::string> plugin_paths;
-  bool quiet = false, problems = false, list = false;
+  bool quiet = false, problems = false, list = false, verbose = false;
 };
 
 struct UsageError : std::runtime_error {
@@ -217,6 +244,13 @@ class CommandLine {
     plugin_path(plugins);
     plugins->add_flag("--problems", args_.problems);
     plugin_path(command("describe", kDescribeHelp));
+    CLI::App* conform = command("conform", kConformHelp);
+    for (const char* name : {"--params", "--env-params", "--model-params"}) valued(conform, name, "FILE");
+    for (const char* name : {"--env", "--model"}) valued(conform, name, "NAME");
+    valued(conform, "--history", "K");
+    valued(conform, "--inputs", "N");
+    plugin_path(conform);
+    conform->add_flag("--verbose", args_.verbose);
   }
 
   // Throws CLI::CallForHelp for --help, another CLI::ParseError for a
@@ -518,6 +552,159 @@ int cmd_reproduce(const Args& a) {
   return out.exit_code();
 }
 
+namespace conform {
+
+namespace tc = texplore::conformance;
+
+bool names_a_file(const std::string& plugin) {
+  return plugin.find('/') != std::string::npos ||
+         (plugin.size() > 3 && plugin.compare(plugin.size() - 3, 3, ".so") == 0);
+}
+
+// The parameters in FILE (a YAML map or empty), checked before any check runs
+// so that a bad file is bad input, not a failed check.
+tc::ParamText read_params(const Args& a, const std::string& option) {
+  const auto it = a.options.find(option);
+  if (it == a.options.end()) return tc::ParamText();
+  const std::string& file = it->second;
+  std::ifstream in(file);
+  if (!in) throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot read the parameters given with " + option);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto tree = parse_param_text(text.str(), file);
+  if (tree->type != TX_NODE_MAP && tree->type != TX_NODE_NULL)
+    throw tx::Error(TX_ERR_PARAMETER, (tree->location.empty() ? file : tree->location) +
+                                          ": the parameters must be a YAML map of key: value");
+  return tc::ParamText(tree->type == TX_NODE_NULL ? "{}" : text.str(), file);
+}
+
+// The plugins PLUGIN stands for: the one of that name, or every plugin of the
+// library at that path. Throws on bad input; a library the host refuses is
+// returned as `refusal` (it is the plugin failing, not the command line).
+std::vector<PluginInfo> subjects_of(const std::string& plugin, std::string& refusal) {
+  Runtime& rt = tc::runtime();
+  if (!names_a_file(plugin)) {
+    if (const PluginInfo* p = rt.find(plugin)) return {*p};
+    std::string known;
+    for (const auto& q : rt.plugins()) known += (known.empty() ? "" : ", ") + q.name;
+    throw tx::Error(TX_ERR_NOT_FOUND, "unknown plugin '" + plugin + "' (known: " + known +
+                                          "); give a path to check a library that is not on the search path");
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(plugin, ec)) throw tx::Error(TX_ERR_NOT_FOUND, plugin + ": no such plugin file");
+  try {
+    rt.load_file(plugin);
+  } catch (const tx::Error& e) {
+    refusal = e.what();
+    return {};
+  }
+  const std::string canonical = fs::canonical(plugin, ec).string();
+  std::vector<PluginInfo> out;
+  for (const auto& p : rt.plugins())
+    if (p.file == canonical) out.push_back(p);
+  if (out.empty()) throw tx::Error(TX_ERR_NOT_FOUND, plugin + ": the library holds no plugin this host knows");
+  return out;
+}
+
+// Creates the subject (and what it is checked with) once: parameters its
+// schema or the plugin refuses are bad input, reported in one line.
+void expect_creatable(tx_kind kind, const tc::Subject& s) {
+  tc::CheckResult ignored;
+  tc::RecordingReport report(ignored);
+  try {
+    if (kind == TX_KIND_PLANNER) tc::planner::world(report, s);
+    tc::make_instance(report, kind, s);
+  } catch (const tc::CheckStopped&) {
+    throw tx::Error(TX_ERR_NOT_FOUND, ignored.failures.empty() ? "cannot create " + s.name
+                                                                : ignored.failures.front().message);
+  }
+}
+
+std::string where(const tc::Failure& f) {
+  if (f.file.empty()) return "";
+  return " (" + fs::path(f.file).filename().string() + ":" + std::to_string(f.line) + ")";
+}
+
+void print_result(const tc::CheckResult& r, bool verbose) {
+  if (r.failed()) {
+    const tc::Failure& first = r.failures.front();
+    std::cout << "FAIL " << r.name << ": " << first.message;
+    if (r.failure_count > 1) std::cout << " (and " << r.failure_count - 1 << " more)";
+    std::cout << "\n";
+    if (verbose)
+      for (const auto& f : r.failures) std::cout << "       " << f.message << where(f) << "\n";
+  } else if (r.skipped()) {
+    std::cout << "SKIP " << r.name << ": " << r.skip_reason << "\n";
+  } else {
+    std::cout << "PASS " << r.name;
+    for (const auto& n : r.notes) std::cout << " (note: " << n << ")";
+    std::cout << "\n";
+  }
+  std::cout.flush();
+}
+
+struct Tally {
+  size_t passed = 0, failed = 0, skipped = 0;
+  void add(const tc::CheckResult& r) { (r.failed() ? failed : r.skipped() ? skipped : passed) += 1; }
+  std::string text() const {
+    return std::to_string(passed + failed + skipped) + " checks: " + std::to_string(passed) + " passed, " +
+           std::to_string(failed) + " failed, " + std::to_string(skipped) + " skipped";
+  }
+};
+
+uint32_t option_count(const Args& a, const std::string& key, uint32_t def, uint32_t lo, uint32_t hi) {
+  const uint64_t v = option_uint(a, key, def);
+  if (v < lo || v > hi)
+    throw UsageError(key + " must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+  return static_cast<uint32_t>(v);
+}
+
+int run(const Args& a) {
+  if (a.positional.size() != 1) throw UsageError("expected one plugin (a .so file or a name)");
+  tc::Subject base;
+  base.history_length = option_count(a, "--history", 0, 0, 64);
+  base.num_inputs = option_count(a, "--inputs", 3, 1, 64);
+  if (a.options.count("--env")) base.env = a.options.at("--env");
+  if (a.options.count("--model")) base.model = a.options.at("--model");
+  base.params = read_params(a, "--params");
+  base.env_params = read_params(a, "--env-params");
+  base.model_params = read_params(a, "--model-params");
+  tc::runtime_options() = runtime_options(a);
+
+  const std::string& plugin = a.positional[0];
+  std::string refusal;
+  const std::vector<PluginInfo> plugins = subjects_of(plugin, refusal);
+  if (!refusal.empty()) {
+    std::cout << "conform " << plugin << "\nFAIL Loads: " << refusal << "\n1 check: 0 passed, 1 failed\n";
+    return 1;
+  }
+  for (const auto& p : plugins) {
+    tc::Subject s = base;
+    s.name = p.name;
+    expect_creatable(p.kind, s);
+  }
+  Tally total;
+  for (const auto& p : plugins) {
+    tc::Subject s = base;
+    s.name = p.name;
+    std::cout << "conform " << p.name << " (" << kind_name(p.kind) << " " << p.version << ", ABI " << p.abi_major
+              << "." << p.abi_minor << (p.id.empty() ? "" : ", " + p.id) << ") from " << p.file << "\n";
+    if (p.kind == TX_KIND_MODEL || p.kind == TX_KIND_PLANNER || p.kind == TX_KIND_EXPLORER)
+      std::cout << "  in env " << s.env << (p.kind == TX_KIND_PLANNER ? ", on model " + s.model : "") << "\n";
+    Tally tally;
+    tc::run_suite(p.kind, s, [&](const tc::CheckResult& r) {
+      print_result(r, a.verbose);
+      tally.add(r);
+      total.add(r);
+    });
+    std::cout << p.name << ": " << tally.text() << "\n";
+  }
+  if (plugins.size() > 1) std::cout << plugins.size() << " plugins, " << total.text() << "\n";
+  return total.failed == 0 ? 0 : 1;
+}
+
+}  // namespace conform
+
 int run_command(const std::string& cmd, const Args& a) {
   if (cmd == "run") return run_or_resume(a);
   if (cmd == "sweep") return cmd_sweep(a);
@@ -526,6 +713,7 @@ int run_command(const std::string& cmd, const Args& a) {
   if (cmd == "summarize") return cmd_summarize(a);
   if (cmd == "check") return cmd_check(a);
   if (cmd == "plugins") return cmd_plugins(a);
+  if (cmd == "conform") return conform::run(a);
   return cmd_describe(a);
 }
 

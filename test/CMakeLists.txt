@@ -5,6 +5,7 @@ add_subdirectory(fixtures)
 add_subdirectory(loader)
 add_subdirectory(boundary)
 add_subdirectory(abi)
+add_subdirectory(conformance)
 add_subdirectory(experiments)
 
 # In-tree plugins are built exactly as a third party's: their sources include

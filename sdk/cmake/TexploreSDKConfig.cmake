@@ -3,8 +3,9 @@
 # suites (TexploreSDK::conformance) for testing a plugin, plus
 #   TEXPLORE_EXECUTABLE   the installed `texplore`
 #   TEXPLORE_PLUGIN_DIR   its built-in plugin folder
-# The suites are GoogleTest code: find_package(GTest) and link GTest::gtest_main
-# with them. Configured at install time (configure_package_config_file).
+# The suites' checks (texplore/conformance/checks.hpp) need no test framework;
+# their GoogleTest macros (texplore/conformance.hpp) need find_package(GTest)
+# and GTest::gtest_main. Configured at install time (configure_package_config_file).
 @PACKAGE_INIT@
 # Before any find_package(): another package's config may set PACKAGE_PREFIX_DIR.
 set_and_check(TEXPLORE_EXECUTABLE "@PACKAGE_CMAKE_INSTALL_BINDIR@/texplore")

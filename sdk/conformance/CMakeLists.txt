@@ -1,5 +1,7 @@
-# GoogleTest conformance suites, one per plugin kind, shipped with the SDK so
-# a third party runs the same checks on its own plugin.
+# The conformance suites, one per plugin kind, shipped with the SDK so a third
+# party runs the same checks on its own plugin: texplore/conformance/checks.hpp
+# needs only the host library; texplore/conformance.hpp turns them into
+# GoogleTest TESTs (link GTest::gtest_main as well).
 add_library(texplore_conformance INTERFACE)
 add_library(TexploreSDK::conformance ALIAS texplore_conformance)
 target_include_directories(texplore_conformance INTERFACE

@@ -1,5 +1,6 @@
-// texplore/conformance.hpp -- the GoogleTest conformance suites, one per
-// plugin kind, that every plugin (in-tree or third-party) is expected to pass.
+// texplore/conformance.hpp -- the conformance suites as GoogleTest TESTs, one
+// suite per plugin kind, that every plugin (in-tree or third-party) is
+// expected to pass.
 //
 //   #include "texplore/conformance.hpp"
 //   TEXPLORE_ENV_CONFORMANCE(Suite, "env_name", "yaml params");
@@ -12,20 +13,20 @@
 //   TEXPLORE_EXPLORER_CONFORMANCE(Suite, "explorer_name", "yaml params",
 //                                 "env_name", "env yaml params");
 //
-// Each macro defines a set of TESTs in test suite `Suite`: spec sanity,
-// seeding reproducibility, copy independence, thread safety of the [const]
-// and [any] queries (run the test under TSan to make this check bite), and
-// refusal of bad parameters and out-of-range arguments. Plugins are loaded
-// through the real ABI by texplore::Runtime; see conformance/common.hpp for
-// where it looks (TEXPLORE_PLUGIN_PATH) and docs/plugin-guide.md for the
-// exact list of checks.
+// Each macro defines one TEST per check of the kind's suite in test suite
+// `Suite`: the ABI's demands on the vtable, the factory's features and id;
+// spec sanity, seeding reproducibility, copy independence, thread safety of
+// the [const] and [any] queries (run the test under TSan to make this check
+// bite), and refusal of bad parameters and out-of-range arguments. Plugins
+// are loaded through the real ABI by texplore::Runtime; see
+// conformance/common.hpp for where it looks (TEXPLORE_PLUGIN_PATH),
+// conformance/checks.hpp for the list of checks and docs/plugin-guide.md for
+// what each checks.
 //
-// Link the test with TexploreSDK::conformance and GTest::gtest_main.
+// Link the test with TexploreSDK::conformance and GTest::gtest_main. The
+// same checks run without GoogleTest through texplore/conformance/checks.hpp
+// and `texplore conform`.
 #pragma once
 
-#include "texplore/conformance/common.hpp"
-#include "texplore/conformance/env.hpp"
-#include "texplore/conformance/explorer.hpp"
-#include "texplore/conformance/learner.hpp"
-#include "texplore/conformance/model.hpp"
-#include "texplore/conformance/planner.hpp"
+#include "texplore/conformance/checks.hpp"
+#include "texplore/conformance/gtest.hpp"

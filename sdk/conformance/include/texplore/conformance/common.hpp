@@ -1,18 +1,18 @@
-// Shared machinery of the texplore conformance suites (see conformance.hpp).
+// Shared machinery of the texplore conformance checks (see checks.hpp):
+// what a check runs on (Subject), the Runtime that loads the plugins, and the
+// helpers every kind's checks use. Needs no test framework.
 //
-// The suites load plugins through the real ABI with texplore::Runtime, the
+// The checks load plugins through the real ABI with texplore::Runtime, the
 // same loader the `texplore` host uses. Where the Runtime looks:
-//  - the built-in folder next to the test executable (../lib/texplore/plugins),
+//  - the built-in folder next to the executable (../lib/texplore/plugins),
 //  - the folders in the environment variable TEXPLORE_PLUGIN_PATH (':'-separated),
-//  - the folders in the macro TEXPLORE_CONFORMANCE_PLUGIN_PATH, when the test
+//  - the folders in the macro TEXPLORE_CONFORMANCE_PLUGIN_PATH, when the
 //    target defines it (':'-separated string literal), and
-//  - whatever a test adds to texplore::conformance::runtime_options() before
-//    the first suite runs (e.g. from a static initialiser).
-// Every test target that includes this header must see the same definition of
+//  - whatever a program adds to texplore::conformance::runtime_options()
+//    before the first check runs (e.g. from a static initialiser).
+// Every target that includes this header must see the same definition of
 // TEXPLORE_CONFORMANCE_PLUGIN_PATH in all its translation units.
 #pragma once
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "texplore/conformance/report.hpp"
 #include "texplore/core/param_tree.hpp"
 #include "texplore/core/runtime.hpp"
 #include "texplore/sdk.hpp"
@@ -36,6 +37,44 @@ constexpr const char* kUnknownKey = "definitely_not_a_param";
 // Threads used by the concurrent-query checks (meant to run under TSan).
 constexpr int kThreads = 4;
 
+// A plugin's parameters as YAML text, and how messages name their origin.
+struct ParamText {
+  std::string yaml = "{}";
+  std::string origin;  // e.g. the file they came from; "" = "conformance(<plugin>)"
+  ParamText() = default;
+  // Implicit, so the suites' macros take plain YAML strings.
+  ParamText(const char* text) : yaml(text) {}
+  ParamText(std::string text, std::string from = "") : yaml(std::move(text)), origin(std::move(from)) {}
+};
+
+// How much work the checks do. The defaults are the full suite; a run over
+// many plugins may scale the step, draw and example counts down (each check
+// keeps a floor that its statistics need) and use fewer threads.
+struct Workload {
+  int threads = kThreads;
+  double scale = 1.0;
+  uint32_t count(uint32_t full, uint32_t at_least = 1) const {
+    const double n = std::ceil(full * scale);
+    return std::max(at_least, static_cast<uint32_t>(std::min<double>(n, full)));
+  }
+};
+
+// What a suite checks: one plugin with its parameters and, for the kinds that
+// need them, the environment (models, planners, explorers), the model
+// (planners), the history length k (models) and the number of inputs
+// (learners) it is checked with.
+struct Subject {
+  std::string name;
+  ParamText params;
+  std::string env = "two_rooms";
+  ParamText env_params;
+  std::string model = "tabular_model";
+  ParamText model_params;
+  uint32_t history_length = 0;
+  uint32_t num_inputs = 3;
+  Workload workload;
+};
+
 inline std::vector<std::string> split_path_list(const std::string& text) {
   std::vector<std::string> out;
   std::string item;
@@ -45,7 +84,7 @@ inline std::vector<std::string> split_path_list(const std::string& text) {
   return out;
 }
 
-// Options of the shared Runtime; change them before the first suite runs.
+// Options of the shared Runtime; change them before the first check runs.
 inline Runtime::Options& runtime_options() {
   static Runtime::Options options = [] {
     Runtime::Options o;
@@ -57,47 +96,47 @@ inline Runtime::Options& runtime_options() {
   return options;
 }
 
-// One Runtime per test process, shared by every suite.
+// One Runtime per process, shared by every check.
 inline Runtime& runtime() {
   static Runtime rt(runtime_options());
   return rt;
 }
 
-// Fails the current test (with what the Runtime saw) when `name` is not loaded.
-inline const PluginInfo* require_plugin(tx_kind kind, const std::string& name) {
+// The loaded plugin `name` of `kind`; ends the check (with what the Runtime
+// saw) when there is none.
+inline const PluginInfo& require_plugin(Report& report, tx_kind kind, const std::string& name) {
   const PluginInfo* info = runtime().find(name);
   if (info == nullptr) {
-    std::string known, problems;
+    std::string known, problems, paths;
     for (const auto& p : runtime().plugins()) known += " " + p.name;
-    for (const auto& p : runtime().problems()) problems += "\n  " + p;
-    std::string paths;
+    for (const auto& p : runtime().problems()) problems += "; " + p;
     for (const auto& p : runtime().search_paths()) paths += " " + p;
-    ADD_FAILURE() << "plugin '" << name << "' was not found. Search path:" << paths
-                  << "\nLoaded:" << (known.empty() ? " none" : known)
-                  << "\nProblems:" << (problems.empty() ? " none" : problems)
-                  << "\nSet TEXPLORE_PLUGIN_PATH to the folder that holds its .so.";
-    return nullptr;
+    TEXPLORE_REQUIRE(report, false) << "plugin '" << name << "' was not found (set TEXPLORE_PLUGIN_PATH to the "
+                                    << "folder that holds its .so). Search path:" << paths
+                                    << ". Loaded:" << (known.empty() ? " none" : known)
+                                    << ". Problems:" << (problems.empty() ? " none" : problems.substr(1));
   }
-  EXPECT_EQ(info->kind, kind) << "plugin '" << name << "' is a " << kind_name(info->kind)
-                              << ", expected a " << kind_name(kind);
-  return info;
+  TEXPLORE_REQUIRE(report, info->kind == kind)
+      << "plugin '" << name << "' is a " << kind_name(info->kind) << ", expected a " << kind_name(kind);
+  return *info;
 }
 
-// What a suite needs to create one object.
+// What a check needs to create one object.
 struct Recipe {
   std::string name;
   std::string params_yaml;
+  std::string params_origin;  // how messages name the YAML; "" = "conformance(<name>)"
   uint64_t seed = 1;
   const tx_env_spec* env = nullptr;
   uint32_t history_length = 0;
   std::vector<tx::Feature> inputs;
-  std::vector<std::string> overrides;  // "key=yaml" applied on top of params_yaml
+  std::vector<std::string> overrides;  // "key=yaml" applied on top of params
 };
 
 inline tx::Object create(tx_kind kind, const Recipe& r) {
   CreateRequest req;
-  const std::string origin = "conformance(" + r.name + ")";
-  auto tree = parse_param_text(r.params_yaml, origin);
+  const std::string origin = r.params_origin.empty() ? "conformance(" + r.name + ")" : r.params_origin;
+  auto tree = parse_param_text(r.params_yaml.empty() ? "{}" : r.params_yaml, origin);
   req.params = apply_overrides(tree, r.overrides, origin);
   req.seed = r.seed;
   req.instance_name = "conformance." + r.name;
@@ -118,121 +157,27 @@ inline std::string yaml_number(double v) {
   return os.str();
 }
 
-// Values of a parameter that its schema must refuse.
-inline std::vector<std::string> bad_values(const tx::ParamDef& d) {
-  std::vector<std::string> v;
-  switch (d.type) {
-    case TX_PARAM_INT:
-    case TX_PARAM_REAL: {
-      v.push_back("definitely_not_a_number");
-      const bool is_int = d.type == TX_PARAM_INT;
-      if (d.has_min && std::isfinite(d.min))
-        v.push_back(yaml_number(is_int ? std::floor(d.min) - 1
-                                       : d.min - std::max(1.0, std::fabs(d.min))));
-      if (d.has_max && std::isfinite(d.max))
-        v.push_back(yaml_number(is_int ? std::ceil(d.max) + 1
-                                       : d.max + std::max(1.0, std::fabs(d.max))));
-      break;
-    }
-    case TX_PARAM_BOOL:
-      v.push_back("definitely_not_a_bool");
-      break;
-    case TX_PARAM_STRING:
-      if (!d.choices.empty()) v.push_back("definitely_not_a_choice");
-      break;
-    case TX_PARAM_INT_LIST:
-    case TX_PARAM_REAL_LIST:
-      v.push_back("[definitely_not_a_number]");
-      v.push_back("{not: a_list}");
-      break;
-    case TX_PARAM_STRING_LIST:
-      v.push_back("{not: a_list}");
-      break;
-    case TX_PARAM_NODE:  // validated by the plugin; no generic wrong value
-      break;
-  }
-  return v;
-}
-
-// An unknown key is refused with a tx::Error whose one-line message names it.
-inline void check_unknown_key_refused(tx_kind kind, const Recipe& base) {
-  ASSERT_NE(require_plugin(kind, base.name), nullptr);
-  {
-    Recipe r = base;
-    r.overrides.push_back(std::string(kUnknownKey) + "=1");
-    try {
-      tx::Object o = create(kind, r);
-      ADD_FAILURE() << base.name << ": accepted the unknown parameter '" << kUnknownKey << "'";
-    } catch (const tx::Error& e) {
-      EXPECT_TRUE(contains(e.what(), kUnknownKey))
-          << base.name << ": the refusal of an unknown key does not name it: " << e.what();
-      EXPECT_EQ(e.status(), TX_ERR_PARAMETER) << e.what();
-      EXPECT_FALSE(contains(e.what(), "\n")) << "not a one-line message: " << e.what();
-    }
-  }
-}
-
-// Every value the schema rules out (wrong type, out of range, not one of the
-// choices) is refused with a message naming the key.
-inline void check_bad_values_refused(tx_kind kind, const Recipe& base) {
-  const PluginInfo* info = require_plugin(kind, base.name);
-  ASSERT_NE(info, nullptr);
-  for (const auto& def : info->params) {
-    for (const auto& value : bad_values(def)) {
-      Recipe r = base;
-      r.overrides.push_back(def.name + "=" + value);
-      try {
-        tx::Object o = create(kind, r);
-        ADD_FAILURE() << base.name << ": accepted " << def.name << ": " << value << " (a "
-                      << tx::param_type_name(def.type) << " parameter"
-                      << (def.has_min ? ", min " + yaml_number(def.min) : "")
-                      << (def.has_max ? ", max " + yaml_number(def.max) : "")
-                      << (def.choices.empty() ? "" : ", one of " + def.choices) << ")";
-      } catch (const tx::Error& e) {
-        EXPECT_TRUE(contains(e.what(), def.name))
-            << base.name << ": the refusal of " << def.name << ": " << value
-            << " does not name the key: " << e.what();
-      }
-    }
-  }
-}
-
-// Every parameter is documented.
-inline void check_documented(tx_kind kind, const std::string& name) {
-  const PluginInfo* info = require_plugin(kind, name);
-  ASSERT_NE(info, nullptr);
-  EXPECT_FALSE(info->version.empty()) << name << ": no version";
-  EXPECT_FALSE(info->description.empty()) << name << ": no description";
-  for (const auto& d : info->params) {
-    EXPECT_FALSE(d.name.empty()) << name << ": a parameter without a name";
-    EXPECT_FALSE(d.description.empty()) << name << ": parameter '" << d.name << "' is undocumented";
-    if (d.has_min && d.has_max) {
-      EXPECT_LE(d.min, d.max) << name << "." << d.name;
-    }
-  }
-}
-
-// Runs `body(thread_index)` on kThreads threads at once and joins them.
+// Runs `body(thread_index)` on `threads` threads at once and joins them.
 template <class Body>
-void run_concurrently(Body body) {
-  std::vector<std::thread> threads;
-  threads.reserve(kThreads);
-  for (int t = 0; t < kThreads; ++t) threads.emplace_back([&body, t] { body(t); });
-  for (auto& th : threads) th.join();
+void run_concurrently(int threads, Body body) {
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<size_t>(threads));
+  for (int t = 0; t < threads; ++t) pool.emplace_back([&body, t] { body(t); });
+  for (auto& th : pool) th.join();
 }
 
 // Expects `f` to throw a tx::Error with `status` (unless TX_OK is given,
 // meaning any status) whose message contains `word`.
 template <class F>
-void expect_refused(F&& f, tx_status status, const std::string& word, const std::string& what) {
+void expect_refused(Report& report, F&& f, tx_status status, const std::string& word, const std::string& what) {
   try {
     f();
-    ADD_FAILURE() << what << ": was accepted";
+    TEXPLORE_FAIL(report) << what << ": was accepted";
   } catch (const tx::Error& e) {
     if (status != TX_OK) {
-      EXPECT_EQ(e.status(), status) << what << ": " << e.what();
+      TEXPLORE_EXPECT_CMP(report, e.status(), ==, status) << what << ": " << e.what();
     }
-    EXPECT_TRUE(contains(e.what(), word))
+    TEXPLORE_EXPECT(report, contains(e.what(), word))
         << what << ": the message does not mention '" << word << "': " << e.what();
   }
 }
@@ -262,11 +207,12 @@ struct EnvHandle {
   tx::EnvSpec spec;
   const tx_env_spec* spec_c = nullptr;  // valid while `object` lives
 
-  static EnvHandle make(const std::string& name, const std::string& yaml, uint64_t seed = 1) {
+  static EnvHandle make(const std::string& name, const ParamText& params, uint64_t seed = 1) {
     EnvHandle h;
     Recipe r;
     r.name = name;
-    r.params_yaml = yaml;
+    r.params_yaml = params.yaml;
+    r.params_origin = params.origin;
     r.seed = seed;
     h.object = create(TX_KIND_ENV, r);
     tx::EnvRef e(h.object);
@@ -276,11 +222,17 @@ struct EnvHandle {
   }
 };
 
+// The environment a model, planner or explorer is checked in.
+inline EnvHandle make_env(Report& report, const std::string& name, const ParamText& params, uint64_t seed) {
+  require_plugin(report, TX_KIND_ENV, name);
+  return EnvHandle::make(name, params, seed);
+}
+
 // Random-action experience with a k-action history (most recent first,
 // padded with action 0 at the start of an episode), resetting when an
 // episode ends.
-inline std::vector<tx::Experience> collect_experiences(const EnvHandle& env, uint32_t k,
-                                                       uint32_t steps, uint64_t seed) {
+inline std::vector<tx::Experience> collect_experiences(const EnvHandle& env, uint32_t k, uint32_t steps,
+                                                       uint64_t seed) {
   tx::EnvRef e(env.object);
   const uint32_t nf = env.spec.num_features();
   const uint32_t na = env.spec.num_actions();
@@ -312,6 +264,35 @@ inline std::vector<tx::Experience> collect_experiences(const EnvHandle& env, uin
     }
   }
   return out;
+}
+
+// The Recipe that creates the subject itself: its kind's context (an env's
+// spec, a learner's inputs) comes from `env` (may be null for envs and
+// learners).
+inline Recipe subject_recipe(tx_kind kind, const Subject& s, const EnvHandle* env, uint64_t seed = 1) {
+  Recipe r;
+  r.name = s.name;
+  r.params_yaml = s.params.yaml;
+  r.params_origin = s.params.origin;
+  r.seed = seed;
+  if (kind == TX_KIND_LEARNER) r.inputs = grid_inputs(s.num_inputs);
+  if (env && kind != TX_KIND_ENV && kind != TX_KIND_LEARNER) r.env = env->spec_c;
+  if (kind == TX_KIND_MODEL) r.history_length = s.history_length;
+  return r;
+}
+
+// One object of the subject, with the environment it was made for.
+struct Instance {
+  EnvHandle env;  // empty for envs and learners
+  tx::Object object;
+};
+
+inline Instance make_instance(Report& report, tx_kind kind, const Subject& s, uint64_t seed = 1) {
+  require_plugin(report, kind, s.name);
+  Instance in;
+  if (kind != TX_KIND_ENV && kind != TX_KIND_LEARNER) in.env = make_env(report, s.env, s.env_params, 3);
+  in.object = create(kind, subject_recipe(kind, s, in.env.spec_c ? &in.env : nullptr, seed));
+  return in;
 }
 
 }  // namespace conformance

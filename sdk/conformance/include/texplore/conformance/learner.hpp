@@ -1,13 +1,7 @@
-// Conformance suite for learner plugins (supervised: input vector -> a
-// distribution over one scalar output).
-//
-//   TEXPLORE_LEARNER_CONFORMANCE(MyTreeConformance, "my_tree", "{}", 3);
-//
-// trains on integer inputs x0..x{n-1} in [0, 9] and instantiates TESTs
-// .UntrainedHasNoPrediction, .LearnsConstant, .LearnsSignal,
-// .SameSeedSameSamples, .CopyIsIndependent, .ConcurrentQueries,
-// .MemberIndexRefused, .UnknownParameterRefused, .BadParameterValuesRefused,
-// .Documented.
+// Conformance checks for learner plugins (supervised: input vector -> a
+// distribution over one scalar output). They train on integer inputs
+// x0..x{n-1} in [0, 9], n = Subject::num_inputs. See checks.hpp for the
+// list, gtest.hpp for TEXPLORE_LEARNER_CONFORMANCE.
 #pragma once
 
 #include <cmath>
@@ -25,21 +19,9 @@ namespace learner {
 constexpr double kMeanTolerance = 0.25;
 constexpr uint32_t kExamples = 60;
 
-inline Recipe recipe(const std::string& name, const std::string& yaml, uint32_t n,
-                     uint64_t seed = 1) {
-  Recipe r;
-  r.name = name;
-  r.params_yaml = yaml;
-  r.seed = seed;
-  r.inputs = grid_inputs(n);
-  return r;
-}
-
-inline tx::Object make(const std::string& name, const std::string& yaml, uint32_t n,
-                       uint64_t seed = 1) {
-  if (!require_plugin(TX_KIND_LEARNER, name))
-    throw tx::Error(TX_ERR_NOT_FOUND, name + " not loaded");
-  return create(TX_KIND_LEARNER, recipe(name, yaml, n, seed));
+inline tx::Object make(Report& report, const Subject& s, uint64_t seed = 1) {
+  require_plugin(report, TX_KIND_LEARNER, s.name);
+  return create(TX_KIND_LEARNER, subject_recipe(TX_KIND_LEARNER, s, nullptr, seed));
 }
 
 // Row-major inputs: x0 cycles through 0..9, the others vary more slowly.
@@ -67,19 +49,18 @@ inline double mean_of(const std::vector<tx_outcome>& d) {
   return m;
 }
 
-// A distribution: finite values, probabilities in [0, 1] that sum to 1.
-inline ::testing::AssertionResult well_formed(const std::vector<tx_outcome>& d) {
-  if (d.empty()) return ::testing::AssertionFailure() << "no prediction";
+// "" when `d` is a distribution (finite values, probabilities in [0, 1]
+// that sum to 1), else what is wrong with it.
+inline std::string distribution_problem(const std::vector<tx_outcome>& d) {
+  if (d.empty()) return "no prediction";
   double sum = 0;
   for (const auto& o : d) {
-    if (!std::isfinite(o.value)) return ::testing::AssertionFailure() << "value " << o.value;
-    if (!(o.probability >= 0 && o.probability <= 1))
-      return ::testing::AssertionFailure() << "probability " << o.probability;
+    if (!std::isfinite(o.value)) return "value " + yaml_number(o.value);
+    if (!(o.probability >= 0 && o.probability <= 1)) return "probability " + yaml_number(o.probability);
     sum += o.probability;
   }
-  if (std::fabs(sum - 1.0) > 1e-6)
-    return ::testing::AssertionFailure() << "probabilities sum to " << sum;
-  return ::testing::AssertionSuccess();
+  if (std::fabs(sum - 1.0) > 1e-6) return "probabilities sum to " + yaml_number(sum);
+  return "";
 }
 
 inline void train(const tx::LearnerRef& l, uint32_t n, const std::vector<double>& y) {
@@ -113,23 +94,23 @@ inline std::vector<double> answers(const tx::LearnerRef& l, uint32_t n, uint32_t
   return out;
 }
 
-inline void untrained_has_no_prediction(const std::string& name, const std::string& yaml,
-                                        uint32_t n) {
-  tx::Object o = make(name, yaml, n);
+inline void untrained_has_no_prediction(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object o = make(report, s);
   tx::LearnerRef l(o);
-  EXPECT_GE(l.members(), 1u);
+  TEXPLORE_EXPECT_CMP(report, l.members(), >=, 1u) << "num_members";
   const auto x = inputs(n, 3);
   std::vector<tx_outcome> d;
   l.predict(x.data(), d);
-  EXPECT_TRUE(d.empty()) << "an untrained learner must return no outcomes (abi.h), got "
-                         << d.size();
+  TEXPLORE_EXPECT(report, d.empty()) << "an untrained learner must return no outcomes (abi.h), got " << d.size();
   tx::Rng rng(1);
   double v = 0;
-  EXPECT_FALSE(l.sample(x.data(), rng, v)) << "an untrained learner sampled " << v;
+  TEXPLORE_EXPECT(report, !l.sample(x.data(), rng, v)) << "an untrained learner sampled " << v;
 }
 
-inline void learns_constant(const std::string& name, const std::string& yaml, uint32_t n) {
-  tx::Object o = make(name, yaml, n);
+inline void learns_constant(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object o = make(report, s);
   tx::LearnerRef l(o);
   train(l, n, constant_outputs(3.0));
   const auto x = inputs(n, 20);
@@ -137,26 +118,29 @@ inline void learns_constant(const std::string& name, const std::string& yaml, ui
   for (uint32_t i = 0; i < 20; ++i) {
     const double* in = &x[i * n];
     l.predict(in, d);
-    ASSERT_TRUE(well_formed(d)) << "input " << i;
-    EXPECT_NEAR(mean_of(d), 3.0, kMeanTolerance) << "trained on the constant 3, input " << i;
+    const std::string problem = distribution_problem(d);
+    TEXPLORE_REQUIRE(report, problem.empty()) << "input " << i << ": " << problem;
+    TEXPLORE_EXPECT_NEAR(report, mean_of(d), 3.0, kMeanTolerance) << "trained on the constant 3, input " << i;
     for (uint32_t m = 0; m < l.members(); ++m) {
       l.predict_member(m, in, d);
-      EXPECT_TRUE(well_formed(d)) << "member " << m << ", input " << i;
+      const std::string member_problem = distribution_problem(d);
+      TEXPLORE_EXPECT(report, member_problem.empty()) << "member " << m << ", input " << i << ": " << member_problem;
     }
     tx::Rng rng(7 + i);
     double sum = 0;
     for (int k = 0; k < 50; ++k) {
       double v = 0;
-      ASSERT_TRUE(l.sample(in, rng, v)) << "a trained learner has no sample";
-      ASSERT_TRUE(std::isfinite(v));
+      TEXPLORE_REQUIRE(report, l.sample(in, rng, v)) << "a trained learner has no sample";
+      TEXPLORE_REQUIRE(report, std::isfinite(v)) << "sampled " << v;
       sum += v;
     }
-    EXPECT_NEAR(sum / 50, 3.0, kMeanTolerance) << "mean of 50 samples, input " << i;
+    TEXPLORE_EXPECT_NEAR(report, sum / 50, 3.0, kMeanTolerance) << "mean of 50 samples, input " << i;
   }
 }
 
-inline void learns_signal(const std::string& name, const std::string& yaml, uint32_t n) {
-  tx::Object o = make(name, yaml, n);
+inline void learns_signal(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object o = make(report, s);
   tx::LearnerRef l(o);
   // y = x0, each input seen several times.
   for (int rep = 0; rep < 3; ++rep) train(l, n, x0_outputs(n));
@@ -168,104 +152,84 @@ inline void learns_signal(const std::string& name, const std::string& yaml, uint
     const double x0 = x[i * n];
     if (x0 != 0 && x0 != 9) continue;
     l.predict(&x[i * n], d);
-    ASSERT_TRUE(well_formed(d)) << "input " << i;
+    const std::string problem = distribution_problem(d);
+    TEXPLORE_REQUIRE(report, problem.empty()) << "input " << i << ": " << problem;
     (x0 == 0 ? low : high) += mean_of(d);
     ++(x0 == 0 ? n_low : n_high);
   }
-  ASSERT_GT(n_low, 0);
-  ASSERT_GT(n_high, 0);
-  EXPECT_GT(high / n_high - low / n_low, 4.5)
-      << "trained on y = x0, the mean prediction at x0 = 9 (" << high / n_high
-      << ") should exceed the one at x0 = 0 (" << low / n_low << ") by more than half the gap";
+  TEXPLORE_REQUIRE(report, n_low > 0 && n_high > 0) << "no training input with x0 = 0 or 9";
+  TEXPLORE_EXPECT_CMP(report, high / n_high - low / n_low, >, 4.5)
+      << "trained on y = x0, the mean prediction at x0 = 9 (" << high / n_high << ") should exceed the one at x0 = 0 ("
+      << low / n_low << ") by more than half the gap";
 }
 
-inline void same_seed_same_samples(const std::string& name, const std::string& yaml, uint32_t n) {
-  tx::Object a = make(name, yaml, n, 5), b = make(name, yaml, n, 5);
+inline void same_seed_same_samples(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object a = make(report, s, 5), b = make(report, s, 5);
   for (const tx::Object* o : {&a, &b}) {
     train(tx::LearnerRef(*o), n, x0_outputs(n));
     train(tx::LearnerRef(*o), n, constant_outputs(2.0, 30));
   }
-  EXPECT_EQ(answers(tx::LearnerRef(a), n), answers(tx::LearnerRef(b), n))
+  TEXPLORE_EXPECT(report, answers(tx::LearnerRef(a), n) == answers(tx::LearnerRef(b), n))
       << "two learners made with the same seed and trained on the same data answer differently";
-  EXPECT_EQ(answers(tx::LearnerRef(a), n), answers(tx::LearnerRef(a), n))
-      << "asked twice with the same random streams, a learner answers differently: const "
-         "queries must draw only from the tx::Rng they are given";
+  TEXPLORE_EXPECT(report, answers(tx::LearnerRef(a), n) == answers(tx::LearnerRef(a), n))
+      << "asked twice with the same random streams, a learner answers differently: const queries must draw only "
+         "from the tx::Rng they are given";
 }
 
-inline void copy_is_independent(const std::string& name, const std::string& yaml, uint32_t n) {
-  tx::Object o = make(name, yaml, n, 2);
+inline void copy_is_independent(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object o = make(report, s, 2);
   tx::LearnerRef l(o);
   train(l, n, x0_outputs(n));
   const auto before = answers(l, n);
   tx::Object c = o;
-  EXPECT_EQ(answers(tx::LearnerRef(c), n), before) << "a fresh copy answers unlike its original";
+  TEXPLORE_EXPECT(report, answers(tx::LearnerRef(c), n) == before) << "a fresh copy answers unlike its original";
   for (int rep = 0; rep < 3; ++rep) train(tx::LearnerRef(c), n, constant_outputs(7.0));
-  EXPECT_EQ(answers(l, n), before) << "training a copy changed its original";
+  TEXPLORE_EXPECT(report, answers(l, n) == before) << "training a copy changed its original";
   const auto copy_after = answers(tx::LearnerRef(c), n);
   tx::Object c2 = o;
   train(l, n, constant_outputs(-4.0));
-  EXPECT_EQ(answers(tx::LearnerRef(c), n), copy_after) << "training the original changed a copy";
-  EXPECT_EQ(answers(tx::LearnerRef(c2), n), before) << "training the original changed a copy";
+  TEXPLORE_EXPECT(report, answers(tx::LearnerRef(c), n) == copy_after) << "training the original changed a copy";
+  TEXPLORE_EXPECT(report, answers(tx::LearnerRef(c2), n) == before) << "training the original changed a copy";
 }
 
 // predict, sample, predict_member and num_members are [const].
-inline void concurrent_queries(const std::string& name, const std::string& yaml, uint32_t n) {
-  tx::Object o = make(name, yaml, n, 3);
+inline void concurrent_queries(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object o = make(report, s, 3);
   tx::LearnerRef l(o);
   train(l, n, x0_outputs(n));
   const auto reference = answers(l, n);
-  std::vector<std::vector<double>> got(kThreads);
-  run_concurrently([&](int t) {
-    for (int rep = 0; rep < 3; ++rep) got[t] = answers(l, n);
+  const size_t threads = static_cast<size_t>(s.workload.threads);
+  std::vector<std::vector<double>> got(threads);
+  std::vector<std::string> errors(threads);
+  run_concurrently(s.workload.threads, [&](int t) {
+    try {
+      for (int rep = 0; rep < 3; ++rep) got[t] = answers(l, n);
+    } catch (const std::exception& e) {
+      errors[t] = e.what();
+    }
   });
-  for (int t = 0; t < kThreads; ++t)
-    EXPECT_EQ(got[t], reference) << "thread " << t << " got other answers than a single thread";
+  for (size_t t = 0; t < threads; ++t) {
+    TEXPLORE_EXPECT(report, errors[t].empty()) << "thread " << t << ": " << errors[t];
+    TEXPLORE_EXPECT(report, got[t] == reference) << "thread " << t << " got other answers than a single thread";
+  }
 }
 
-inline void member_index_refused(const std::string& name, const std::string& yaml, uint32_t n) {
-  tx::Object o = make(name, yaml, n);
+inline void member_index_refused(Report& report, const Subject& s) {
+  const uint32_t n = s.num_inputs;
+  tx::Object o = make(report, s);
   tx::LearnerRef l(o);
   train(l, n, constant_outputs(1.0));
   const auto x = inputs(n, 1);
   std::vector<tx_outcome> d;
   const uint32_t m = l.members();
-  expect_refused([&] { l.predict_member(m, x.data(), d); }, TX_OK, "member",
-                 "predict_member(" + std::to_string(m) + ") of " + std::to_string(m) + " members");
+  expect_refused(
+      report, [&] { l.predict_member(m, x.data(), d); }, TX_OK, "member",
+      "predict_member(" + std::to_string(m) + ") of " + std::to_string(m) + " members");
 }
 
 }  // namespace learner
 }  // namespace conformance
 }  // namespace texplore
-
-#define TEXPLORE_LEARNER_CONFORMANCE(SUITE, NAME, PARAMS, NUM_INPUTS)                          \
-  TEST(SUITE, UntrainedHasNoPrediction) {                                                      \
-    ::texplore::conformance::learner::untrained_has_no_prediction(NAME, PARAMS, NUM_INPUTS);   \
-  }                                                                                            \
-  TEST(SUITE, LearnsConstant) {                                                                \
-    ::texplore::conformance::learner::learns_constant(NAME, PARAMS, NUM_INPUTS);               \
-  }                                                                                            \
-  TEST(SUITE, LearnsSignal) {                                                                  \
-    ::texplore::conformance::learner::learns_signal(NAME, PARAMS, NUM_INPUTS);                 \
-  }                                                                                            \
-  TEST(SUITE, SameSeedSameSamples) {                                                           \
-    ::texplore::conformance::learner::same_seed_same_samples(NAME, PARAMS, NUM_INPUTS);        \
-  }                                                                                            \
-  TEST(SUITE, CopyIsIndependent) {                                                             \
-    ::texplore::conformance::learner::copy_is_independent(NAME, PARAMS, NUM_INPUTS);           \
-  }                                                                                            \
-  TEST(SUITE, ConcurrentQueries) {                                                             \
-    ::texplore::conformance::learner::concurrent_queries(NAME, PARAMS, NUM_INPUTS);            \
-  }                                                                                            \
-  TEST(SUITE, MemberIndexRefused) {                                                            \
-    ::texplore::conformance::learner::member_index_refused(NAME, PARAMS, NUM_INPUTS);          \
-  }                                                                                            \
-  TEST(SUITE, UnknownParameterRefused) {                                                       \
-    ::texplore::conformance::check_unknown_key_refused(                                        \
-        TX_KIND_LEARNER, ::texplore::conformance::learner::recipe(NAME, PARAMS, NUM_INPUTS));  \
-  }                                                                                            \
-  TEST(SUITE, BadParameterValuesRefused) {                                                     \
-    ::texplore::conformance::check_bad_values_refused(                                         \
-        TX_KIND_LEARNER, ::texplore::conformance::learner::recipe(NAME, PARAMS, NUM_INPUTS));  \
-  }                                                                                            \
-  TEST(SUITE, Documented) { ::texplore::conformance::check_documented(TX_KIND_LEARNER, NAME); } \
-  static_assert(true, "")

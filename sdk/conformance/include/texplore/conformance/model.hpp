@@ -1,17 +1,11 @@
-// Conformance suite for model plugins (MDP models learnt from experiences).
-//
-//   TEXPLORE_MODEL_CONFORMANCE(MyModelConformance, "my_model", "{}",
-//                              "two_rooms", "{}", /*history_length=*/0);
-//
-// trains the model on random-action experience from the named environment
-// and instantiates TESTs .SensiblePredictions, .StatsWellFormed,
-// .DistributionWellFormed, .SameSeedSameSamples, .CopyIsIndependent,
-// .ConcurrentQueries, .OutOfRangeActionRefused, .LongHistoryRefused,
-// .ShortHistoryAccepted, .UnknownParameterRefused, .BadParameterValuesRefused,
-// .Documented.
+// Conformance checks for model plugins (MDP models learnt from experiences).
+// They train the model on random-action experience from the subject's
+// environment with history length k = Subject::history_length. See
+// checks.hpp for the list, gtest.hpp for TEXPLORE_MODEL_CONFORMANCE.
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,13 +25,11 @@ struct World {
   uint32_t k = 0;
 };
 
-inline World world(const std::string& env_name, const std::string& env_yaml, uint32_t k) {
-  if (!require_plugin(TX_KIND_ENV, env_name))
-    throw tx::Error(TX_ERR_NOT_FOUND, env_name + " not loaded");
+inline World world(Report& report, const Subject& s) {
   World w;
-  w.env = EnvHandle::make(env_name, env_yaml, 3);
-  w.k = k;
-  w.data = collect_experiences(w.env, k, kSteps, 31);
+  w.env = make_env(report, s.env, s.env_params, 3);
+  w.k = s.history_length;
+  w.data = collect_experiences(w.env, w.k, s.workload.count(kSteps, 100), 31);
   std::map<std::vector<double>, bool> seen;
   for (const auto& x : w.data) {
     std::vector<double> key = x.state;
@@ -45,24 +37,13 @@ inline World world(const std::string& env_name, const std::string& env_yaml, uin
     key.push_back(x.action);
     if (seen.emplace(key, true).second && w.queries.size() < 40) w.queries.push_back(x);
   }
+  TEXPLORE_REQUIRE(report, !w.queries.empty()) << "no experience collected from " << s.env;
   return w;
 }
 
-inline Recipe recipe(const std::string& name, const std::string& yaml, const World& w,
-                     uint64_t seed = 1) {
-  Recipe r;
-  r.name = name;
-  r.params_yaml = yaml;
-  r.seed = seed;
-  r.env = w.env.spec_c;
-  r.history_length = w.k;
-  return r;
-}
-
-inline tx::Object make(const std::string& name, const std::string& yaml, const World& w,
-                       uint64_t seed = 1) {
-  if (!require_plugin(TX_KIND_MODEL, name)) throw tx::Error(TX_ERR_NOT_FOUND, name + " not loaded");
-  return create(TX_KIND_MODEL, recipe(name, yaml, w, seed));
+inline tx::Object make(Report& report, const Subject& s, const World& w, uint64_t seed = 1) {
+  require_plugin(report, TX_KIND_MODEL, s.name);
+  return create(TX_KIND_MODEL, subject_recipe(TX_KIND_MODEL, s, &w.env, seed));
 }
 
 // Trains on the experience a few times over, so that models which wait for
@@ -82,9 +63,8 @@ inline std::vector<double> answers(const tx::ModelRef& m, const World& w) {
     for (int i = 0; i < 4; ++i) {
       double r = 0;
       bool term = false;
-      const bool known = m.sample(x.state.data(), x.history.data(),
-                                  static_cast<uint32_t>(x.history.size()), x.action, rng,
-                                  next.data(), r, term);
+      const bool known = m.sample(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()),
+                                  x.action, rng, next.data(), r, term);
       out.push_back(known);
       if (known) {
         out.insert(out.end(), next.begin(), next.end());
@@ -92,13 +72,12 @@ inline std::vector<double> answers(const tx::ModelRef& m, const World& w) {
         out.push_back(term);
       }
     }
-    const tx::ModelStats s = m.stats(x.state.data(), x.history.data(),
-                                     static_cast<uint32_t>(x.history.size()), x.action);
-    out.insert(out.end(), {static_cast<double>(s.members), s.variance, s.disagreement, s.novelty,
-                           s.visits});
+    const tx::ModelStats st =
+        m.stats(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()), x.action);
+    out.insert(out.end(), {static_cast<double>(st.members), st.variance, st.disagreement, st.novelty, st.visits});
     uint32_t count = 0;
-    if (m.distribution(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()),
-                       x.action, nf, dist, count)) {
+    if (m.distribution(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()), x.action, nf,
+                       dist, count)) {
       out.push_back(count);
       out.insert(out.end(), dist.begin(), dist.begin() + static_cast<long>(count) * (nf + 3));
     }
@@ -106,13 +85,11 @@ inline std::vector<double> answers(const tx::ModelRef& m, const World& w) {
   return out;
 }
 
-inline void sensible_predictions(const std::string& name, const std::string& yaml,
-                                 const std::string& env_name, const std::string& env_yaml,
-                                 uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
+inline void sensible_predictions(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
   const tx::EnvSpec& s = w.env.spec;
   const uint32_t nf = s.num_features();
-  tx::Object o = make(name, yaml, w);
+  tx::Object o = make(report, subject, w);
   tx::ModelRef m(o);
   std::vector<double> next(nf);
   {  // An untrained model may or may not predict, but must answer.
@@ -120,12 +97,10 @@ inline void sensible_predictions(const std::string& name, const std::string& yam
     tx::Rng rng(1);
     double r = 0;
     bool term = false;
-    const bool known = m.sample(x.state.data(), x.history.data(),
-                                static_cast<uint32_t>(x.history.size()), x.action, rng,
-                                next.data(), r, term);
-    if (known) {
-      EXPECT_TRUE(finite_all(next.data(), nf) && std::isfinite(r));
-    }
+    const bool known = m.sample(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()), x.action,
+                                rng, next.data(), r, term);
+    TEXPLORE_EXPECT(report, !known || (finite_all(next.data(), nf) && std::isfinite(r)))
+        << "an untrained model predicts a non-finite state or reward";
   }
   // Seed experiences arrive through update() too.
   tx::EnvRef e(w.env.object);
@@ -143,95 +118,87 @@ inline void sensible_predictions(const std::string& name, const std::string& yam
     double r = 0;
     bool term = false;
     std::fill(next.begin(), next.end(), std::numeric_limits<double>::quiet_NaN());
-    if (!m.sample(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()),
-                  x.action, rng, next.data(), r, term))
+    if (!m.sample(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()), x.action, rng,
+                  next.data(), r, term))
       continue;
     ++known_count;
     for (uint32_t i = 0; i < nf; ++i) {
       const tx::Feature& f = s.features[i];
       const double span = std::max(1.0, f.max - f.min);
-      EXPECT_TRUE(std::isfinite(next[i]) && next[i] >= f.min - span && next[i] <= f.max + span)
-          << "query " << q << ": predicted " << f.name << " = " << next[i]
-          << " is far outside the feature's range [" << f.min << ", " << f.max << "]";
+      TEXPLORE_EXPECT(report, std::isfinite(next[i]) && next[i] >= f.min - span && next[i] <= f.max + span)
+          << "query " << q << ": predicted " << f.name << " = " << next[i] << " is far outside the feature's range ["
+          << f.min << ", " << f.max << "]";
     }
-    EXPECT_TRUE(std::isfinite(r) && r >= s.reward_min - rspan && r <= s.reward_max + rspan)
-        << "query " << q << ": predicted reward " << r << " is far outside ["
-        << s.reward_min << ", " << s.reward_max << "]";
-    if (!any_terminal) {
-      EXPECT_FALSE(term) << "query " << q << ": predicts a terminal state, but no experience "
-                            "it was trained on was terminal";
-    }
+    TEXPLORE_EXPECT(report, std::isfinite(r) && r >= s.reward_min - rspan && r <= s.reward_max + rspan)
+        << "query " << q << ": predicted reward " << r << " is far outside [" << s.reward_min << ", " << s.reward_max
+        << "]";
+    TEXPLORE_EXPECT(report, any_terminal || !term)
+        << "query " << q << ": predicts a terminal state, but no experience it was trained on was terminal";
   }
-  EXPECT_GE(known_count * 2, w.queries.size())
-      << "after training on each input 3 times or more, the model predicts only " << known_count
-      << " of " << w.queries.size() << " of them";
+  TEXPLORE_EXPECT_CMP(report, known_count * 2, >=, w.queries.size())
+      << "after training on each input 3 times or more, the model predicts only " << known_count << " of "
+      << w.queries.size() << " of them";
 }
 
-inline void stats_well_formed(const std::string& name, const std::string& yaml,
-                              const std::string& env_name, const std::string& env_yaml,
-                              uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
-  tx::Object o = make(name, yaml, w);
+inline void stats_well_formed(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
+  tx::Object o = make(report, subject, w);
   tx::ModelRef m(o);
   for (int phase = 0; phase < 2; ++phase) {
     if (phase == 1) train(m, w.data);
     for (const auto& x : w.queries) {
       const tx::ModelStats st =
           m.stats(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()), x.action);
-      EXPECT_GE(st.members, 1u);
+      TEXPLORE_EXPECT_CMP(report, st.members, >=, 1u) << (phase ? "trained" : "untrained");
       for (double v : {st.variance, st.disagreement, st.novelty, st.visits})
-        EXPECT_TRUE(std::isfinite(v) && v >= 0) << (phase ? "trained" : "untrained")
-                                                << ": statistic " << v << " not finite and >= 0";
+        TEXPLORE_EXPECT(report, std::isfinite(v) && v >= 0)
+            << (phase ? "trained" : "untrained") << ": statistic " << v << " not finite and >= 0";
     }
   }
 }
 
-inline void distribution_well_formed(const std::string& name, const std::string& yaml,
-                                     const std::string& env_name, const std::string& env_yaml,
-                                     uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
+inline void distribution_well_formed(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
   const uint32_t nf = w.env.spec.num_features();
-  tx::Object o = make(name, yaml, w);
+  tx::Object o = make(report, subject, w);
   tx::ModelRef m(o);
   train(m, w.data);
   std::vector<double> d;
   for (size_t q = 0; q < w.queries.size(); ++q) {
     const tx::Experience& x = w.queries[q];
     uint32_t count = 0;
-    if (!m.distribution(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()),
-                        x.action, nf, d, count)) {
-      if (q == 0) GTEST_SKIP() << name << " offers no distribution (optional)";
-      ADD_FAILURE() << "distribution offered for some queries only (query " << q << ")";
+    if (!m.distribution(x.state.data(), x.history.data(), static_cast<uint32_t>(x.history.size()), x.action, nf, d,
+                        count)) {
+      if (q == 0) TEXPLORE_SKIP(report) << subject.name << " offers no distribution (optional)";
+      TEXPLORE_FAIL(report) << "distribution offered for some queries only (query " << q << ")";
       continue;
     }
     double sum = 0;
     for (uint32_t i = 0; i < count; ++i) {
       const double* row = &d[static_cast<size_t>(i) * (nf + 3)];
-      EXPECT_TRUE(row[0] >= 0 && row[0] <= 1) << "query " << q << ": probability " << row[0];
-      EXPECT_TRUE(std::isfinite(row[1])) << "query " << q << ": reward " << row[1];
-      EXPECT_TRUE(row[2] == 0 || row[2] == 1) << "query " << q << ": terminal " << row[2];
-      EXPECT_TRUE(finite_all(row + 3, nf)) << "query " << q;
+      TEXPLORE_EXPECT(report, row[0] >= 0 && row[0] <= 1) << "query " << q << ": probability " << row[0];
+      TEXPLORE_EXPECT(report, std::isfinite(row[1])) << "query " << q << ": reward " << row[1];
+      TEXPLORE_EXPECT(report, row[2] == 0 || row[2] == 1) << "query " << q << ": terminal " << row[2];
+      TEXPLORE_EXPECT(report, finite_all(row + 3, nf)) << "query " << q << ": a non-finite next state";
       sum += row[0];
     }
     if (count > 0) {
-      EXPECT_NEAR(sum, 1.0, 1e-6) << "query " << q << ": probabilities do not sum to 1";
+      TEXPLORE_EXPECT_NEAR(report, sum, 1.0, 1e-6) << "query " << q << ": probabilities do not sum to 1";
     }
   }
 }
 
-inline void same_seed_same_samples(const std::string& name, const std::string& yaml,
-                                   const std::string& env_name, const std::string& env_yaml,
-                                   uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
-  tx::Object a = make(name, yaml, w, 9), b = make(name, yaml, w, 9);
+inline void same_seed_same_samples(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
+  tx::Object a = make(report, subject, w, 9), b = make(report, subject, w, 9);
   train(tx::ModelRef(a), w.data);
   train(tx::ModelRef(b), w.data);
-  EXPECT_EQ(answers(tx::ModelRef(a), w), answers(tx::ModelRef(b), w))
-      << "two models made with the same seed and trained on the same experiences answer "
-         "differently under the same random streams";
-  EXPECT_EQ(answers(tx::ModelRef(a), w), answers(tx::ModelRef(a), w))
-      << "asked twice with the same random streams, a model answers differently: const "
-         "queries must draw only from the tx::Rng they are given";
+  TEXPLORE_EXPECT(report, answers(tx::ModelRef(a), w) == answers(tx::ModelRef(b), w))
+      << "two models made with the same seed and trained on the same experiences answer differently under the "
+         "same random streams";
+  TEXPLORE_EXPECT(report, answers(tx::ModelRef(a), w) == answers(tx::ModelRef(a), w))
+      << "asked twice with the same random streams, a model answers differently: const queries must draw only "
+         "from the tx::Rng they are given";
 }
 
 // Experience that contradicts `data`: every transition loops back with the
@@ -245,49 +212,51 @@ inline std::vector<tx::Experience> contradicting(const World& w) {
   return v;
 }
 
-inline void copy_is_independent(const std::string& name, const std::string& yaml,
-                                const std::string& env_name, const std::string& env_yaml,
-                                uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
-  tx::Object o = make(name, yaml, w, 4);
+inline void copy_is_independent(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
+  tx::Object o = make(report, subject, w, 4);
   tx::ModelRef m(o);
   train(m, w.data);
   const auto before = answers(m, w);
   tx::Object c = o;
-  EXPECT_EQ(answers(tx::ModelRef(c), w), before) << "a fresh copy answers unlike its original";
+  TEXPLORE_EXPECT(report, answers(tx::ModelRef(c), w) == before) << "a fresh copy answers unlike its original";
   train(tx::ModelRef(c), contradicting(w));
-  EXPECT_EQ(answers(m, w), before) << "training a copy changed its original";
+  TEXPLORE_EXPECT(report, answers(m, w) == before) << "training a copy changed its original";
   tx::Object c2 = o;
   const auto copy_after = answers(tx::ModelRef(c), w);
   train(m, contradicting(w));
-  EXPECT_EQ(answers(tx::ModelRef(c), w), copy_after) << "training the original changed a copy";
-  EXPECT_EQ(answers(tx::ModelRef(c2), w), before) << "training the original changed a copy";
+  TEXPLORE_EXPECT(report, answers(tx::ModelRef(c), w) == copy_after) << "training the original changed a copy";
+  TEXPLORE_EXPECT(report, answers(tx::ModelRef(c2), w) == before) << "training the original changed a copy";
 }
 
 // sample, stats and distribution are [const].
-inline void concurrent_queries(const std::string& name, const std::string& yaml,
-                               const std::string& env_name, const std::string& env_yaml,
-                               uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
-  tx::Object o = make(name, yaml, w, 6);
+inline void concurrent_queries(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
+  tx::Object o = make(report, subject, w, 6);
   tx::ModelRef m(o);
   train(m, w.data);
   const auto reference = answers(m, w);
-  std::vector<std::vector<double>> got(kThreads);
-  run_concurrently([&](int t) {
-    for (int rep = 0; rep < 3; ++rep) got[t] = answers(m, w);
+  const size_t threads = static_cast<size_t>(subject.workload.threads);
+  std::vector<std::vector<double>> got(threads);
+  std::vector<std::string> errors(threads);
+  run_concurrently(subject.workload.threads, [&](int t) {
+    try {
+      for (int rep = 0; rep < 3; ++rep) got[t] = answers(m, w);
+    } catch (const std::exception& e) {
+      errors[t] = e.what();
+    }
   });
-  for (int t = 0; t < kThreads; ++t)
-    EXPECT_EQ(got[t], reference) << "thread " << t << " got other answers than a single thread";
+  for (size_t t = 0; t < threads; ++t) {
+    TEXPLORE_EXPECT(report, errors[t].empty()) << "thread " << t << ": " << errors[t];
+    TEXPLORE_EXPECT(report, got[t] == reference) << "thread " << t << " got other answers than a single thread";
+  }
 }
 
-inline void out_of_range_action_refused(const std::string& name, const std::string& yaml,
-                                        const std::string& env_name, const std::string& env_yaml,
-                                        uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
+inline void out_of_range_action_refused(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
   const uint32_t nf = w.env.spec.num_features();
   const uint32_t na = w.env.spec.num_actions();
-  tx::Object o = make(name, yaml, w);
+  tx::Object o = make(report, subject, w);
   tx::ModelRef m(o);
   train(m, w.data, 1);
   const auto before = answers(m, w);
@@ -297,6 +266,7 @@ inline void out_of_range_action_refused(const std::string& name, const std::stri
   for (uint32_t bad : {na, 0xFFFFFFFFu}) {
     const std::string what = " with action " + std::to_string(bad) + " of " + std::to_string(na);
     expect_refused(
+        report,
         [&] {
           tx::Rng rng(1);
           double r = 0;
@@ -304,28 +274,29 @@ inline void out_of_range_action_refused(const std::string& name, const std::stri
           m.sample(x.state.data(), x.history.data(), hl, bad, rng, next.data(), r, term);
         },
         TX_ERR_INVALID_ARGUMENT, "action", "sample" + what);
-    expect_refused([&] { m.stats(x.state.data(), x.history.data(), hl, bad); },
-                   TX_ERR_INVALID_ARGUMENT, "action", "stats" + what);
+    expect_refused(
+        report, [&] { m.stats(x.state.data(), x.history.data(), hl, bad); }, TX_ERR_INVALID_ARGUMENT, "action",
+        "stats" + what);
     std::vector<tx::Experience> batch(w.data.begin(), w.data.begin() + 3);
     batch.back().action = bad;
-    expect_refused([&] { m.update(batch); }, TX_ERR_INVALID_ARGUMENT, "action",
-                   "update with an experience" + what);
+    expect_refused(
+        report, [&] { m.update(batch); }, TX_ERR_INVALID_ARGUMENT, "action", "update with an experience" + what);
   }
-  EXPECT_EQ(answers(m, w), before) << "a refused call changed the model";
+  TEXPLORE_EXPECT(report, answers(m, w) == before) << "a refused call changed the model";
 }
 
-inline void long_history_refused(const std::string& name, const std::string& yaml,
-                                 const std::string& env_name, const std::string& env_yaml,
-                                 uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
+inline void long_history_refused(Report& report, const Subject& subject) {
+  const World w = world(report, subject);
+  const uint32_t k = w.k;
   const uint32_t nf = w.env.spec.num_features();
-  tx::Object o = make(name, yaml, w);
+  tx::Object o = make(report, subject, w);
   tx::ModelRef m(o);
   train(m, w.data, 1);
   const tx::Experience& x = w.queries.front();
   std::vector<uint32_t> h(k + 1, 0);
   std::vector<double> next(nf);
   expect_refused(
+      report,
       [&] {
         tx::Rng rng(1);
         double r = 0;
@@ -334,18 +305,18 @@ inline void long_history_refused(const std::string& name, const std::string& yam
       },
       TX_ERR_INVALID_ARGUMENT, "history",
       "sample with a history of " + std::to_string(k + 1) + " actions (k = " + std::to_string(k) + ")");
-  expect_refused([&] { m.stats(x.state.data(), h.data(), k + 1, 0); }, TX_ERR_INVALID_ARGUMENT,
-                 "history", "stats with a history longer than k");
+  expect_refused(
+      report, [&] { m.stats(x.state.data(), h.data(), k + 1, 0); }, TX_ERR_INVALID_ARGUMENT, "history",
+      "stats with a history longer than k");
 }
 
 // abi.h allows history_length < k (e.g. at the start of an episode).
-inline void short_history_accepted(const std::string& name, const std::string& yaml,
-                                   const std::string& env_name, const std::string& env_yaml,
-                                   uint32_t k) {
-  if (k == 0) GTEST_SKIP() << "k = 0";
-  const World w = world(env_name, env_yaml, k);
+inline void short_history_accepted(Report& report, const Subject& subject) {
+  const uint32_t k = subject.history_length;
+  if (k == 0) TEXPLORE_SKIP(report) << "k = 0";
+  const World w = world(report, subject);
   const uint32_t nf = w.env.spec.num_features();
-  tx::Object o = make(name, yaml, w);
+  tx::Object o = make(report, subject, w);
   tx::ModelRef m(o);
   train(m, w.data);
   std::vector<double> next(nf);
@@ -354,61 +325,15 @@ inline void short_history_accepted(const std::string& name, const std::string& y
       tx::Rng rng(hl);
       double r = 0;
       bool term = false;
-      if (m.sample(x.state.data(), x.history.data(), hl, x.action, rng, next.data(), r, term)) {
-        EXPECT_TRUE(finite_all(next.data(), nf) && std::isfinite(r));
-      }
+      const bool known = m.sample(x.state.data(), x.history.data(), hl, x.action, rng, next.data(), r, term);
+      TEXPLORE_EXPECT(report, !known || (finite_all(next.data(), nf) && std::isfinite(r)))
+          << "history of " << hl << " actions: a non-finite prediction";
       const tx::ModelStats st = m.stats(x.state.data(), x.history.data(), hl, x.action);
-      EXPECT_GE(st.members, 1u);
+      TEXPLORE_EXPECT_CMP(report, st.members, >=, 1u) << "history of " << hl << " actions";
     }
   }
-}
-
-// A model is created for an environment's spec, so the parameter checks need
-// one too.
-inline void unknown_key_refused(const std::string& name, const std::string& yaml,
-                                const std::string& env_name, const std::string& env_yaml,
-                                uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
-  check_unknown_key_refused(TX_KIND_MODEL, recipe(name, yaml, w));
-}
-
-inline void bad_values_refused(const std::string& name, const std::string& yaml,
-                               const std::string& env_name, const std::string& env_yaml,
-                               uint32_t k) {
-  const World w = world(env_name, env_yaml, k);
-  check_bad_values_refused(TX_KIND_MODEL, recipe(name, yaml, w));
 }
 
 }  // namespace model
 }  // namespace conformance
 }  // namespace texplore
-
-#define TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, TESTNAME, FN, NAME, PARAMS, ENV, ENV_PARAMS, K) \
-  TEST(SUITE, TESTNAME) { ::texplore::conformance::model::FN(NAME, PARAMS, ENV, ENV_PARAMS, K); }
-
-#define TEXPLORE_MODEL_CONFORMANCE(SUITE, NAME, PARAMS, ENV, ENV_PARAMS, K)                     \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, SensiblePredictions, sensible_predictions, NAME,     \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, StatsWellFormed, stats_well_formed, NAME, PARAMS,    \
-                                   ENV, ENV_PARAMS, K)                                         \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, DistributionWellFormed, distribution_well_formed,    \
-                                   NAME, PARAMS, ENV, ENV_PARAMS, K)                           \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, SameSeedSameSamples, same_seed_same_samples, NAME,   \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, CopyIsIndependent, copy_is_independent, NAME,        \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, ConcurrentQueries, concurrent_queries, NAME, PARAMS, \
-                                   ENV, ENV_PARAMS, K)                                         \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, OutOfRangeActionRefused,                             \
-                                   out_of_range_action_refused, NAME, PARAMS, ENV, ENV_PARAMS, \
-                                   K)                                                          \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, LongHistoryRefused, long_history_refused, NAME,      \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, ShortHistoryAccepted, short_history_accepted, NAME,  \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, UnknownParameterRefused, unknown_key_refused, NAME,  \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEXPLORE_MODEL_CONFORMANCE_TEST_(SUITE, BadParameterValuesRefused, bad_values_refused, NAME, \
-                                   PARAMS, ENV, ENV_PARAMS, K)                                 \
-  TEST(SUITE, Documented) { ::texplore::conformance::check_documented(TX_KIND_MODEL, NAME); }   \
-  static_assert(true, "")

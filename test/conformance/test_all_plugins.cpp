@@ -1,0 +1,76 @@
+// Every built-in plugin (every library in the built-in plugin folder) passes
+// its kind's conformance suite with its default parameters, run through the
+// GoogleTest-free checks (texplore/conformance/checks.hpp) as `texplore
+// conform` runs them: one test per plugin, one failure per broken check.
+// The suites run with their full workload: the whole program takes about a
+// second (texplore_model most of it), far from the two minutes CI allows it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "texplore/conformance/checks.hpp"
+
+namespace fs = std::filesystem;
+namespace tc = texplore::conformance;
+
+namespace {
+
+// Plugins that cannot be created with {}; each entry says why.
+const std::map<std::string, std::string>& required_params() {
+  static const std::map<std::string, std::string> table{
+      // A wrapper: `env` (the wrapped environment) has no default.
+      {"discretized_env", "{env: mountain_car, nbins: [20]}"},
+  };
+  return table;
+}
+
+bool in_builtin_folder(const texplore::PluginInfo& p) {
+  std::error_code ec;
+  const fs::path dir = fs::weakly_canonical(texplore::Runtime::builtin_plugin_dir(), ec);
+  return fs::path(p.file).parent_path() == dir;
+}
+
+std::vector<texplore::PluginInfo> builtin_plugins() {
+  std::vector<texplore::PluginInfo> out;
+  for (const auto& p : tc::runtime().plugins())
+    if (in_builtin_folder(p)) out.push_back(p);
+  return out;
+}
+
+class BuiltInPlugin : public ::testing::TestWithParam<texplore::PluginInfo> {};
+
+TEST_P(BuiltInPlugin, PassesItsKindsSuite) {
+  const texplore::PluginInfo& p = GetParam();
+  tc::Subject s;
+  s.name = p.name;
+  const auto it = required_params().find(p.name);
+  if (it != required_params().end()) s.params = it->second;
+  const std::vector<tc::CheckResult> results = tc::run_suite(p.kind, s);
+  EXPECT_GE(results.size(), 10u) << "the " << texplore::kind_name(p.kind) << " suite is missing checks";
+  for (const auto& r : results) {
+    for (const auto& f : r.failures) {
+      if (f.file.empty()) ADD_FAILURE() << r.name << ": " << f.message;
+      else ADD_FAILURE_AT(f.file.c_str(), f.line) << r.name << ": " << f.message;
+    }
+    if (r.failure_count > r.failures.size())
+      ADD_FAILURE() << r.name << ": and " << r.failure_count - r.failures.size() << " more failures";
+    if (r.skipped()) std::cout << "[   SKIP   ] " << r.name << ": " << r.skip_reason << "\n";
+  }
+}
+
+// Guards against an empty enumeration passing vacuously.
+TEST(BuiltInPlugins, EveryKindIsPresent) {
+  std::map<tx_kind, int> kinds;
+  for (const auto& p : builtin_plugins()) ++kinds[p.kind];
+  for (tx_kind k : {TX_KIND_ENV, TX_KIND_LEARNER, TX_KIND_MODEL, TX_KIND_PLANNER, TX_KIND_EXPLORER})
+    EXPECT_GT(kinds[k], 0) << "no built-in " << texplore::kind_name(k) << " in " << texplore::Runtime::builtin_plugin_dir();
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BuiltInPlugin, ::testing::ValuesIn(builtin_plugins()),
+                         [](const ::testing::TestParamInfo<texplore::PluginInfo>& info) { return info.param.name; });
+
+}  // namespace
