@@ -21,6 +21,7 @@ ctest --test-dir build-ci --output-on-failure -j"$jobs" --timeout 600
 # test programs that exercise the host, the ABI boundary and the concurrent
 # parts, so the whole script stays well inside CI's time on 2 cores.
 asan_tests=(test_core test_loader test_boundary test_abi_layout test_abi10_compat test_conformance_reference
+            test_conformance_all_plugins test_conformance_checks test_conform_cli
             test_texplore_model test_uct_planner test_random_forest test_m5_tree test_c45_tree test_two_rooms
             test_mountain_car)
 tsan_tests=(test_core test_boundary test_conformance_reference test_texplore_model test_uct_planner
