@@ -124,6 +124,15 @@ describe_mentions() {
 describe_mentions chain_walk length slip goal_reward return_reward max_steps Strens
 describe_mentions knn_learner "k (int" max_examples eviction integer_inputs feature_drop reservoir
 
+# `texplore conform` on the built libraries, by path: the checks a plugin
+# repository runs without GoogleTest or the core (exit 0: every check passed).
+for lib in tx_chain_walk.so tx_knn_learner.so; do
+  step "texplore conform $lib"
+  "$prefix/bin/texplore" conform "$plugin_dir/$lib" > "$work/conform_${lib%.so}.log" 2>&1 ||
+    { cat "$work/conform_${lib%.so}.log" >&2; fail "texplore conform $lib failed"; }
+  tail -n 1 "$work/conform_${lib%.so}.log"
+done
+
 # run_shortened FILE TRIALS EPISODES: `texplore run` of an example's YAML with
 # fewer trials and episodes, its output under $work/results/FILE.
 run_shortened() {
