@@ -32,7 +32,11 @@ if [[ $sanitizers == 1 ]]; then
     -DTEXPLORE_SANITIZE=address,undefined -DTEXPLORE_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs" --target texplore "${asan_tests[@]}"
   step "tests under ASan+UBSan"
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  # intercept_tls_get_addr=0: GCC 12's runtime mistakes some dynamic TLS
+  # blocks of dlopen'ed plugins for pre-2.25 glibc headers and LeakSanitizer's
+  # tracer then segfaults at exit ("Tracer caught signal 11") after a test
+  # passed; seen in CI on test_abi10_compat under load, fixed upstream in GCC 14.
+  ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 \
       -L "^($(IFS='|'; echo "${asan_tests[*]}"))\$"
 
