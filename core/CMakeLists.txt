@@ -13,6 +13,7 @@
 # them, so nothing of them reaches a consumer's link line or find_package.
 add_library(texplore_host SHARED
   src/param_tree.cpp
+  src/plugin_file_check.cpp
   src/runtime.cpp
 )
 add_library(TexploreSDK::host ALIAS texplore_host)

@@ -6,6 +6,7 @@ add_subdirectory(loader)
 add_subdirectory(boundary)
 add_subdirectory(abi)
 add_subdirectory(experiments)
+add_subdirectory(reliability)
 
 # In-tree plugins are built exactly as a third party's: their sources include
 # only sdk/ headers (tests in plugin folders may use the core runtime).

@@ -1,10 +1,16 @@
 #include "texplore/core/config.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <algorithm>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -217,14 +223,59 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   return cfg;
 }
 
-std::string read_text_file(const std::string& file, const std::string& what) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) throw tx::Error(TX_ERR_NOT_FOUND, file + ": is a folder, not " + what);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot open " + what);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+namespace {
+std::string byte_size_text(size_t bytes) {
+  if (bytes % (size_t{1} << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+}  // namespace
+
+std::string read_text_file(const std::string& file, const std::string& what, size_t max_bytes) {
+  // Opened without blocking, so that a FIFO with no writer is refused rather
+  // than waited on; the checks are made on the opened file itself.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot open " + what + ": " + std::strerror(err));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot read " + what + ": " + std::strerror(err));
+  }
+  if (S_ISDIR(st.st_mode)) throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot read " + what + ": it is a folder");
+  if (!S_ISREG(st.st_mode))
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, file + ": cannot read " + what +
+                                                  ": it is not a regular file (a device, FIFO or socket)");
+  auto too_large = [&] {
+    return tx::Error(TX_ERR_INVALID_ARGUMENT, file + ": cannot read " + what + ": larger than " +
+                                                  byte_size_text(max_bytes) + " (the limit)");
+  };
+  if (static_cast<unsigned long long>(st.st_size) > max_bytes) throw too_large();
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+  // At most one byte past the limit: a file that grows while it is read
+  // (or a size fstat cannot tell) is still caught.
+  const size_t read_cap = max_bytes == std::numeric_limits<size_t>::max() ? max_bytes : max_bytes + 1;
+  std::string text;
+  char buf[65536];
+  while (text.size() < read_cap) {
+    const size_t want = std::min(sizeof(buf), read_cap - text.size());
+    const ssize_t n = ::read(fd, buf, want);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot read " + what + ": " + std::strerror(err));
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<size_t>(n));
+  }
+  if (text.size() > max_bytes) throw too_large();
+  return text;
 }
 
 Config parse_config(const std::string& text, const std::string& origin) {
@@ -232,13 +283,10 @@ Config parse_config(const std::string& text, const std::string& origin) {
 }
 
 Config load_config(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw tx::Error(TX_ERR_NOT_FOUND, file + ": cannot open experiment file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (ss.str().find_first_not_of(" \t\r\n") == std::string::npos)
+  const std::string text = read_text_file(file, "experiment file", yaml_limits::text_bytes);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw tx::ParameterError(file + ": the experiment file is empty");
-  return parse_config(ss.str(), file);
+  return parse_config(text, file);
 }
 
 namespace {

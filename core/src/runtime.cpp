@@ -16,6 +16,7 @@
 #include "texplore/sdk/error.hpp"
 #include "texplore/sdk/rng.hpp"
 #include "texplore/sdk/spec.hpp"
+#include "plugin_file_check.hpp"
 
 namespace fs = std::filesystem;
 
@@ -212,6 +213,8 @@ struct Registry {
     if (!fs::exists(file, ec)) throw tx::Error(TX_ERR_NOT_FOUND, file + ": no such plugin file");
     const std::string canonical = fs::canonical(file, ec).string();
     if (by_file.count(canonical)) return;
+    if (const std::string problem = detail::plugin_file_problem(canonical); !problem.empty())
+      throw tx::Error(TX_ERR_ABI, file + ": not a valid plugin library: " + problem);
 
     std::unique_lock<std::mutex> dl_lock(dl_mutex());
     boost::dll::shared_library lib;

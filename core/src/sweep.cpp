@@ -359,7 +359,7 @@ SweepPlan parse_sweep(const std::string& text, const std::string& origin) {
 }
 
 SweepPlan load_sweep(const std::string& file) {
-  const std::string text = read_text_file(file, "experiment file");
+  const std::string text = read_text_file(file, "experiment file", yaml_limits::text_bytes);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw tx::ParameterError(file + ": the experiment file is empty");
   return parse_sweep(text, file);

@@ -71,19 +71,30 @@ TEST(Loader, MissingEntrySymbolIsRefused) {
   EXPECT_TRUE(rt.plugins().empty());
 }
 
+// A well-formed ELF library that dlopen refuses (an undefined symbol): the
+// loader's file checks pass it, and dlopen's own message reaches the user.
 TEST(Loader, FailedDlopenReportsDlerrorVerbatim) {
-  for (const char* file : {"tx_fixture_undefined.so", "tx_fixture_not_elf.so"}) {
-    const std::string path = fixture(file);
-    const std::string expected = dlopen_error(path);
-    ASSERT_FALSE(expected.empty()) << path << " unexpectedly loads with dlopen";
-    texplore::Runtime rt(isolated());
-    const std::string msg = load_error(rt, path);
-    EXPECT_TRUE(contains(msg, expected)) << "the message does not carry dlerror() verbatim.\n"
-                                         << "  dlerror: " << expected << "\n  message: " << msg;
-  }
-  // And the cause is the one the fixture was built to show.
-  EXPECT_TRUE(contains(dlopen_error(fixture("tx_fixture_undefined.so")),
-                       "texplore_fixture_symbol_that_nobody_defines"));
+  const std::string path = fixture("tx_fixture_undefined.so");
+  const std::string expected = dlopen_error(path);
+  ASSERT_FALSE(expected.empty()) << path << " unexpectedly loads with dlopen";
+  // The cause is the one the fixture was built to show.
+  EXPECT_TRUE(contains(expected, "texplore_fixture_symbol_that_nobody_defines")) << expected;
+  texplore::Runtime rt(isolated());
+  const std::string msg = load_error(rt, path);
+  EXPECT_TRUE(contains(msg, expected)) << "the message does not carry dlerror() verbatim.\n"
+                                       << "  dlerror: " << expected << "\n  message: " << msg;
+  EXPECT_FALSE(contains(msg, "not a valid plugin library")) << "the file checks refused a valid ELF file: " << msg;
+}
+
+// A file that is not ELF at all never reaches dlopen: the loader's file
+// checks name the cause (dlopen would have said "invalid ELF header").
+TEST(Loader, NonElfFileIsRefusedBeforeDlopenWithTheCause) {
+  const std::string path = fixture("tx_fixture_not_elf.so");
+  ASSERT_FALSE(dlopen_error(path).empty()) << path << " unexpectedly loads with dlopen";
+  texplore::Runtime rt(isolated());
+  const std::string msg = load_error(rt, path);
+  EXPECT_TRUE(contains(msg, path + ": not a valid plugin library: not an ELF file")) << msg;
+  EXPECT_FALSE(contains(msg, "cannot load")) << "dlopen was reached: " << msg;
 }
 
 TEST(Loader, AbiMajorMismatchIsRefusedNamingBothVersions) {

@@ -74,15 +74,19 @@ struct Config {
 };
 
 // Reads and validates the structure of an experiment file (plugin parameters
-// are validated later, against each plugin's schema, by `check`/`run`).
+// are validated later, against each plugin's schema, by `check`/`run`). The
+// file may be at most yaml_limits::text_bytes long.
 // Throws tx::Error: "FILE:LINE:COL: path: cause".
 Config load_config(const std::string& file);
 Config parse_config(const std::string& text, const std::string& origin);
 // Builds a Config from an already parsed tree (a `sweep:` block in it is
 // ignored: texplore/core/sweep.hpp expands it).
 Config build_config(std::shared_ptr<const ParamNode> root, const std::string& file);
-// Reads a whole text file; throws tx::Error naming the file.
-std::string read_text_file(const std::string& file, const std::string& what);
+// Reads a whole text file of at most `max_bytes`; throws tx::Error naming the
+// file when it cannot be read, is larger, or is not a regular file (a device
+// such as /dev/zero, or a FIFO, is refused without waiting on it).
+std::string read_text_file(const std::string& file, const std::string& what,
+                           size_t max_bytes = std::numeric_limits<size_t>::max());
 
 class Runtime;
 // The configuration as YAML with every default filled in (plugin parameter

@@ -2,6 +2,7 @@
 // plugin sees through tx_params_api (a ParamNode* is a tx_param_node*).
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <string>
@@ -30,8 +31,24 @@ class ParamNode : public std::enable_shared_from_this<ParamNode> {
   }
 };
 
+// Bounds on any YAML text the host turns into a tree (experiment files,
+// overrides, parameter text), far above what a real experiment file needs:
+// they exist so that a hostile or broken file gets an error instead of
+// exhausting memory, time or the stack. docs/reliability.md lists them.
+namespace yaml_limits {
+inline constexpr size_t text_bytes = size_t{1} << 20;  // 1 MiB of YAML text (also the file size limit)
+inline constexpr size_t nodes = 200000;                // values in the tree, each use of an alias counted
+inline constexpr size_t depth = 64;                    // lists and maps nested inside one another
+inline constexpr size_t items = 100000;                // entries of one list or map
+// The text the tree holds: values, keys and every node's path and location,
+// so that aliases of one long value or long keys above many values stay bounded.
+inline constexpr size_t tree_text_bytes = size_t{64} << 20;
+}  // namespace yaml_limits
+
 // Parses YAML text, keeping every node's 1-based line:col; throws tx::Error
-// "origin:line:col: cause" when malformed.
+// "origin:line:col: cause" when malformed, when it holds more than one
+// document, when an alias refers to a node containing it, or when it exceeds
+// a yaml_limits bound (naming the limit).
 std::shared_ptr<const ParamNode> parse_param_text(const std::string& text,
                                                   const std::string& origin);
 // A copy of `base` (a map or null) with "key=value" overrides applied; the
