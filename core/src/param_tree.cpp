@@ -30,6 +30,37 @@ std::string join_path(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
+// Whether `s` is UTF-8 (RFC 3629: no overlong forms, surrogates or code
+// points above U+10FFFF). YAML is Unicode; other bytes would not survive
+// being written back (the emitter replaces them), so they are refused.
+bool valid_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const auto* end = p + s.size();
+  while (p < end) {
+    const unsigned char c = *p;
+    if (c < 0x80) {
+      ++p;
+      continue;
+    }
+    size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) n = 1;
+    else if (c == 0xE0) n = 2, lo = 0xA0;
+    else if (c == 0xED) n = 2, hi = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF) n = 2;
+    else if (c == 0xF0) n = 3, lo = 0x90;
+    else if (c == 0xF4) n = 3, hi = 0x8F;
+    else if (c >= 0xF1 && c <= 0xF3) n = 3;
+    else return false;
+    if (static_cast<size_t>(end - p) <= n) return false;
+    if (p[1] < lo || p[1] > hi) return false;
+    for (size_t i = 2; i <= n; ++i)
+      if (p[i] < 0x80 || p[i] > 0xBF) return false;
+    p += n + 1;
+  }
+  return true;
+}
+
 std::string size_text(size_t bytes) {
   if (bytes % (size_t{1} << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
   return std::to_string(bytes) + " bytes";
@@ -59,6 +90,11 @@ class TreeBuilder final : public YAML::EventHandler {
 
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                 const std::string& value) override {
+    if (!valid_utf8(value)) {
+      const std::string path = expecting_key() ? stack_.back().node->path : place();
+      throw tx::ParameterError(location_of(mark, origin_) + ": " + (path.empty() ? "document" : path) +
+                               ": the text is not valid UTF-8 (YAML is Unicode)");
+    }
     if (expecting_key()) {
       if (anchor != YAML::NullAnchor) {
         // An anchored key is a value an alias elsewhere may use.
@@ -351,15 +387,21 @@ std::shared_ptr<const ParamNode> apply_overrides(const std::shared_ptr<const Par
 }
 
 namespace {
+// A scalar or key as text that reads back as itself inside a flow list or
+// map: emitted as the item of a flow list, so that the emitter quotes what
+// flow context needs (",", "[", "]", "{", "}"), which it leaves plain for a
+// scalar on its own ("a, b" would come back as two items).
+std::string flow_scalar(const std::string& text) {
+  YAML::Emitter e;
+  e << YAML::Flow << YAML::BeginSeq << text << YAML::EndSeq;
+  const std::string list = e.c_str();
+  return list.substr(1, list.size() - 2);
+}
+
 void render(const ParamNode& n, std::ostringstream& os) {
   switch (n.type) {
     case TX_NODE_NULL: os << "null"; break;
-    case TX_NODE_SCALAR: {
-      YAML::Emitter e;
-      e << YAML::Flow << n.scalar;
-      os << e.c_str();
-      break;
-    }
+    case TX_NODE_SCALAR: os << flow_scalar(n.scalar); break;
     case TX_NODE_LIST:
       os << "[";
       for (size_t i = 0; i < n.items.size(); ++i) {
@@ -372,7 +414,7 @@ void render(const ParamNode& n, std::ostringstream& os) {
       os << "{";
       for (size_t i = 0; i < n.items.size(); ++i) {
         if (i) os << ", ";
-        os << n.keys[i] << ": ";
+        os << flow_scalar(n.keys[i]) << ": ";
         render(*n.items[i], os);
       }
       os << "}";

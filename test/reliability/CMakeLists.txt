@@ -2,7 +2,7 @@
 # size, list length, documents) and the plugin file checks before dlopen,
 # through the library and through the texplore executable.
 texplore_add_test(test_reliability
-  SOURCES test_yaml_limits.cpp test_plugin_files.cpp
+  SOURCES test_yaml_limits.cpp test_resolved_round_trip.cpp test_plugin_files.cpp
   DEPENDS texplore)
 target_compile_definitions(test_reliability PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
