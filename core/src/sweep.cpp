@@ -1,6 +1,7 @@
 #include "texplore/core/sweep.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 
 #include "texplore/sdk/error.hpp"
@@ -127,6 +128,12 @@ struct Variant {
   std::string name;
   std::vector<Setting> settings;
 };
+
+uint64_t count_nodes(const ParamNode& n) {
+  uint64_t count = 1;
+  for (const auto& item : n.items) count += count_nodes(*item);
+  return count;
+}
 
 std::string value_text(const ParamNode& v) { return v.type == TX_NODE_SCALAR ? v.scalar : to_yaml_text(v); }
 
@@ -311,6 +318,25 @@ SweepPlan parse_sweep(const std::string& text, const std::string& origin) {
   }
   if (variants.empty()) variants.push_back(Variant{});
   if (combos * variants.size() > 10000) fail_at(sweep->location, "sweep: more than 10000 runs");
+  // Every run holds its own copy of each value it sets (the copy's paths are
+  // the run's): bounded, so that a value built from aliases is not multiplied
+  // by thousands of runs.
+  uint64_t axis_copies = 0;
+  for (const auto& a : axes) {
+    uint64_t values = 0;
+    for (const auto& v : a.values) values += count_nodes(*v);
+    axis_copies += (combos / a.values.size()) * values;
+  }
+  uint64_t copies = 0;
+  for (const auto& var : variants) {
+    uint64_t values = 0;
+    for (const auto& set : var.settings) values += count_nodes(*set.value);
+    copies += combos * values + axis_copies;
+  }
+  if (copies > sweep_copied_values_limit)
+    fail_at(sweep->location, "sweep: its runs would hold " + std::to_string(copies) +
+                                 " values copied from the sweep, more than " +
+                                 std::to_string(sweep_copied_values_limit) + " (the limit)");
 
   std::set<std::string> names;
   for (const auto& var : variants) {

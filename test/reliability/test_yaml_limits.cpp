@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "texplore/core/config.hpp"
@@ -64,6 +65,7 @@ struct BadFile {
   const char* file;
   std::string place;  // "line:col: " after "FILE:"
   std::string cause;
+  bool sweep_only = false;  // a Config alone ignores the `sweep:` block
 };
 
 std::vector<BadFile> bad_files() {
@@ -76,6 +78,10 @@ std::vector<BadFile> bad_files() {
       // The file's map is the first level, so the 64th list is one too many.
       {"deep_nesting.yaml", "5:" + std::to_string(13 + limits::depth) + ": ",
        "lists and maps nested deeper than " + std::to_string(limits::depth) + " levels (the limit)"},
+      {"sweep_bomb.yaml", "6:3: ",
+       "sweep: its runs would hold 1234600000 values copied from the sweep, more than " +
+           std::to_string(texplore::sweep_copied_values_limit) + " (the limit)",
+       true},
   };
 }
 
@@ -84,9 +90,13 @@ TEST(YamlFiles, RefusedByTheLibraryWithOneLineNamingTheFileAndTheCause) {
     const std::string file = kYamlDir + "/" + bad.file;
     SCOPED_TRACE(file);
     const std::string where = file + ":" + bad.place;
-    for (const std::string& e : {error_of([&] { texplore::load_config(file); }),
-                                 error_of([&] { texplore::load_sweep(file); }),
-                                 error_of([&] { texplore::parse_config(texplore::read_text_file(file, "test file"), file); })}) {
+    std::vector<std::string> errors = {error_of([&] { texplore::load_sweep(file); })};
+    if (!bad.sweep_only) {
+      errors.push_back(error_of([&] { texplore::load_config(file); }));
+      errors.push_back(
+          error_of([&] { texplore::parse_config(texplore::read_text_file(file, "test file"), file); }));
+    }
+    for (const std::string& e : errors) {
       EXPECT_TRUE(contains(e, where)) << "expected " << where << " in: " << e;
       EXPECT_TRUE(contains(e, bad.cause)) << "expected '" << bad.cause << "' in: " << e;
     }

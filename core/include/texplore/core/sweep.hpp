@@ -16,6 +16,7 @@
 // parameters by the plugin's schema when the run is composed.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -25,6 +26,11 @@
 #include "texplore/core/param_tree.hpp"
 
 namespace texplore {
+
+// The values a sweep's runs may hold in their own copies of what the sweep
+// sets (each run copies the values of its variant and grid point), far above
+// what a real sweep needs (10000 runs setting a few values each).
+inline constexpr size_t sweep_copied_values_limit = 1000000;
 
 struct SweepRun {
   std::string name;  // readable and usable as a folder name
@@ -41,8 +47,9 @@ struct SweepPlan {
   std::vector<SweepRun> runs;  // exactly one when is_sweep is false
 };
 
-// Reads an experiment file and expands its sweep. Throws tx::Error naming the
-// file, line and path of any problem.
+// Reads an experiment file and expands its sweep (at most 10000 runs holding
+// at most sweep_copied_values_limit copied values). Throws tx::Error naming
+// the file, line and path of any problem.
 SweepPlan load_sweep(const std::string& file);
 SweepPlan parse_sweep(const std::string& text, const std::string& origin);
 
