@@ -13,6 +13,9 @@ option(TEXPLORE_WERROR "Treat warnings as errors in project code" OFF)
 option(TEXPLORE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TEXPLORE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(TEXPLORE_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
+# libFuzzer targets (fuzz/): a build directory of their own configured with
+# CC=clang CXX=clang++, in which only they are built (--target texplore_fuzz).
+option(TEXPLORE_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang and libFuzzer)" OFF)
 
 # Warnings for project code only (third-party headers come in as SYSTEM).
 add_library(texplore_warnings INTERFACE)
@@ -23,6 +26,7 @@ if(TEXPLORE_SANITIZE)
   add_compile_options(-fsanitize=${TEXPLORE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TEXPLORE_SANITIZE})
 endif()
+include(cmake/TexploreFuzz.cmake)
 
 # The build tree mirrors the install tree: bin/texplore finds its built-in
 # plugins in ../lib/texplore/plugins in both.
@@ -56,6 +60,9 @@ add_subdirectory(sdk/conformance)
 add_subdirectory(host)
 add_subdirectory(plugins)
 add_subdirectory(experiments/tools)
+if(TEXPLORE_FUZZ_ENABLED)
+  add_subdirectory(fuzz)
+endif()
 
 if(TEXPLORE_BUILD_TESTS)
   add_subdirectory(test)

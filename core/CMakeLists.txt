@@ -11,7 +11,15 @@
 # a plugin's tests and the conformance suites need, installed as a shared
 # library. yaml-cpp, Boost.DLL and libdl stay private: no public header names
 # them, so nothing of them reaches a consumer's link line or find_package.
-add_library(texplore_host SHARED
+# The fuzz build links it statically into each fuzz target: clang keeps its
+# sanitizer runtimes in the executable, so a shared library instrumented by
+# it has undefined symbols that -z defs refuses.
+if(TEXPLORE_FUZZ_ENABLED)
+  set(texplore_host_type STATIC)
+else()
+  set(texplore_host_type SHARED)
+endif()
+add_library(texplore_host ${texplore_host_type}
   src/param_tree.cpp
   src/plugin_file_check.cpp
   src/runtime.cpp
@@ -25,7 +33,9 @@ target_link_libraries(texplore_host
   PUBLIC texplore_sdk
   PRIVATE $<BUILD_INTERFACE:texplore_warnings> yaml-cpp ${CMAKE_DL_LIBS})
 # Fully linked: a call into texplore_run or texplore_lab would fail here.
-target_link_options(texplore_host PRIVATE "LINKER:-z,defs")
+if(texplore_host_type STREQUAL "SHARED")
+  target_link_options(texplore_host PRIVATE "LINKER:-z,defs")
+endif()
 set_target_properties(texplore_host PROPERTIES EXPORT_NAME host
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 install(TARGETS texplore_host EXPORT TexploreSDKTargets

@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev          # Google Benchmark 1.7
   openmpi-bin libopenmpi-dev # OpenMPI 4.1: texplore sweep over many machines (optional)
   gnuplot-nox               # gnuplot 5.4: texplore plot (PNG/SVG learning curves)
+  clang libclang-rt-14-dev  # clang 14 and its libFuzzer/sanitizer runtimes: fuzz/ (tools/test.sh)
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

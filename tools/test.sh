@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds texplore with warnings as errors and runs the whole test suite, then
 # the sanitizer builds: ASan+UBSan over everything, TSan over the concurrent
-# parts (RTMBA, parallel rollouts, real-time envs, concurrent queries).
+# parts (RTMBA, parallel rollouts, real-time envs, concurrent queries), then
+# a bounded fuzzing run (60 s per libFuzzer target, built with clang).
 # Usage: tools/test.sh [--no-sanitizers]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +21,7 @@ ctest --test-dir build-ci --output-on-failure -j"$jobs" --timeout 600
 # The sanitizer passes build every plugin (tests load them all) but only the
 # test programs that exercise the host, the ABI boundary and the concurrent
 # parts, so the whole script stays well inside CI's time on 2 cores.
-asan_tests=(test_core test_loader test_boundary test_abi_layout test_abi10_compat test_conformance_reference
+asan_tests=(test_core test_loader test_reliability test_boundary test_abi_layout test_abi10_compat test_conformance_reference
             test_texplore_model test_uct_planner test_random_forest test_m5_tree test_c45_tree test_two_rooms
             test_mountain_car)
 tsan_tests=(test_core test_boundary test_conformance_reference test_texplore_model test_uct_planner
@@ -43,5 +44,10 @@ if [[ $sanitizers == 1 ]]; then
   TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tools/tsan.supp" \
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 \
       -L "^($(IFS='|'; echo "${tsan_tests[*]}"))\$" -R 'Rtmba|RealTime|Realtime|Concurren|Parallel|Thread'
+  # The fuzz targets in a clang build of their own: only the two host
+  # libraries they link and the targets, then 60 s each (about 2.5 min in
+  # all on 2 cores; fuzz/run.sh runs them longer).
+  step "fuzz (libFuzzer, ASan+UBSan, 60 s per target)"
+  fuzz/run.sh build-fuzz -max_total_time=60
 fi
 step "done"
