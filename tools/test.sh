@@ -44,6 +44,7 @@ if [[ $sanitizers == 1 ]]; then
   TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tools/tsan.supp" \
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 \
       -L "^($(IFS='|'; echo "${tsan_tests[*]}"))\$" -R 'Rtmba|RealTime|Realtime|Concurren|Parallel|Thread'
+
   # The fuzz targets in a clang build of their own: only the two host
   # libraries they link and the targets, then 60 s each (about 2.5 min in
   # all on 2 cores; fuzz/run.sh runs them longer).
