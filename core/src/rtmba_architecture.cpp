@@ -142,17 +142,24 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   VisitCounter visits(ctx.config.experiment.record_visits);
 
   if (arch.deterministic) {
-    for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped(); ++ep) {
+    for (uint32_t ep = 0; ep < ctx.config.experiment.episodes; ++ep) {
+      if (ctx.stopped()) break;
       EpisodeRecord rec;
       rec.trial = ctx.trial;
       rec.episode = ep;
       const auto t0 = std::chrono::steady_clock::now();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
       ctx.env.reset(ctx.episode_seed(ep), s.data());
+      ctx.check_reset(s.data(), ep);
       visits.add(s);
       h.clear();
       latencies.clear();
-      for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped(); ++step) {
+      bool cut = false;  // ended by the stop flag: not an episode of the trial
+      for (uint32_t step = 0; step < ctx.max_steps; ++step) {
+        if (ctx.stopped()) {
+          cut = true;
+          break;
+        }
         auto m = bg.model.get();
         bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, s.data(), h.data(),
                                         static_cast<uint32_t>(h.size()), arch.rollouts_per_step, 0, ctx.rng);
@@ -160,6 +167,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         const uint32_t a = ctx.choose(s, h, q);
         latencies.push_back(seconds_since(a0) * 1e6);
         const tx::StepResult r = ctx.env.step(a, s_next.data());
+        ctx.check_step(r, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
         learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}});
@@ -172,6 +180,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           break;
         }
       }
+      if (cut) break;
       ctx.explorer.episode_end(rec.episode_return);
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
@@ -184,11 +193,13 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       result.episodes.push_back(rec);
       if (ctx.on_episode) ctx.on_episode(rec);
     }
+    result.interrupted = result.episodes.size() < ctx.config.experiment.episodes;
     return;
   }
 
   // ---- real time -----------------------------------------------------------
   ctx.env.reset(ctx.episode_seed(0), s.data());
+  ctx.check_reset(s.data(), 0);
   bg.state.set(s, h);
 
   // Model learning thread (Alg. A.1 lines 10-21).
@@ -266,20 +277,29 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   uint64_t tick = 0;
   uint32_t applied = 0;
   try {
-    for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped() && !bg.stop.load(); ++ep) {
+    for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !bg.stop.load(); ++ep) {
+      if (ctx.stopped()) break;
       EpisodeRecord rec;
       rec.trial = ctx.trial;
       rec.episode = ep;
       const auto t0 = std::chrono::steady_clock::now();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
-      if (ep > 0) ctx.env.reset(ctx.episode_seed(ep), s.data());
+      if (ep > 0) {
+        ctx.env.reset(ctx.episode_seed(ep), s.data());
+        ctx.check_reset(s.data(), ep);
+      }
       visits.add(s);
       h.clear();
       bg.state.set(s, h);
       latencies.clear();
       if (realtime_env) ctx.env.realtime_start();
       auto next = std::chrono::steady_clock::now();
-      for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped() && !bg.stop.load(); ++step) {
+      bool cut = false;  // ended by the stop flag (or a failure): not an episode of the trial
+      for (uint32_t step = 0; step < ctx.max_steps; ++step) {
+        if (ctx.stopped() || bg.stop.load()) {
+          cut = true;
+          break;
+        }
         const auto a0 = std::chrono::steady_clock::now();
         const uint32_t a = ctx.choose(s, h, q);  // line 29-30
         const double latency_us = seconds_since(a0) * 1e6;
@@ -296,12 +316,16 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           // few empty answers in a row end the episode rather than spin.
           for (int empty = 0; !ticked && empty < 3 && !bg.stop.load(); ++empty)
             ticked = ctx.env.realtime_wait(10 * period_ns, tick, s_next.data(), r, applied);
-          if (!ticked) break;
+          if (!ticked) {
+            cut = bg.stop.load();
+            break;
+          }
           if (tick > before + 1) rec.deadline_misses += tick - before - 1;
           taken = applied;
         } else {
           r = ctx.env.step(a, s_next.data());  // line 31
         }
+        ctx.check_step(r, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
         bg.updates.push(tx::Experience{s, h, taken, s_next, r.reward, r.terminated});  // line 33
@@ -319,6 +343,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
       }
       if (realtime_env) ctx.env.realtime_stop();
+      if (cut) break;
       // [single]: no slice may be inside plan(), where planners call the
       // explorer's planning_bonus.
       bg.planning.exclusive([&] { ctx.explorer.episode_end(rec.episode_return); });
@@ -333,6 +358,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       result.episodes.push_back(rec);
       if (ctx.on_episode) ctx.on_episode(rec);
     }
+    result.interrupted = result.episodes.size() < ctx.config.experiment.episodes;
   } catch (const std::exception& e) {
     bg.fail(e.what());
   }

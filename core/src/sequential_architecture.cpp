@@ -36,23 +36,33 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   std::vector<uint32_t> h;
   std::vector<double> latencies;
   VisitCounter visits(ctx.config.experiment.record_visits);
-  for (uint32_t ep = 0; ep < ctx.config.experiment.episodes && !ctx.stopped(); ++ep) {
+  for (uint32_t ep = 0; ep < ctx.config.experiment.episodes; ++ep) {
+    if (ctx.stopped()) break;
     EpisodeRecord rec;
     rec.trial = ctx.trial;
     rec.episode = ep;
     const auto t0 = std::chrono::steady_clock::now();
     ctx.env.reset(ctx.episode_seed(ep), s.data());
+    ctx.check_reset(s.data(), ep);
     visits.add(s);
     h.clear();
     latencies.clear();
     rec.model_updates = updates;
     updates = 0;
     rec.rollouts += plan_from(s, h);
-    for (uint32_t step = 0; step < ctx.max_steps && !ctx.stopped(); ++step) {
+    // An episode ends by a terminal state, a truncation or max_steps; one
+    // the stop flag ends is cut short and not an episode of the trial.
+    bool cut = false;
+    for (uint32_t step = 0; step < ctx.max_steps; ++step) {
+      if (ctx.stopped()) {
+        cut = true;
+        break;
+      }
       const auto a0 = std::chrono::steady_clock::now();
       const uint32_t a = ctx.choose(s, h, q);  // Alg. 3.1 line 6
       latencies.push_back(seconds_since(a0) * 1e6);
       const tx::StepResult r = ctx.env.step(a, s_next.data());  // line 7
+      ctx.check_step(r, s_next.data(), ep, step);
       rec.episode_return += r.reward;
       ++rec.steps;
       tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
@@ -69,6 +79,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       }
       rec.rollouts += plan_from(s, h);  // line 9
     }
+    if (cut) break;
     ctx.explorer.episode_end(rec.episode_return);
     const LatencySummary lat = summarize_latencies(latencies);
     rec.latency_median_us = lat.median_us;
@@ -79,6 +90,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     result.episodes.push_back(rec);
     if (ctx.on_episode) ctx.on_episode(rec);
   }
+  result.interrupted = result.episodes.size() < ctx.config.experiment.episodes;
 }
 
 }  // namespace texplore::detail

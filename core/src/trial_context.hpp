@@ -69,7 +69,22 @@ struct TrialContext {
 
   std::vector<tx::Experience> seed_experiences() const {
     if (!config.experiment.seed_experiences) return {};
-    return env.seed_experiences(agent.spec.num_features());
+    std::vector<tx::Experience> seeds = env.seed_experiences(agent.spec.num_features());
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      const std::string bad = tx::non_finite_part(seeds[i], agent.spec);
+      if (!bad.empty()) throw env_fault("returned a non-finite seed experience " + std::to_string(i) + ": " + bad);
+    }
+    return seeds;
+  }
+
+  // The env's observations and rewards must be finite: a NaN would
+  // otherwise reach the model and the planner's values without a word.
+  // `episode` and `step` are the runners' 0-based counters.
+  void check_reset(const double* obs, uint32_t episode) const { check_observation(obs, episode, kReset); }
+  void check_step(const tx::StepResult& r, const double* obs, uint32_t episode, uint32_t step) const {
+    if (!std::isfinite(r.reward))
+      throw env_fault("returned a non-finite reward (" + std::to_string(r.reward) + ") " + when(episode, step));
+    check_observation(obs, episode, step);
   }
 
   // Explorer's choice from the planner's values, range-checked: a bad index is
@@ -86,10 +101,28 @@ struct TrialContext {
     return a;
   }
 
+  tx::Error env_fault(const std::string& what) const {
+    return tx::Error(TX_ERR_INVALID_ARGUMENT,
+                     config.env.location + ": " + config.env.path + ": env plugin '" + config.env.name + "' " + what);
+  }
+
   void push_history(std::vector<uint32_t>& h, uint32_t a) const {
     if (config.history == 0) return;
     h.insert(h.begin(), a);
     if (h.size() > config.history) h.pop_back();
+  }
+
+ private:
+  static constexpr uint32_t kReset = UINT32_MAX;
+  static std::string when(uint32_t episode, uint32_t step) {
+    if (step == kReset) return "at the reset of episode " + std::to_string(episode + 1);
+    return "at episode " + std::to_string(episode + 1) + ", step " + std::to_string(step + 1);
+  }
+  void check_observation(const double* obs, uint32_t episode, uint32_t step) const {
+    for (uint32_t i = 0; i < agent.spec.num_features(); ++i)
+      if (!std::isfinite(obs[i]))
+        throw env_fault("returned a non-finite observation " + when(episode, step) + ": feature " +
+                        std::to_string(i) + " '" + agent.spec.features[i].name + "' = " + std::to_string(obs[i]));
   }
 };
 

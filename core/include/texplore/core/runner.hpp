@@ -44,6 +44,9 @@ struct TrialResult {
   uint64_t seed = 0;
   bool failed = false;
   std::string error;
+  // Ended by the stop flag before its last episode was complete (an episode
+  // cut short is not in `episodes`): never saved, run again on resume.
+  bool interrupted = false;
   std::vector<EpisodeRecord> episodes;
 };
 
@@ -71,7 +74,8 @@ using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 // Runs one trial in a session of its own (its own clock), so trials may run
 // concurrently on one Runtime. Plugin failures during the run are caught and
 // reported in TrialResult::failed/error (the episodes finished so far are
-// kept). `stop` (may be null) ends the trial early between steps.
+// kept). `stop` (may be null) ends the trial early between steps, and marks
+// it interrupted.
 TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
                       const EpisodeCallback& on_episode, const std::atomic<bool>* stop);
 

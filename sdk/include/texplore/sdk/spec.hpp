@@ -2,6 +2,7 @@
 // experiences, with conversions to and from their C forms.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -46,6 +47,24 @@ struct Experience {
   double reward = 0;
   bool terminal = false;
 };
+
+// The first number of `e` that is not finite, named for a message (e.g.
+// "next_state[1] ('Y') = nan"), or "" when every number is finite. Models
+// check what they learn from with it, so that a NaN an environment produced
+// is reported as the environment's, not as a learner's failure.
+inline std::string non_finite_part(const Experience& e, const EnvSpec& spec) {
+  auto named = [&](const char* what, size_t i, double v) {
+    std::string s = std::string(what) + "[" + std::to_string(i) + "]";
+    if (i < spec.features.size()) s += " ('" + spec.features[i].name + "')";
+    return s + " = " + std::to_string(v);
+  };
+  for (size_t i = 0; i < e.state.size(); ++i)
+    if (!std::isfinite(e.state[i])) return named("state", i, e.state[i]);
+  for (size_t i = 0; i < e.next_state.size(); ++i)
+    if (!std::isfinite(e.next_state[i])) return named("next_state", i, e.next_state[i]);
+  if (!std::isfinite(e.reward)) return "reward = " + std::to_string(e.reward);
+  return "";
+}
 
 struct ModelStats {
   uint32_t members = 1;
