@@ -29,7 +29,8 @@ class TabularModel final : public tx::Model {
       : spec_(ctx.env()),
         k_(ctx.history_length()),
         known_count_(ctx.params().get<uint32_t>("known_count")),
-        optimistic_(ctx.params().get_bool("optimistic")) {
+        optimistic_(ctx.params().get_bool("optimistic")),
+        instance_(ctx.instance_name().empty() ? "tabular_model" : ctx.instance_name()) {
     try {
       disc_ = tx::Discretizer(spec_.features, ctx.params().get_int_list("nbins"));
     } catch (const tx::InvalidArgument& e) {
@@ -69,6 +70,14 @@ class TabularModel final : public tx::Model {
 
   void update(const std::vector<tx::Experience>& experiences) override {
     const size_t n = spec_.features.size();
+    // A NaN would land in some cell (or average into one) without a word;
+    // it is the environment's fault and is named as such.
+    for (size_t i = 0; i < experiences.size(); ++i) {
+      const std::string bad = tx::non_finite_part(experiences[i], spec_);
+      if (!bad.empty())
+        throw tx::InvalidArgument(instance_ + ": update: experience " + std::to_string(i) + " (from env '" +
+                                  spec_.name + "') has a non-finite " + bad);
+    }
     for (const auto& e : experiences) {
       Cell& cell = table_[key(e.state.data(), e.history.data(), static_cast<uint32_t>(e.history.size()), e.action)];
       ++cell.count;
@@ -158,6 +167,7 @@ class TabularModel final : public tx::Model {
   uint32_t k_;
   uint32_t known_count_;
   bool optimistic_;
+  std::string instance_;
   double optimistic_value_ = 0;
   tx::Discretizer disc_;
   std::unordered_map<uint64_t, Cell> table_;

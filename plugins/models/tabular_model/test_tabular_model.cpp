@@ -70,6 +70,28 @@ struct Model {
   }
 };
 
+// A NaN or inf in what the model learns from is the environment's: the
+// message names the env and the number, and the table is left unchanged.
+TEST(TabularModel, ANonFiniteExperienceIsRefusedNamingItsEnv) {
+  const Model m("{}");
+  auto error = [&](const tx::Experience& x) {
+    try {
+      m.train(x);
+    } catch (const tx::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error(experience(1, 0, NAN, -1, false)).find(
+                "model: update: experience 0 (from env 'small') has a non-finite next_state[0] ('x') = nan"),
+            std::string::npos);
+  EXPECT_NE(error(experience(INFINITY, 0, 1, -1, false)).find("has a non-finite state[0] ('x') = inf"),
+            std::string::npos);
+  EXPECT_NE(error(experience(1, 0, 2, NAN, false)).find("has a non-finite reward = nan"), std::string::npos);
+  double s = 1;
+  EXPECT_EQ(m.ref().stats(&s, nullptr, 0, 0).visits, 0.0) << "nothing was learned";
+}
+
 struct Outcome {
   double p, reward;
   bool terminal;

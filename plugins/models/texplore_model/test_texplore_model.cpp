@@ -77,6 +77,45 @@ TEST_F(ModelTest, UnknownBeforeAnyUpdate) {
   EXPECT_EQ(next[0], -7);  // nothing written for an unknown prediction
 }
 
+// A NaN from the environment used to fail inside a learner ("output of
+// example 0 is not finite"), blaming it; the model names the env instead.
+TEST_F(ModelTest, ANonFiniteExperienceIsBlamedOnTheEnvNotALearner) {
+  REQUIRE_LEARNER("c45_tree");
+  const auto spec = make_spec({{"x", 0, 10, true}, {"y", 0, 10, true}}, 2);
+  tx::Object m = make_model(spec, "{learner: c45_tree}");
+  auto error = [&](const tx::Experience& x) {
+    try {
+      tx::ModelRef(m).update({exp1({1, 1}, {}, 0, {2, 1}), x});
+    } catch (const tx::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error(exp1({1, 1}, {}, 1, {2, NAN})).find(
+                "agent.model: update: experience 1 (from env 'crafted') has a non-finite next_state[1] ('y') = nan"),
+            std::string::npos);
+  EXPECT_NE(error(exp1({1, 1}, {}, 1, {2, 1}, INFINITY)).find("experience 1 (from env 'crafted') has a non-finite "
+                                                                 "reward = inf"),
+            std::string::npos);
+  EXPECT_EQ(error(exp1({1, 1}, {}, 1, {2, NAN})).find("learner"), std::string::npos);
+}
+
+// Predictions are checked where the model reads them (a malformed one fails
+// the trial naming the learner: test/experiments/test_safety.cpp); a real
+// learner's distributions pass those checks.
+TEST_F(ModelTest, WellFormedLearnerPredictionsPassTheChecks) {
+  REQUIRE_LEARNER("c45_tree");
+  const auto spec = make_spec({{"x", 0, 10, true}}, 2);
+  tx::Object m = make_model(spec, "{learner: c45_tree}");
+  tx::ModelRef(m).update({exp1({1}, {}, 0, {2})});
+  // A well-formed forest of one c45 tree passes.
+  std::vector<double> buf;
+  uint32_t count = 0;
+  double s[1] = {1};
+  EXPECT_TRUE(tx::ModelRef(m).distribution(s, nullptr, 0, 0, 1, buf, count));
+  EXPECT_GT(count, 0u);
+}
+
 // Section 4.1: each action adds a constant; trained only in [0, 50]^2 the
 // relative model predicts s + delta in [60, 90]^2. The absolute model cannot.
 // A single C4.5 tree is exact; the book's forest (members drop inputs from

@@ -181,9 +181,13 @@ class TexploreModel final : public tx::Model {
         }
       }
       features_.push_back(ctx.create_learner("learner", in, tx::derive_seed(ctx.seed(), i)));
+      feature_names_.push_back(ctx.params().path_of("learner") + " (feature " + env_.features[i].name + ")");
     }
     reward_ = make_learner(ctx, "reward_learner", base, tx::derive_seed(ctx.seed(), n_));
     terminal_ = make_learner(ctx, "terminal_learner", base, tx::derive_seed(ctx.seed(), n_ + 1));
+    reward_name_ = learner_path(ctx, "reward_learner") + " (reward)";
+    terminal_name_ = learner_path(ctx, "terminal_learner") + " (terminal)";
+    instance_ = ctx.instance_name().empty() ? "texplore_model" : ctx.instance_name();
     seen_.resize(A_);
     seen_keys_.resize(A_);
   }
@@ -191,6 +195,14 @@ class TexploreModel final : public tx::Model {
   // Alg. A.3 UPDATE-MODEL, batched: one update call per learner.
   void update(const std::vector<tx::Experience>& exps) override {
     if (exps.empty()) return;
+    // A NaN would fail deep inside a learner, which would then be blamed;
+    // it came from the environment.
+    for (size_t e = 0; e < exps.size(); ++e) {
+      const std::string bad = tx::non_finite_part(exps[e], env_);
+      if (!bad.empty())
+        throw tx::InvalidArgument(instance_ + ": update: experience " + std::to_string(e) + " (from env '" +
+                                  env_.name + "') has a non-finite " + bad);
+    }
     const uint32_t count = static_cast<uint32_t>(exps.size());
     std::vector<double> base(static_cast<size_t>(count) * width_);
     std::vector<double> rel(static_cast<size_t>(count) * n_);
@@ -219,10 +231,10 @@ class TexploreModel final : public tx::Model {
           std::copy_n(&rel[static_cast<size_t>(e) * n_], i, dst + width_);
         out[e] = rel[static_cast<size_t>(e) * n_ + i];
       }
-      tx::LearnerRef(features_[i]).update(in.data(), out.data(), count);
+      feature_learner(i).update(in.data(), out.data(), count);
     }
-    tx::LearnerRef(reward_).update(base.data(), rewards.data(), count);
-    tx::LearnerRef(terminal_).update(base.data(), terms.data(), count);
+    reward_learner().update(base.data(), rewards.data(), count);
+    terminal_learner().update(base.data(), terms.data(), count);
   }
 
   // Alg. A.3 QUERY-MODEL.
@@ -235,7 +247,7 @@ class TexploreModel final : public tx::Model {
     fill_base(state, history, history_length, action, in.data());
     for (uint32_t i = 0; i < n_; ++i) {
       double v = 0;
-      if (!tx::LearnerRef(features_[i]).sample(in.data(), rng, v)) return false;
+      if (!feature_learner(i).sample(in.data(), rng, v)) return false;
       double next = relative_ ? state[i] + v : v;
       if (clip_) next = std::clamp(next, env_.features[i].min, env_.features[i].max);
       next_buf[i] = next;
@@ -243,16 +255,16 @@ class TexploreModel final : public tx::Model {
       in[width_ + i] = relative_ ? next - state[i] : next;
     }
     double r = 0;
-    if (!tx::LearnerRef(reward_).sample(in.data(), rng, r)) return false;
+    if (!reward_learner().sample(in.data(), rng, r)) return false;
     bool term = false;
     if (threshold_terminal_) {
       thread_local std::vector<tx_outcome> d;
-      tx::LearnerRef(terminal_).predict(in.data(), d);
+      terminal_learner().predict(in.data(), d);
       if (d.empty()) return false;
       term = terminal_probability(d) >= 0.5;
     } else {
       double t = 0;
-      if (!tx::LearnerRef(terminal_).sample(in.data(), rng, t)) return false;
+      if (!terminal_learner().sample(in.data(), rng, t)) return false;
       t = std::clamp(t, 0.0, 1.0);
       term = t >= 1.0 ? true : (t <= 0.0 ? false : rng.bernoulli(t));
     }
@@ -272,9 +284,9 @@ class TexploreModel final : public tx::Model {
     thread_local std::vector<double> means;
     in.resize(width_ + n_);
     fill_base(state, history, history_length, action, in.data());
-    st.members = n_ > 0 ? tx::LearnerRef(features_[0]).members() : tx::LearnerRef(reward_).members();
+    st.members = n_ > 0 ? feature_learner(0).members() : reward_learner().members();
     for (uint32_t i = 0; i < n_; ++i) {
-      const tx::LearnerRef L(features_[i]);
+      const tx::LearnerRef L = feature_learner(i);
       const uint32_t m = L.members();
       if (member.size() < m) member.resize(m);
       means.clear();
@@ -318,7 +330,7 @@ class TexploreModel final : public tx::Model {
     std::vector<Branch> branches{{1.0, {}}}, grown;
     std::vector<tx_outcome> d;
     for (uint32_t i = 0; i < n_; ++i) {
-      const tx::LearnerRef L(features_[i]);
+      const tx::LearnerRef L = feature_learner(i);
       if (!synchronic_) {
         L.predict(in.data(), d);
         if (d.empty()) {
@@ -349,13 +361,13 @@ class TexploreModel final : public tx::Model {
       }
       branches.swap(grown);
     }
-    tx::LearnerRef(reward_).predict(in.data(), d);
+    reward_learner().predict(in.data(), d);
     if (d.empty()) {
       out.clear();
       return true;
     }
     const double r = mean_of(d);
-    tx::LearnerRef(terminal_).predict(in.data(), d);
+    terminal_learner().predict(in.data(), d);
     if (d.empty()) {
       out.clear();
       return true;
@@ -388,6 +400,20 @@ class TexploreModel final : public tx::Model {
     if (n == nullptr || api->type(n) == TX_NODE_NULL) return ctx.create_learner("learner", inputs, seed);
     return ctx.create_learner(key, inputs, seed);
   }
+
+  // The YAML path of the learner chosen by `key` (reward_learner and
+  // terminal_learner fall back to learner when null).
+  static std::string learner_path(const tx::Context& ctx, const std::string& key) {
+    const tx_param_node* n = ctx.params().node(key);
+    const tx_params_api* api = ctx.host().params_api();
+    return ctx.params().path_of(n == nullptr || api->type(n) == TX_NODE_NULL ? "learner" : key);
+  }
+  // Views that name the learner in a malformed prediction's message.
+  tx::LearnerRef feature_learner(uint32_t i) const {
+    return tx::LearnerRef(features_[i], feature_names_[i].c_str());
+  }
+  tx::LearnerRef reward_learner() const { return tx::LearnerRef(reward_, reward_name_.c_str()); }
+  tx::LearnerRef terminal_learner() const { return tx::LearnerRef(terminal_, terminal_name_.c_str()); }
 
   uint32_t input_width(uint32_t feature) const { return width_ + (synchronic_ ? feature : 0); }
 
@@ -441,6 +467,8 @@ class TexploreModel final : public tx::Model {
   uint32_t max_outcomes_ = 4096;
   std::vector<tx::Object> features_;
   tx::Object reward_, terminal_;
+  std::vector<std::string> feature_names_;
+  std::string reward_name_, terminal_name_, instance_;
   std::unordered_map<std::string, uint32_t> visits_;         // exact input -> count
   std::vector<std::vector<double>> seen_;                    // per action: normalised states
   std::vector<std::unordered_set<std::string>> seen_keys_;   // per action: distinct states

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -188,12 +190,20 @@ inline Object Host::create(tx_kind kind, const std::string& name, const tx_creat
 }
 
 // Non-owning typed views. Construct from a tx_object (or an Object).
+//
+// A learner's prediction is checked where it enters: finite values and
+// probabilities in [0, 1] that sum to 1 (within 1e-6), else predict() throws
+// tx::Error naming the learner (`name`, e.g. its YAML path; "learner" when
+// none is given) and the outcome at fault. A NaN probability would otherwise
+// pass every comparison a model or planner makes and spread silently.
 class LearnerRef {
  public:
+  static constexpr double kProbabilitySumTolerance = 1e-6;
+
   LearnerRef() = default;
-  explicit LearnerRef(const tx_object* o)
-      : vt_(static_cast<const tx_learner_vtable*>(o->vtable)), self_(o->instance) {}
-  explicit LearnerRef(const Object& o) : LearnerRef(o.c()) {}
+  explicit LearnerRef(const tx_object* o, const char* name = nullptr)
+      : vt_(static_cast<const tx_learner_vtable*>(o->vtable)), self_(o->instance), name_(name) {}
+  explicit LearnerRef(const Object& o, const char* name = nullptr) : LearnerRef(o.c(), name) {}
 
   void update(const double* inputs, const double* outputs, uint32_t count) const {
     tx_error err;
@@ -210,6 +220,8 @@ class LearnerRef {
     tx_error err;
     uint8_t ok = 0;
     check(vt_->sample(self_, input, rng.c(), &out, &ok, &err), err, "learner sample");
+    if (ok && !std::isfinite(out))
+      throw Error(TX_ERR_INTERNAL, who(nullptr) + " sampled a non-finite value (" + std::to_string(out) + ")");
     return ok != 0;
   }
   uint32_t members() const {
@@ -241,11 +253,39 @@ class LearnerRef {
       }
       check(s, err, "learner predict");
       out.resize(count);
+      check_distribution(member, out);
       return;
     }
   }
+  void check_distribution(const uint32_t* member, const std::vector<tx_outcome>& d) const {
+    auto num = [](double v) {
+      char buf[40];
+      std::snprintf(buf, sizeof(buf), "%.9g", v);
+      return std::string(buf);
+    };
+    double sum = 0;
+    for (size_t i = 0; i < d.size(); ++i) {
+      if (!std::isfinite(d[i].value))
+        malformed(member, "outcome " + std::to_string(i) + " has the value " + num(d[i].value));
+      if (!(d[i].probability >= 0 && d[i].probability <= 1))
+        malformed(member, "outcome " + std::to_string(i) + " has the probability " + num(d[i].probability) +
+                              ", outside [0, 1]");
+      sum += d[i].probability;
+    }
+    if (!d.empty() && std::fabs(sum - 1.0) > kProbabilitySumTolerance)
+      malformed(member, "its probabilities sum to " + num(sum) + ", not 1");
+  }
+  std::string who(const uint32_t* member) const {
+    std::string w = name_ && *name_ ? std::string("learner '") + name_ + "'" : std::string("learner");
+    if (member) w += " (member " + std::to_string(*member) + ")";
+    return w;
+  }
+  [[noreturn]] void malformed(const uint32_t* member, const std::string& what) const {
+    throw Error(TX_ERR_INTERNAL, who(member) + " predicted a malformed distribution: " + what);
+  }
   const tx_learner_vtable* vt_ = nullptr;
   void* self_ = nullptr;
+  const char* name_ = nullptr;  // for messages; outlives the view
 };
 
 class ModelRef {
