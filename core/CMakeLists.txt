@@ -51,6 +51,7 @@ add_library(texplore_lab STATIC
   src/sweep.cpp
   src/progress.cpp
   src/experiment.cpp
+  src/folder_lock.cpp
   src/result_folder.cpp
   src/plot.cpp
   src/summarize.cpp

@@ -188,11 +188,14 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   if (const ParamNode* ex = child(r, "experiment")) {
     allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences", "threshold",
                      "record_visits"});
-    x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, 100000);
-    x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, 100000000);
+    x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, ExperimentLimits::max_trials);
+    x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, ExperimentLimits::max_episodes);
     x.max_steps = get_uint<uint32_t>(*ex, "max_steps", x.max_steps, 0, 100000000);
-    x.seed = get_uint<uint64_t>(*ex, "seed", x.seed, 0, (1LL << 62));
+    x.seed = get_uint<uint64_t>(*ex, "seed", x.seed, 0, static_cast<long long>(ExperimentLimits::max_seed));
     x.output = get_string(*ex, "output", "");
+    // An empty folder name would put the results into '/'.
+    if (const ParamNode* o = child(*ex, "output"); o && x.output.empty())
+      fail(*o, "expected a folder, got an empty string (leave the key out for results/<name>)");
     x.seed_experiences = get_bool(*ex, "seed_experiences", x.seed_experiences);
     if (const ParamNode* t = child(*ex, "threshold"); t && t->type != TX_NODE_NULL)
       x.threshold = get_real(*ex, "threshold", 0, -1e300, 1e300);

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "folder_lock.hpp"
 #include "scheduler.hpp"
 #include "texplore/core/mpi.hpp"
 #include "texplore/core/progress.hpp"
@@ -82,7 +83,10 @@ TrialRecord execute_trial(RunRuntimes& runtimes, uint32_t run, const Config& con
 }
 
 bool interrupted(const Config& config, const TrialResult& r, const std::atomic<bool>* stop) {
-  return !r.failed && stop && stop->load() && r.episodes.size() < config.experiment.episodes;
+  if (r.failed) return false;
+  // The runners mark a trial whose episode the stop flag cut short; a trial
+  // that has fewer episodes than configured cannot be complete either.
+  return r.interrupted || (stop && stop->load() && r.episodes.size() < config.experiment.episodes);
 }
 
 }  // namespace detail
@@ -162,6 +166,81 @@ tx::EnvSpec compose_once(Runtime& rt, const SweepPlan& plan, const SweepRun& run
 
 std::string yaml_node_json(const YAML::Node& n);
 
+const char* kIndexFormat = "texplore-experiment/1";
+
+std::string without_trailing_slashes(std::string dir) {
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir;
+}
+
+// The entries of `dir` other than the lock file, up to `limit` of them.
+std::vector<std::string> folder_entries(const std::string& dir, size_t limit) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && names.size() < limit; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n != detail::FolderLock::kFileName) names.push_back(n);
+  }
+  return names;
+}
+
+// Why `index` is not the index of a texplore experiment ("" when it is).
+// Read before anything is written into its folder.
+std::string index_problem(const std::string& index) {
+  YAML::Node j;
+  try {
+    j = YAML::LoadFile(index);
+  } catch (const YAML::Exception& e) {
+    return "damaged: " + e.msg;
+  }
+  const YAML::Node& c = j;
+  if (!c.IsMap() || !c["format"] || !c["format"].IsScalar())
+    return std::string("not a texplore index (it has no \"format\": \"") + kIndexFormat + "\")";
+  if (c["format"].Scalar() != kIndexFormat)
+    return "not a texplore index this version reads (its format is '" + c["format"].Scalar() + "', expected '" +
+           kIndexFormat + "')";
+  return "";
+}
+
+// A run folder named in an index is the folder itself or one subfolder:
+// a damaged index must not send writes elsewhere.
+bool valid_run_dir(const std::string& rel) {
+  return rel == "." || (!rel.empty() && rel != ".." && rel.find('/') == std::string::npos);
+}
+
+// The `plugins.paths` folders that do not exist: the loader skips them
+// without a word, so a typo would only show as an unknown plugin.
+void warn_missing_plugin_folders(const std::vector<const Config*>& configs,
+                                 const std::function<void(const std::string&)>& warn) {
+  std::vector<std::string> seen;
+  for (const Config* c : configs) {
+    const ParamNode* list = nullptr;
+    if (c->root && c->root->get("plugins")) list = c->root->get("plugins")->get("paths");
+    for (size_t i = 0; i < c->plugin_paths.size(); ++i) {
+      const std::string& dir = c->plugin_paths[i];
+      std::error_code ec;
+      if (fs::is_directory(dir, ec) || std::find(seen.begin(), seen.end(), dir) != seen.end()) continue;
+      seen.push_back(dir);
+      std::string where = c->file;
+      if (list && list->type == TX_NODE_LIST && i < list->items.size()) where = list->items[i]->location;
+      else if (list) where = list->location;
+      warn("texplore: warning: " + where + ": plugins.paths: '" + dir +
+           "' is not a folder; no plugins are loaded from it");
+    }
+  }
+}
+
+std::vector<const Config*> configs_of(const SweepPlan& plan) {
+  std::vector<const Config*> configs;
+  for (const auto& r : plan.runs) configs.push_back(&r.config);
+  return configs;
+}
+
+// Lines on the options' error stream (warnings before the progress display).
+std::function<void(const std::string&)> error_lines(const ExperimentOptions& o) {
+  return [&o](const std::string& s) { *o.err << s << "\n"; };
+}
+
 class Store {
  public:
   std::string root;
@@ -169,8 +248,14 @@ class Store {
   bool is_sweep = false;
   std::vector<RunState> runs;
 
+  std::shared_ptr<detail::FolderLock> lock;
+
   void prepare(const SweepPlan& plan, const ExperimentOptions& o) {
-    root = plan.output;
+    root = without_trailing_slashes(plan.output);
+    if (root.empty())
+      throw tx::Error(TX_ERR_INVALID_ARGUMENT, (plan.file.empty() ? std::string("experiment") : plan.file) +
+                                                   ": the output folder is empty; set experiment.output or "
+                                                   "--output to a folder");
     name = plan.name;
     file = plan.file;
     is_sweep = plan.is_sweep;
@@ -192,22 +277,8 @@ class Store {
       st.config = parse_config(st.resolved, st.dir + "/config.resolved.yaml");
       runs.push_back(std::move(st));
     }
-    // A folder that holds an unfinished experiment is not silently replaced.
+    claim_fresh(o);
     std::error_code ec;
-    if (fs::exists(root + "/index.json", ec)) {
-      FolderState f;
-      bool readable = true;
-      try {
-        f = inspect_experiment(root);
-      } catch (const std::exception&) {
-        readable = false;
-      }
-      if (readable && f.saved < f.trials)
-        throw tx::Error(TX_ERR_STATE, root + ": holds an unfinished experiment (" + std::to_string(f.saved) +
-                                          " of " + std::to_string(f.trials) +
-                                          " trials saved); continue it with 'texplore run --resume " + root +
-                                          "', or remove the folder to start again");
-    }
     for (const auto& st : runs) fs::remove_all(st.dir + "/trials", ec);
     for (const auto& st : runs) {
       write_file_atomic(st.dir + "/config.resolved.yaml", st.resolved);
@@ -217,14 +288,85 @@ class Store {
     write_index();
   }
 
-  void load(const std::string& dir, const std::function<void(const std::string&)>& warn) {
-    root = dir;
-    while (root.size() > 1 && root.back() == '/') root.pop_back();
+  // Takes the folder of a fresh run: creates it, or accepts an empty one or
+  // one holding a finished experiment (which is replaced). Anything else is
+  // refused before it is changed: a folder that is not texplore's (not even
+  // a lock file is put into it), a damaged experiment, an unfinished one,
+  // and one another process owns.
+  void claim_fresh(const ExperimentOptions& o) {
+    const std::string index = root + "/index.json", lock_file = root + "/" + detail::FolderLock::kFileName;
+    std::error_code ec;
+    const bool exists = fs::exists(root, ec);
+    if (exists && !fs::is_directory(root, ec)) throw tx::Error(TX_ERR_STATE, root + ": is not a folder");
+    if (!exists) {
+      fs::create_directories(root, ec);
+      if (ec) throw tx::Error(TX_ERR_STATE, root + ": cannot create folder: " + ec.message());
+    } else if (!fs::exists(lock_file, ec)) {
+      if (!fs::exists(index, ec)) refuse_if_foreign();
+      else if (const std::string problem = index_problem(index); !problem.empty()) refuse_index(index, problem);
+    }
+    lock = detail::FolderLock::acquire(root, error_lines(o));
+    // Under the lock, what the folder holds is settled.
+    if (!fs::exists(index, ec)) {
+      refuse_if_foreign();
+      return;
+    }
+    if (const std::string problem = index_problem(index); !problem.empty()) refuse_index(index, problem);
+    Store old;
+    try {
+      old.load(root, nullptr);
+    } catch (const std::exception& e) {
+      throw tx::Error(TX_ERR_STATE, root + ": holds a damaged experiment, which is not replaced: " + e.what() +
+                                        " (nothing was changed; remove the folder to start again, or choose "
+                                        "another output folder)");
+    }
+    if (old.saved() < old.trials())
+      throw tx::Error(TX_ERR_STATE, root + ": holds an unfinished experiment (" + std::to_string(old.saved()) +
+                                        " of " + std::to_string(old.trials()) +
+                                        " trials saved); continue it with 'texplore run --resume " + root +
+                                        "', or remove the folder to start again");
+  }
+
+  void refuse_if_foreign() const {
+    const std::vector<std::string> entries = folder_entries(root, 4);
+    if (entries.empty()) return;
+    std::string list;
+    for (size_t i = 0; i < entries.size() && i < 3; ++i) list += (i ? ", '" : "'") + entries[i] + "'";
+    if (entries.size() > 3) list += ", ...";
+    throw tx::Error(TX_ERR_STATE, root + ": not a texplore results folder (no index.json; it holds " + list +
+                                      "); nothing was changed: choose another output folder, or empty this one");
+  }
+
+  [[noreturn]] void refuse_index(const std::string& index, const std::string& problem) const {
+    throw tx::Error(TX_ERR_STATE, index + ": " + problem + "; nothing was changed: choose another output folder, "
+                                                        "or remove this one to start again");
+  }
+
+  // Takes the folder of an experiment to continue: it must hold a texplore
+  // index (checked before the lock file is put into it).
+  void claim_for_resume(const std::string& dir, const std::function<void(const std::string&)>& warn) {
+    root = without_trailing_slashes(dir);
+    if (root.empty()) throw tx::Error(TX_ERR_INVALID_ARGUMENT, "--resume expects an experiment folder, got ''");
     const std::string index = root + "/index.json";
     std::error_code ec;
     if (!fs::exists(index, ec))
       throw tx::Error(TX_ERR_NOT_FOUND, root + ": no index.json here: not an experiment folder written by "
                                               "'texplore run' or 'texplore sweep'");
+    if (const std::string problem = index_problem(index); !problem.empty())
+      throw tx::Error(TX_ERR_STATE, index + ": " + problem + "; nothing was changed");
+    lock = detail::FolderLock::acquire(root, warn);
+    load(root, warn);
+  }
+
+  void load(const std::string& dir, const std::function<void(const std::string&)>& warn) {
+    root = without_trailing_slashes(dir);
+    const std::string index = root + "/index.json";
+    std::error_code ec;
+    if (!fs::exists(index, ec))
+      throw tx::Error(TX_ERR_NOT_FOUND, root + ": no index.json here: not an experiment folder written by "
+                                              "'texplore run' or 'texplore sweep'");
+    if (const std::string problem = index_problem(index); !problem.empty())
+      throw tx::Error(TX_ERR_STATE, index + ": " + problem);
     YAML::Node j;
     try {
       j = YAML::LoadFile(index);
@@ -232,13 +374,19 @@ class Store {
       throw tx::Error(TX_ERR_STATE, index + ": unreadable: " + e.msg);
     }
     try {
-      name = j["name"].as<std::string>("");
-      file = j["file"].as<std::string>("");
-      is_sweep = j["sweep"].as<bool>(false);
-      for (const auto& r : j["runs"]) {
+      const YAML::Node& c = j;
+      name = c["name"].as<std::string>("");
+      file = c["file"].as<std::string>("");
+      is_sweep = c["sweep"].as<bool>(false);
+      if (!c["runs"] || !c["runs"].IsSequence() || c["runs"].size() == 0)
+        throw tx::Error(TX_ERR_STATE, index + ": damaged: it lists no runs");
+      for (const auto& r : c["runs"]) {
         RunState st;
         st.name = r["name"].as<std::string>();
         st.rel = r["dir"].as<std::string>();
+        if (!valid_run_dir(st.rel))
+          throw tx::Error(TX_ERR_STATE, index + ": damaged: run '" + st.name + "' has the folder '" + st.rel +
+                                            "', which is not inside the experiment folder");
         st.dir = st.rel == "." ? root : root + "/" + st.rel;
         for (const auto& s : r["settings"])
           st.settings.emplace_back(s["path"].as<std::string>(), s["value"].as<std::string>());
@@ -374,6 +522,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
 
   Progress::Mode mode = o.live ? Progress::Mode::live : Progress::automatic(o.quiet);
   Progress progress(mode, *o.out, *o.err);
+  progress.set_heartbeat(o.heartbeat_seconds);
   std::vector<Progress::RunInfo> infos;
   for (const auto& r : store.runs) {
     Progress::RunInfo info;
@@ -385,6 +534,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   }
 
   ExperimentOutcome out;
+  if (o.keep_folder_lock) out.folder_lock = store.lock;
   out.output = store.root;
   out.runs = store.runs.size();
   out.trials = store.trials();
@@ -506,15 +656,19 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   }
 
   bool remote_done = !distributed;
+  // Often enough for the heartbeat to come on time.
+  const auto wake = std::chrono::milliseconds(
+      distributed ? 5 : std::clamp<long>(std::lround(o.heartbeat_seconds * 1000 / 2), 10, 200));
   while (true) {
     std::deque<Finished> batch;
     {
       std::unique_lock<std::mutex> lock(fm);
-      fcv.wait_for(lock, std::chrono::milliseconds(distributed ? 5 : 200),
+      fcv.wait_for(lock, wake,
                    [&] { return !finished.empty() || threads_alive == 0; });
       batch.swap(finished);
     }
     for (auto& f : batch) save(f.task, f.text, f.result);
+    progress.heartbeat();
     if (distributed && !remote_done) remote_done = detail::mpi_poll(hooks, stop->load());
     std::lock_guard<std::mutex> lock(fm);
     if (threads_alive == 0 && finished.empty() && remote_done) break;
@@ -553,6 +707,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
 }  // namespace
 
 std::vector<RunCheck> check_plan(const SweepPlan& plan, const ExperimentOptions& o) {
+  warn_missing_plugin_folders(configs_of(plan), error_lines(o));
   std::vector<RunCheck> checks;
   for (const auto& run : plan.runs) {
     Runtime rt(runtime_options(o));
@@ -562,6 +717,7 @@ std::vector<RunCheck> check_plan(const SweepPlan& plan, const ExperimentOptions&
 }
 
 ExperimentOutcome run_experiment(const SweepPlan& plan, const ExperimentOptions& o) {
+  warn_missing_plugin_folders(configs_of(plan), error_lines(o));
   Store store;
   store.prepare(plan, o);
   return execute(store, o, 0);
@@ -569,7 +725,10 @@ ExperimentOutcome run_experiment(const SweepPlan& plan, const ExperimentOptions&
 
 ExperimentOutcome resume_experiment(const std::string& dir, const ExperimentOptions& o) {
   Store store;
-  store.load(dir, [&o](const std::string& s) { *o.err << s << "\n"; });
+  store.claim_for_resume(dir, error_lines(o));
+  std::vector<const Config*> configs;
+  for (const auto& r : store.runs) configs.push_back(&r.config);
+  warn_missing_plugin_folders(configs, error_lines(o));
   size_t good = 0;
   for (const auto& r : store.runs)
     for (uint32_t t = 0; t < r.config.experiment.trials; ++t) good += r.done(t) ? 1 : 0;

@@ -35,6 +35,14 @@ struct ArchitectureConfig {
   double planning_slice = 0.002;      // rtmba: seconds per planning task
 };
 
+// The ranges experiment.trials, episodes and seed accept, in a file and as
+// command-line overrides alike.
+struct ExperimentLimits {
+  static constexpr uint32_t max_trials = 100000;
+  static constexpr uint32_t max_episodes = 100000000;
+  static constexpr uint64_t max_seed = uint64_t(1) << 62;
+};
+
 struct ExperimentConfig {
   uint32_t trials = 1;
   uint32_t episodes = 10;

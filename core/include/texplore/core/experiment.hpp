@@ -15,6 +15,7 @@
 #include <atomic>
 #include <cstddef>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct ExperimentOptions {
   // Set by a signal handler to stop; the engine also sets it on a fatal
   // error (e.g. a full disk) so every trial stops.
   std::atomic<bool>* stop = nullptr;
+  // Quiet and plain progress: a heartbeat line after this many seconds
+  // without one (trials done and running, the running ones' episodes).
+  double heartbeat_seconds = 30;
+  // The outcome keeps the output folder's lock (released when it and its
+  // copies are gone), e.g. so that `reproduce` plots under it; by default
+  // the lock ends when the run returns.
+  bool keep_folder_lock = false;
   std::ostream* out = &std::cout;
   std::ostream* err = &std::cerr;
 };
@@ -43,6 +51,9 @@ struct ExperimentOutcome {
   size_t failed = 0;     // of those, failed
   size_t ran = 0;        // finished in this invocation
   bool interrupted = false;
+  // With ExperimentOptions::keep_folder_lock: the output folder's lock (see
+  // "Output folders" below), held as long as this outcome or a copy lives.
+  std::shared_ptr<const void> folder_lock;
   // 0 done, 3 some trials failed, 130 interrupted.
   int exit_code() const { return interrupted ? 130 : failed ? 3 : 0; }
 };
@@ -59,12 +70,22 @@ struct RunCheck {
 // entry per run of the plan, in its order.
 std::vector<RunCheck> check_plan(const SweepPlan& plan, const ExperimentOptions& options);
 
-// Runs a planned experiment into plan.output. Refuses a folder that holds an
-// unfinished experiment (resume it instead).
+// Output folders. One process owns a folder: run_experiment() and
+// resume_experiment() hold an advisory lock on DIR/.texplore.lock while they
+// run (the kernel drops it if the process dies), and refuse a folder another
+// process holds, naming its pid. A folder that is not a texplore results
+// folder, or whose experiment is damaged, is never deleted or overwritten:
+// both refuse it with tx::Error naming the path and what it holds.
+
+// Runs a planned experiment into plan.output, which must not exist, be
+// empty, or hold a finished experiment (it is replaced). Refuses a folder
+// that holds an unfinished experiment (resume it instead), a damaged one,
+// and one that is not texplore's; an empty plan.output is an error.
 ExperimentOutcome run_experiment(const SweepPlan& plan, const ExperimentOptions& options);
 
 // Continues the experiment in `dir`: runs only the trials without a saved,
-// successful trial file (failed trials are tried again).
+// successful trial file (failed trials are tried again). Refuses a folder
+// whose index.json is not a texplore index, or is damaged.
 ExperimentOutcome resume_experiment(const std::string& dir, const ExperimentOptions& options);
 
 // How many trials `dir` holds and how many are saved (for messages, tests).
