@@ -39,7 +39,7 @@ Progress::Mode Progress::automatic(bool quiet) {
 }
 
 Progress::Progress(Mode mode, std::ostream& out, std::ostream& err) : mode_(mode), out_(out), err_(err) {
-  start_ = last_draw_ = std::chrono::steady_clock::now();
+  start_ = last_draw_ = last_line_ = std::chrono::steady_clock::now();
 }
 
 Progress::~Progress() {
@@ -59,13 +59,15 @@ void Progress::begin(const std::vector<RunInfo>& runs) {
     episodes_total_ += static_cast<uint64_t>(r.trials) * r.episodes;
   }
   episodes_at_start_ = 0;
-  start_ = std::chrono::steady_clock::now();
+  start_ = last_line_ = std::chrono::steady_clock::now();
+  running_trials_.clear();
   draw_locked(true);
 }
 
-void Progress::trial_started(size_t, uint32_t) {
+void Progress::trial_started(size_t run, uint32_t trial) {
   std::lock_guard<std::mutex> lock(m_);
   ++running_;
+  running_trials_[{run, trial}] = Running{0, std::chrono::steady_clock::now()};
   draw_locked(false);
 }
 
@@ -73,6 +75,8 @@ void Progress::episode(size_t run, const EpisodeRecord& r) {
   std::lock_guard<std::mutex> lock(m_);
   ++episodes_done_;
   latest_run_ = run;
+  auto running = running_trials_.find({run, r.trial});
+  if (running != running_trials_.end()) running->second = Running{r.episode + 1, std::chrono::steady_clock::now()};
   if (run < last_return_.size()) {
     auto& v = last_return_[run];
     if (r.trial >= v.size()) v.resize(r.trial + 1, std::numeric_limits<double>::quiet_NaN());
@@ -86,6 +90,7 @@ void Progress::episode(size_t run, const EpisodeRecord& r) {
        << info.episodes << ": return " << r.episode_return << ", steps " << r.steps << ", rollouts " << r.rollouts
        << ", act p99 " << std::setprecision(3) << r.latency_p99_us << " us\n";
     out_ << os.str() << std::flush;
+    printed_locked();
   }
   draw_locked(false);
 }
@@ -93,6 +98,7 @@ void Progress::episode(size_t run, const EpisodeRecord& r) {
 void Progress::trial_finished(size_t run, const TrialResult& r, bool interrupted) {
   std::lock_guard<std::mutex> lock(m_);
   if (running_) --running_;
+  running_trials_.erase({run, r.trial});
   if (run >= runs_.size()) return;
   const RunInfo& info = runs_[run];
   const uint32_t missing = r.episodes.size() < info.episodes ? info.episodes - static_cast<uint32_t>(r.episodes.size()) : 0;
@@ -110,6 +116,7 @@ void Progress::trial_finished(size_t run, const TrialResult& r, bool interrupted
     err_ << "texplore: " << prefix << "trial " << r.trial + 1 << " failed after " << r.episodes.size()
          << " episodes: " << r.error << "\n"
          << std::flush;
+    printed_locked();
   } else {
     double sum = 0;
     for (const auto& e : r.episodes) sum += e.episode_return;
@@ -117,6 +124,7 @@ void Progress::trial_finished(size_t run, const TrialResult& r, bool interrupted
          << r.episodes.size() << " episodes, mean return "
          << (r.episodes.empty() ? 0.0 : sum / static_cast<double>(r.episodes.size())) << "\n"
          << std::flush;
+    printed_locked();
   }
   draw_locked(true);
 }
@@ -126,6 +134,7 @@ void Progress::note(const std::string& line) {
   if (mode_ == Mode::silent) return;
   clear_locked();
   out_ << line << "\n" << std::flush;
+  printed_locked();
   draw_locked(true);
 }
 
@@ -133,7 +142,55 @@ void Progress::warn(const std::string& line) {
   std::lock_guard<std::mutex> lock(m_);
   clear_locked();
   err_ << line << "\n" << std::flush;
+  printed_locked();
   draw_locked(true);
+}
+
+void Progress::set_heartbeat(double seconds) {
+  std::lock_guard<std::mutex> lock(m_);
+  if (seconds > 0) heartbeat_ = std::chrono::duration<double>(seconds);
+}
+
+void Progress::heartbeat() {
+  std::lock_guard<std::mutex> lock(m_);
+  if (mode_ != Mode::quiet && mode_ != Mode::plain) return;
+  if (std::chrono::steady_clock::now() - last_line_ < heartbeat_) return;
+  out_ << heartbeat_locked() << "\n" << std::flush;
+  printed_locked();
+}
+
+std::string Progress::heartbeat_line() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return heartbeat_locked();
+}
+
+std::string Progress::heartbeat_locked() const {
+  const auto now = std::chrono::steady_clock::now();
+  uint32_t trials = 0, done = 0;
+  for (size_t i = 0; i < runs_.size(); ++i) {
+    trials += runs_[i].trials;
+    done += done_[i];
+  }
+  std::ostringstream os;
+  os << "texplore: running for " << format_duration(std::chrono::duration<double>(now - start_).count())
+     << ": trials " << done << "/" << trials << " done, " << running_trials_.size() << " running";
+  // The episode each running trial is in, and for how long: a trial whose
+  // episode time only grows is stuck, not slow.
+  size_t shown = 0;
+  for (const auto& [key, r] : running_trials_) {
+    if (shown == 8) {
+      os << ", ...";
+      break;
+    }
+    os << (shown++ ? ", " : " (");
+    if (runs_.size() > 1 && key.first < runs_.size()) os << "[" << runs_[key.first].name << "] ";
+    os << "trial " << key.second + 1 << " in episode " << r.episodes + 1;
+    if (key.first < runs_.size()) os << "/" << runs_[key.first].episodes;
+    os << " for " << format_duration(std::chrono::duration<double>(now - r.since).count());
+  }
+  if (shown) os << ")";
+  os << " | episodes " << episodes_done_ << "/" << episodes_total_;
+  return os.str();
 }
 
 void Progress::end() {
