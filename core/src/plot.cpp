@@ -36,15 +36,21 @@ struct Curve {
   std::vector<size_t> n;
 };
 
+// A failed trial's episodes stop part way: averaged in, they would bias the
+// curves from the episode it stopped at on (as in summary.json).
+bool averaged(const TrialRecord& t) { return !t.result.failed && !t.result.interrupted; }
+
 Curve curves(const ResultRun& run, uint32_t window) {
   Curve c;
   size_t episodes = 0;
-  for (const auto& t : run.trials) episodes = std::max(episodes, t.result.episodes.size());
+  for (const auto& t : run.trials)
+    if (averaged(t)) episodes = std::max(episodes, t.result.episodes.size());
   const size_t w = std::max<uint32_t>(1, window);
   std::vector<double> wsum(run.trials.size(), 0), csum(run.trials.size(), 0);
   for (size_t e = 0; e < episodes; ++e) {
     std::vector<double> v, cv;
     for (size_t i = 0; i < run.trials.size(); ++i) {
+      if (!averaged(run.trials[i])) continue;
       const auto& eps = run.trials[i].result.episodes;
       if (e >= eps.size()) continue;
       wsum[i] += eps[e].episode_return;
@@ -143,11 +149,18 @@ void run_gnuplot(const std::string& gnuplot, const std::string& dir, const std::
                                           "'): install it (apt-get install gnuplot-nox, as tools/install-deps.sh "
                                           "does); the data and scripts are in " + dir);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string first;
+    // The program, how it ended and the last thing it said: a reason even
+    // when it printed nothing (e.g. --gnuplot /bin/false).
+    std::string last;
     std::ifstream in(log);
     for (std::string l; std::getline(in, l);)
-      if (l.find_first_not_of(" \t^") != std::string::npos) first = l;
-    throw tx::Error(TX_ERR_STATE, "gnuplot failed on " + dir + "/" + script + ": " + first + " (see " + log + ")");
+      if (l.find_first_not_of(" \t^") != std::string::npos) last = l;
+    const std::string how = WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                            : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+                                                        strsignal(WTERMSIG(status)) + ")"
+                                                  : "ended abnormally";
+    throw tx::Error(TX_ERR_STATE, "gnuplot failed on " + dir + "/" + script + ": '" + gnuplot + "' " + how +
+                                      (last.empty() ? " and printed nothing" : ": " + last) + " (see " + log + ")");
   }
 }
 
@@ -196,7 +209,10 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
     char name[64];
     std::snprintf(name, sizeof(name), "data/run-%02zu.dat", i);
     std::ostringstream os;
-    os << "# run " << runs[i].name << ": " << runs[i].trials.size() << " trials, " << window
+    size_t left_out = 0;
+    for (const auto& t : runs[i].trials) left_out += averaged(t) ? 0 : 1;
+    os << "# run " << runs[i].name << ": " << runs[i].trials.size() << " trials"
+       << (left_out ? " (" + std::to_string(left_out) + " failed, left out)" : "") << ", " << window
        << "-episode sliding window\n# episode mean ci_low ci_high cumulative_mean cumulative_low cumulative_high n\n";
     char buf[256];
     for (size_t e = 0; e < c.mean.size(); ++e) {
@@ -357,7 +373,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
     std::vector<TrialResult> results;
     size_t failed = 0, episodes = 0;
     for (const auto& t : r.trials) {
-      results.push_back(t.result);
+      if (averaged(t)) results.push_back(t.result);
       failed += t.result.failed ? 1 : 0;
       episodes = std::max(episodes, t.result.episodes.size());
     }
@@ -384,7 +400,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
     std::snprintf(buf, sizeof(buf),
                   "<tr><td>%s</td><td>%zu</td><td>%zu</td><td>%zu</td><td>%.4g</td><td>%.4g</td><td>%.5g &plusmn; "
                   "%.3g</td></tr>\n",
-                  html(r.name).c_str(), results.size(), failed, episodes, f10.mean, l10.mean, c.mean, c.half_width);
+                  html(r.name).c_str(), r.trials.size(), failed, episodes, f10.mean, l10.mean, c.mean, c.half_width);
     h << buf;
   }
   h << "</table>\n";

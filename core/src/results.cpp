@@ -113,20 +113,26 @@ std::string episode_csv_row(const EpisodeRecord& r) {
   return os.str();
 }
 
-std::string summary_json(const Config& config, const std::vector<TrialResult>& trials) {
+std::string summary_json(const Config& config, const std::vector<TrialResult>& all) {
+  // A failed or interrupted trial's episodes are partial: averaged in, they
+  // would bias every mean from the episode it stopped at on.
+  std::vector<TrialResult> trials;
+  for (const auto& t : all)
+    if (!t.failed && !t.interrupted) trials.push_back(t);
   size_t episodes = 0;
   for (const auto& t : trials) episodes = std::max(episodes, t.episodes.size());
   std::ostringstream os;
   os << "{\n  \"name\": " << json_string(config.name) << ",\n  \"config_file\": " << json_string(config.file)
-     << ",\n  \"trials\": " << trials.size() << ",\n  \"episodes\": " << config.experiment.episodes
+     << ",\n  \"trials\": " << all.size() << ",\n  \"episodes\": " << config.experiment.episodes
      << ",\n  \"failed_trials\": [";
   bool first = true;
-  for (const auto& t : trials) {
+  for (const auto& t : all) {
     if (!t.failed) continue;
     os << (first ? "" : ", ") << "{\"trial\": " << t.trial << ", \"error\": " << json_string(t.error) << "}";
     first = false;
   }
-  os << "],\n  \"return_per_episode\": [\n";
+  os << "],\n  \"averaged_trials\": " << trials.size() << ", \"excluded_trials\": " << all.size() - trials.size()
+     << ",\n  \"return_per_episode\": [\n";
   std::vector<double> cumulative(trials.size(), 0.0);
   for (size_t e = 0; e < episodes; ++e) {
     std::vector<double> v, c;

@@ -29,6 +29,8 @@ std::string episode_csv_row(const EpisodeRecord& r);
 // return per episode and of the cumulative return, first/last 10 episodes,
 // and, when experiment.threshold is set, the time (episodes, steps, seconds)
 // each trial took until its plot.window-episode mean return reached it.
+// Failed and interrupted trials are listed and counted ("excluded_trials")
+// but left out of every mean: their episodes stop part way.
 std::string summary_json(const Config& config, const std::vector<TrialResult>& trials);
 
 // JSON text helpers shared by the writers.
