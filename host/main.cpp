@@ -5,8 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <cctype>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -290,10 +293,38 @@ uint64_t option_uint(const Args& a, const std::string& key, uint64_t def) {
   auto it = a.options.find(key);
   if (it == a.options.end()) return def;
   char* end = nullptr;
+  errno = 0;
   const unsigned long long v = std::strtoull(it->second.c_str(), &end, 10);
-  if (!end || *end || it->second.empty() || it->second[0] == '-')
+  const bool starts_with_digit = !it->second.empty() && std::isdigit(static_cast<unsigned char>(it->second[0]));
+  if (!end || *end || !starts_with_digit)
     throw UsageError(key + " expects a non-negative integer, got '" + it->second + "'");
+  if (errno == ERANGE) throw UsageError(key + " is too large: '" + it->second + "'");
   return v;
+}
+
+// An option's value within [min, max]: the range of the YAML key it
+// overrides, so a value is never narrowed (4294967297 trials is not 1).
+uint64_t option_in_range(const Args& a, const std::string& key, uint64_t min, uint64_t max) {
+  const uint64_t v = option_uint(a, key, min);
+  if (a.options.count(key) && (v < min || v > max))
+    throw UsageError(key + " must be between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
+                     a.options.at(key));
+  return v;
+}
+
+// A folder option must name a folder: an empty one would mean '/'.
+void require_folder(const Args& a, const std::string& key) {
+  if (a.options.count(key) && a.options.at(key).empty()) throw UsageError(key + " expects a folder, got ''");
+}
+
+// The loader skips a search folder that does not exist without a word; a
+// mistyped --plugin-path would only show as an unknown plugin later.
+void warn_missing_plugin_paths(const Args& a) {
+  for (const auto& dir : a.plugin_paths) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+      std::cerr << "texplore: warning: --plugin-path '" << dir << "' is not a folder; no plugins are loaded from it\n";
+  }
 }
 
 Runtime::Options runtime_options(const Args& a) {
@@ -389,6 +420,16 @@ ExperimentOptions experiment_options(const Args& a) {
   const uint64_t jobs = option_uint(a, "--jobs", 0);
   if (a.options.count("--jobs") && (jobs == 0 || jobs > 4096)) throw UsageError("--jobs must be between 1 and 4096");
   o.jobs = static_cast<unsigned>(jobs);
+  require_folder(a, "--output");
+  require_folder(a, "--resume");
+  // Tests shorten the quiet mode's heartbeat (default 30 s).
+  if (const char* h = std::getenv("TEXPLORE_HEARTBEAT_SECONDS")) {
+    char* end = nullptr;
+    const double s = std::strtod(h, &end);
+    if (!end || *end || !(s > 0) || s > 1e6)
+      throw UsageError(std::string("TEXPLORE_HEARTBEAT_SECONDS must be a number of seconds > 0, got '") + h + "'");
+    o.heartbeat_seconds = s;
+  }
   o.quiet = a.quiet;
   o.plugin_paths = a.plugin_paths;
   o.stop = &g_stop;
@@ -398,10 +439,10 @@ ExperimentOptions experiment_options(const Args& a) {
 // The plan of FILE with the command line's overrides applied to every run.
 SweepPlan plan_with_overrides(const Args& a, const std::string& file) {
   // Options are checked before the file is read: a usage error is not a bad file.
-  const uint64_t trials = option_uint(a, "--trials", 0), episodes = option_uint(a, "--episodes", 0);
-  const uint64_t seed = option_uint(a, "--seed", 0);
-  if ((a.options.count("--trials") && trials == 0) || (a.options.count("--episodes") && episodes == 0))
-    throw UsageError("--trials and --episodes must be at least 1");
+  const uint64_t trials = option_in_range(a, "--trials", 1, ExperimentLimits::max_trials);
+  const uint64_t episodes = option_in_range(a, "--episodes", 1, ExperimentLimits::max_episodes);
+  const uint64_t seed = option_in_range(a, "--seed", 0, ExperimentLimits::max_seed);
+  require_folder(a, "--output");
   SweepPlan plan = load_sweep(file);
   if (a.options.count("--output")) plan.output = a.options.at("--output");
   for (auto& run : plan.runs) {
@@ -514,6 +555,7 @@ int cmd_reproduce(const Args& a) {
   if (a.positional.size() != 1) throw UsageError("expected one figure (see 'texplore reproduce --list')");
   if (a.options.count("--resume")) throw UsageError("use 'texplore run --resume DIR', then 'texplore plot DIR'");
   ExperimentOptions o = experiment_options(a);
+  o.keep_folder_lock = true;  // no other process writes the folder while it is plotted
   const BookFigure fig = find_book_figure(a.positional[0]);
   const SweepPlan plan = plan_with_overrides(a, fig.file);
   std::cout << "texplore: reproducing " << fig.id << " from " << fig.file << "\n";
@@ -527,6 +569,7 @@ int cmd_reproduce(const Args& a) {
 }
 
 int run_command(const std::string& cmd, const Args& a) {
+  warn_missing_plugin_paths(a);
   if (cmd == "run") return run_or_resume(a);
   if (cmd == "sweep") return cmd_sweep(a);
   if (cmd == "reproduce") return cmd_reproduce(a);
