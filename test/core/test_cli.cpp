@@ -174,6 +174,35 @@ TEST_F(Cli, ParserErrorsAreOneLineNamingTheCommand) {
   }
 }
 
+// Overrides keep the ranges of the keys they override: a value is never
+// narrowed (4294967297 trials used to run 1), and the message names the
+// option, not a file the run would have written.
+TEST_F(Cli, OverridesOutOfRangeAreRefusedNamingTheOption) {
+  const std::string file = write("ok.yaml", experiment("{}"));
+  struct Case {
+    const char* args;
+    const char* expect;
+  };
+  for (const Case& c : {Case{"--trials 4294967297", "--trials must be between 1 and 100000, got 4294967297"},
+                        Case{"--trials 0", "--trials must be between 1 and 100000, got 0"},
+                        Case{"--episodes 100000001", "--episodes must be between 1 and 100000000, got 100000001"},
+                        Case{"--seed 4611686018427387905",
+                             "--seed must be between 0 and 4611686018427387904, got 4611686018427387905"},
+                        Case{"--trials 99999999999999999999999", "--trials is too large: '99999999999999999999999'"},
+                        Case{"--trials +3", "--trials expects a non-negative integer, got '+3'"}}) {
+    for (const char* cmd : {"run ", "sweep "}) {
+      const CliRun r = texplore(cmd + file + " " + c.args);
+      EXPECT_EQ(r.status, 2) << cmd << c.args << ": " << r.output;
+      EXPECT_TRUE(one_line(r.output)) << r.output;
+      EXPECT_NE(r.output.find(c.expect), std::string::npos) << r.output;
+      EXPECT_EQ(r.output.find("config.resolved.yaml"), std::string::npos) << r.output;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  const CliRun top = texplore("run --quiet " + file + " --trials 1 --seed 4611686018427387904");
+  EXPECT_EQ(top.status, 0) << "the limits themselves are accepted: " << top.output;
+}
+
 TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(texplore("").status, 2);
   EXPECT_EQ(texplore("frobnicate").status, 2);

@@ -2,15 +2,18 @@
 // results without the columns that measure real time.
 #pragma once
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace txtest {
@@ -111,6 +114,48 @@ class TempDir : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// Starts texplore in the background; its output goes to `log`.
+inline pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    setenv("TEXPLORE_PLUGIN_PATH", "", 1);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(TEXPLORE_EXE));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(TEXPLORE_EXE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+inline int wait_exit(pid_t pid, int* signal_out = nullptr) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  if (signal_out) *signal_out = WIFSIGNALED(st) ? WTERMSIG(st) : 0;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+inline size_t trial_files(const fs::path& trials) {
+  size_t n = 0;
+  if (!fs::exists(trials)) return 0;
+  for (const auto& e : fs::directory_iterator(trials))
+    if (e.path().extension() == ".csv") ++n;
+  return n;
+}
+
+// Waits (up to two minutes: never a timing assertion) until `n` trials are saved.
+inline bool wait_for_trials(const fs::path& trials, size_t n) {
+  for (int i = 0; i < 2400; ++i) {
+    if (trial_files(trials) >= n) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
 
 inline bool have_program(const std::string& name) {
   return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;

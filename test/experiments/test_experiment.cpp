@@ -291,6 +291,64 @@ TEST(Progress, PlainIsOneLinePerEpisodeQuietOnePerTrial) {
   }
 }
 
+TEST(Progress, HeartbeatSaysWhichTrialsRunAndInWhichEpisode) {
+  std::ostringstream out, err;
+  Progress p(Progress::Mode::quiet, out, err);
+  p.begin({{"a", 3, 10, 0}});
+  p.trial_started(0, 0);
+  p.trial_started(0, 2);
+  EpisodeRecord r;
+  r.trial = 2;
+  r.episode = 4;
+  p.episode(0, r);
+  const std::string line = p.heartbeat_line();
+  EXPECT_EQ(line.rfind("texplore: running for ", 0), 0u) << line;
+  EXPECT_NE(line.find(": trials 0/3 done, 2 running (trial 1 in episode 1/10 for "), std::string::npos) << line;
+  EXPECT_NE(line.find(", trial 3 in episode 6/10 for "), std::string::npos) << line;
+  EXPECT_NE(line.find(") | episodes 1/30"), std::string::npos) << line;
+  EXPECT_EQ(out.str(), "") << "not due yet (30 s by default)";
+  p.set_heartbeat(1e-9);
+  p.heartbeat();
+  EXPECT_NE(out.str().find(": trials 0/3 done, 2 running"), std::string::npos) << out.str();
+
+  std::ostringstream live_out, live_err;
+  Progress live(Progress::Mode::live, live_out, live_err);
+  live.begin({{"a", 1, 1, 0}});
+  live.set_heartbeat(1e-9);
+  const std::string drawn = live_out.str();
+  live.heartbeat();
+  EXPECT_EQ(live_out.str(), drawn) << "the live line already shows the state";
+}
+
+// A failed trial's episodes stop part way: averaged in, they bias every
+// mean from the episode it failed at on.
+TEST(Summary, FailedAndInterruptedTrialsAreCountedButNotAveraged) {
+  const Config c = parse_config("env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n", "c.yaml");
+  auto trial = [](uint32_t id, const std::vector<double>& returns) {
+    TrialResult t;
+    t.trial = id;
+    for (size_t e = 0; e < returns.size(); ++e) {
+      EpisodeRecord r;
+      r.trial = id;
+      r.episode = static_cast<uint32_t>(e);
+      r.episode_return = returns[e];
+      t.episodes.push_back(r);
+    }
+    return t;
+  };
+  TrialResult ok = trial(0, {-1, -3}), failed = trial(1, {-100}), cut = trial(2, {-50});
+  failed.failed = true;
+  failed.error = "boom";
+  cut.interrupted = true;
+  const std::string json = summary_json(c, {ok, failed, cut});
+  EXPECT_NE(json.find("\"trials\": 3,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"failed_trials\": [{\"trial\": 1, \"error\": \"boom\"}]"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"averaged_trials\": 1, \"excluded_trials\": 2"), std::string::npos) << json;
+  EXPECT_NE(json.find("{\"episode\": 0, \"mean\": -1, \"ci95\": 0, \"n\": 1,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"cumulative_return_mean\": -4,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"first10_mean\": -2,"), std::string::npos) << json;
+}
+
 TEST(Progress, Durations) {
   EXPECT_EQ(format_duration(12.4), "12s");
   EXPECT_EQ(format_duration(185), "3m05s");

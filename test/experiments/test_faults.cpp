@@ -33,48 +33,6 @@ std::string flaky(const fs::path& out, const std::string& env_params, int trials
          ", seed: 5, output: " + out.string() + "}\n";
 }
 
-// Starts texplore in the background; its output goes to `log`.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    setenv("TEXPLORE_PLUGIN_PATH", "", 1);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(TEXPLORE_EXE));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(TEXPLORE_EXE, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid, int* signal_out = nullptr) {
-  int st = 0;
-  waitpid(pid, &st, 0);
-  if (signal_out) *signal_out = WIFSIGNALED(st) ? WTERMSIG(st) : 0;
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-size_t trial_files(const fs::path& trials) {
-  size_t n = 0;
-  if (!fs::exists(trials)) return 0;
-  for (const auto& e : fs::directory_iterator(trials))
-    if (e.path().extension() == ".csv") ++n;
-  return n;
-}
-
-// Waits (up to two minutes: never a timing assertion) until `n` trials are saved.
-bool wait_for_trials(const fs::path& trials, size_t n) {
-  for (int i = 0; i < 2400; ++i) {
-    if (trial_files(trials) >= n) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
-}
-
 void expect_every_trial_file_intact(const fs::path& trials) {
   for (const auto& e : fs::directory_iterator(trials)) {
     if (e.path().extension() != ".csv") continue;
