@@ -343,10 +343,20 @@ class Store {
   }
 
   // Takes the folder of an experiment to continue: it must hold a texplore
-  // index (checked before the lock file is put into it).
+  // index, checked before a lock file is put into it. A folder with a lock
+  // file is locked first, so that one another process is still preparing
+  // (no index.json yet) is reported as in use.
   void claim_for_resume(const std::string& dir, const std::function<void(const std::string&)>& warn) {
     root = without_trailing_slashes(dir);
     if (root.empty()) throw tx::Error(TX_ERR_INVALID_ARGUMENT, "--resume expects an experiment folder, got ''");
+    std::error_code ec;
+    if (!fs::exists(root + "/" + detail::FolderLock::kFileName, ec)) require_resumable_index();
+    lock = detail::FolderLock::acquire(root, warn);
+    require_resumable_index();
+    load(root, warn);
+  }
+
+  void require_resumable_index() const {
     const std::string index = root + "/index.json";
     std::error_code ec;
     if (!fs::exists(index, ec))
@@ -354,8 +364,6 @@ class Store {
                                               "'texplore run' or 'texplore sweep'");
     if (const std::string problem = index_problem(index); !problem.empty())
       throw tx::Error(TX_ERR_STATE, index + ": " + problem + "; nothing was changed");
-    lock = detail::FolderLock::acquire(root, warn);
-    load(root, warn);
   }
 
   void load(const std::string& dir, const std::function<void(const std::string&)>& warn) {

@@ -186,12 +186,24 @@ TEST_F(FolderOwner, AHeldLockRefusesRunAndResumeNamingTheOwnersPid) {
   EXPECT_EQ(r.status, 0) << r.output;
 }
 
+// Waits (up to two minutes: never a timing assertion) until another process
+// holds the lock of `dir`.
+bool wait_for_owner(const fs::path& dir) {
+  for (int i = 0; i < 2400; ++i) {
+    if (locked_by_another(dir)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
 TEST_F(FolderOwner, ARunningProcessOwnsItsFolderUntilItDies) {
-  const std::string f = file("e.yaml", flaky(dir_ / "out", "{step_delay_us: 5000}", 4, 8));
+  // The run's env waits in every step while `gate` exists: it runs as long as the test needs.
+  const fs::path gate = dir_ / "gate";
+  write(gate, "");
+  const std::string f = file("e.yaml", flaky(dir_ / "out", "{hold_while: " + gate.string() + "}", 4, 8));
   const pid_t pid = spawn({"run", f, "--plugin-path", TEXPLORE_EXP_FIXTURE_DIR, "--jobs", "1", "--quiet"},
                           dir_ / "log");
-  ASSERT_TRUE(wait_for_trials(dir_ / "out" / "trials", 1)) << read(dir_ / "log");
-  EXPECT_TRUE(locked_by_another(dir_ / "out"));
+  ASSERT_TRUE(wait_for_owner(dir_ / "out")) << read(dir_ / "log");
   const std::string owner = "(pid " + std::to_string(pid) + " on ";
   for (const std::string& cmd : std::vector<std::string>{"run --resume " + (dir_ / "out").string(), "run " + f}) {
     const CliRun r = cli(cmd + " " + kFixtures + " --quiet");
@@ -202,6 +214,7 @@ TEST_F(FolderOwner, ARunningProcessOwnsItsFolderUntilItDies) {
   kill(pid, SIGKILL);
   wait_exit(pid);
   EXPECT_FALSE(locked_by_another(dir_ / "out")) << "the kernel dropped the dead owner's lock";
+  fs::remove(gate);
   const CliRun r = cli("run --resume " + (dir_ / "out").string() + " " + kFixtures + " --quiet");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(trial_files(dir_ / "out" / "trials"), 4u);
