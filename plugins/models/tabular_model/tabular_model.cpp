@@ -36,6 +36,16 @@ class TabularModel final : public tx::Model {
     } catch (const tx::InvalidArgument& e) {
       ctx.params().fail("nbins", e.what());
     }
+    // key() packs cell, history and action into 64 bits; a grid too large
+    // for that would silently merge cells, so it is refused here.
+    const uint64_t na = spec_.actions.size();
+    uint64_t keys = disc_.size();
+    for (uint32_t i = 0; i <= k_ && keys != UINT64_MAX; ++i) {
+      const uint64_t factor = i < k_ ? na + 1 : na;
+      keys = keys > UINT64_MAX / factor ? UINT64_MAX : keys * factor;
+    }
+    if (keys == UINT64_MAX)
+      ctx.params().fail("nbins", "the table's cells x action histories x actions exceed 2^64; use fewer bins or a shorter history");
     const double g = ctx.params().get_real("gamma");
     const double gamma = g > 0 ? g : spec_.discount;
     optimistic_value_ = gamma < 1 ? spec_.reward_max / (1 - gamma) : spec_.reward_max;

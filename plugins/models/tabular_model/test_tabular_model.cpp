@@ -342,9 +342,9 @@ TEST(TabularModel, StatsReportVisitsAndNovelty) {
   EXPECT_EQ(st.novelty, 1.0);
 }
 
-void expect_nbins_refused(const std::string& yaml, const tx::EnvSpec& spec) {
+void expect_nbins_refused(const std::string& yaml, const tx::EnvSpec& spec, uint32_t k = 0) {
   try {
-    Model m(yaml, spec);
+    Model m(yaml, spec, k);
     ADD_FAILURE() << "accepted " << yaml;
   } catch (const tx::Error& e) {
     const std::string what = e.what();
@@ -357,6 +357,13 @@ void expect_nbins_refused(const std::string& yaml, const tx::EnvSpec& spec) {
 TEST(TabularModel, BadNbinsRefused) {
   expect_nbins_refused("{nbins: [2, 2]}", integer_spec());   // one feature
   expect_nbins_refused("{nbins: [0]}", continuous_spec());  // 0 = per integer value only
+}
+
+// 2^32 cells x 3^41 histories x 2 actions do not fit the 64-bit key: refused
+// rather than merging cells; the same grid with a short history is fine.
+TEST(TabularModel, AKeySpaceBeyond64BitsIsRefused) {
+  expect_nbins_refused("{nbins: [4294967295]}", continuous_spec(), 41);
+  EXPECT_NO_THROW(Model("{nbins: [4294967295]}", continuous_spec(), 2));
 }
 
 }  // namespace
