@@ -193,7 +193,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   ExperimentConfig& x = cfg.experiment;
   if (const ParamNode* ex = child(r, "experiment")) {
     allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences", "threshold",
-                     "record_visits"});
+                     "record_visits", "isolate", "call_timeout"});
     x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, ExperimentLimits::max_trials);
     x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, ExperimentLimits::max_episodes);
     x.max_steps = get_uint<uint32_t>(*ex, "max_steps", x.max_steps, 0, 100000000);
@@ -206,7 +206,17 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
     if (const ParamNode* t = child(*ex, "threshold"); t && t->type != TX_NODE_NULL)
       x.threshold = get_real(*ex, "threshold", 0, -1e300, 1e300);
     x.record_visits = get_bool(*ex, "record_visits", x.record_visits);
+    if (const ParamNode* i = child(*ex, "isolate")) {
+      bool on = false;
+      const std::string v = scalar(*i, "true, false or auto");
+      if (v == "auto") x.isolate = Isolation::automatic;
+      else if (tx::parse::boolean(v, on)) x.isolate = on ? Isolation::isolated : Isolation::in_process;
+      else fail(*i, "expected true, false or auto, got '" + v + "'");
+    }
   }
+  x.call_timeout = a.deterministic ? kDeterministicCallTimeout : kRealTimeCallTimeout;
+  if (const ParamNode* ex = child(r, "experiment"))
+    x.call_timeout = get_real(*ex, "call_timeout", x.call_timeout, 0, 1e6);
   if (x.output.empty()) x.output = "results/" + cfg.name;
 
   PlotConfig& pl = cfg.plot;
@@ -458,7 +468,9 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
      << "\n  max_steps: " << x.max_steps << "\n  seed: " << x.seed << "\n  output: " << yaml_string(x.output)
      << "\n  seed_experiences: " << (x.seed_experiences ? "true" : "false")
      << "\n  threshold: " << (std::isnan(x.threshold) ? std::string("null") : exact_real(x.threshold))
-     << "\n  record_visits: " << (x.record_visits ? "true" : "false") << "\n";
+     << "\n  record_visits: " << (x.record_visits ? "true" : "false") << "\n  isolate: "
+     << (x.isolate == Isolation::automatic ? "auto" : x.isolate == Isolation::isolated ? "true" : "false")
+     << "\n  call_timeout: " << exact_real(x.call_timeout) << "\n";
   const auto& p = c.plot;
   os << "plot:\n  window: " << p.window << "\n  title: " << yaml_string(p.title) << "\n  heatmap: {x: "
      << yaml_string(p.heatmap_x) << ", y: " << yaml_string(p.heatmap_y) << ", episodes: " << p.heatmap_episodes

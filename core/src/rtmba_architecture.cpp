@@ -116,6 +116,13 @@ struct Background {
   }
 };
 
+// The planner as SharedModel::replace tells it, watched.
+struct ModelChanged {
+  TrialContext& ctx;
+  uint32_t slot;
+  void model_changed() { ctx.model_changed(slot); }
+};
+
 }  // namespace
 
 void run_rtmba(TrialContext& ctx, TrialResult& result) {
@@ -125,16 +132,21 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   const tx_object* explorer_obj = ctx.agent.explorer.c();
   Background bg(std::move(ctx.agent.model));
 
-  // Alg. A.1 lines 15-19, one batch of experiences.
-  auto learn = [&](const std::vector<tx::Experience>& batch) {
-    auto copy = std::make_shared<tx::Object>(*bg.model.get());  // line 15: tmpModel <- M.COPY
-    tx::ModelRef(*copy).update(batch);                           // line 16
-    bg.model.replace(std::move(copy), ctx.planner);              // lines 18-19: swap in, then UCT-RESET
+  // Alg. A.1 lines 15-19, one batch of experiences, on the thread of `slot`.
+  auto learn = [&](const std::vector<tx::Experience>& batch, uint32_t slot) {
+    std::shared_ptr<tx::Object> copy;
+    {
+      const CallScope w = ctx.watch(slot, PluginCall::model_copy);
+      copy = std::make_shared<tx::Object>(*bg.model.get());  // line 15: tmpModel <- M.COPY
+    }
+    ctx.update_model(tx::ModelRef(*copy), batch, slot);  // line 16
+    ModelChanged reset{ctx, slot};
+    bg.model.replace(std::move(copy), reset);  // lines 18-19: swap in, then UCT-RESET
     bg.model_updates.fetch_add(1);
   };
 
   const auto seeds = ctx.seed_experiences();
-  if (!seeds.empty()) learn(seeds);
+  if (!seeds.empty()) learn(seeds, kActSlot);
 
   std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
   std::vector<uint32_t> h;
@@ -149,8 +161,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.episode = ep;
       const auto t0 = std::chrono::steady_clock::now();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
-      ctx.env.reset(ctx.episode_seed(ep), s.data());
-      ctx.check_reset(s.data(), ep);
+      ctx.reset_env(ep, s.data());
       visits.add(s);
       h.clear();
       latencies.clear();
@@ -160,17 +171,20 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           cut = true;
           break;
         }
+        ctx.at(ep, step);
         auto m = bg.model.get();
-        bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, s.data(), h.data(),
-                                        static_cast<uint32_t>(h.size()), arch.rollouts_per_step, 0, ctx.rng);
+        {
+          const CallScope w = ctx.watch(kActSlot, PluginCall::planner_plan);
+          bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, s.data(), h.data(),
+                                          static_cast<uint32_t>(h.size()), arch.rollouts_per_step, 0, ctx.rng);
+        }
         const auto a0 = std::chrono::steady_clock::now();
         const uint32_t a = ctx.choose(s, h, q);
         latencies.push_back(seconds_since(a0) * 1e6);
-        const tx::StepResult r = ctx.env.step(a, s_next.data());
-        ctx.check_step(r, s_next.data(), ep, step);
+        const tx::StepResult r = ctx.step_env(a, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
-        learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}});
+        learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}}, kActSlot);
         ctx.push_history(h, a);
         s.swap(s_next);
         visits.add(s);
@@ -181,7 +195,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
       }
       if (cut) break;
-      ctx.explorer.episode_end(rec.episode_return);
+      ctx.episode_end(rec.episode_return);
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;
@@ -198,15 +212,14 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   }
 
   // ---- real time -----------------------------------------------------------
-  ctx.env.reset(ctx.episode_seed(0), s.data());
-  ctx.check_reset(s.data(), 0);
+  ctx.reset_env(0, s.data());
   bg.state.set(s, h);
 
   // Model learning thread (Alg. A.1 lines 10-21).
   std::thread model_thread([&] {
     try {
       std::vector<tx::Experience> batch;
-      while (bg.updates.take(batch)) learn(batch);
+      while (bg.updates.take(batch)) learn(batch, kModelSlot);
     } catch (const std::exception& e) {
       bg.fail(std::string("model learning: ") + e.what());
     }
@@ -254,6 +267,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         const auto* b = static_cast<const Background*>(data);
         return b->stop.load(std::memory_order_relaxed) || b->planning.closing() ? 1 : 0;
       };
+      // Each chain has its own slot: its slices run one after the other.
+      const CallScope w = ctx.watch(kFirstPlanningSlot + static_cast<uint32_t>(stream % 1000003),
+                                    PluginCall::planner_plan, slice_ns);
       bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, ps.data(), ph.data(),
                                       static_cast<uint32_t>(ph.size()), 0,
                                       ctx.session.now_ns() + slice_ns, rng, should_stop, &bg);
@@ -284,15 +300,15 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.episode = ep;
       const auto t0 = std::chrono::steady_clock::now();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
-      if (ep > 0) {
-        ctx.env.reset(ctx.episode_seed(ep), s.data());
-        ctx.check_reset(s.data(), ep);
-      }
+      if (ep > 0) ctx.reset_env(ep, s.data());
       visits.add(s);
       h.clear();
       bg.state.set(s, h);
       latencies.clear();
-      if (realtime_env) ctx.env.realtime_start();
+      if (realtime_env) {
+        const CallScope w = ctx.watch(kActSlot, PluginCall::env_realtime_start);
+        ctx.env.realtime_start();
+      }
       auto next = std::chrono::steady_clock::now();
       bool cut = false;  // ended by the stop flag (or a failure): not an episode of the trial
       for (uint32_t step = 0; step < ctx.max_steps; ++step) {
@@ -300,6 +316,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           cut = true;
           break;
         }
+        ctx.at(ep, step);
         const auto a0 = std::chrono::steady_clock::now();
         const uint32_t a = ctx.choose(s, h, q);  // line 29-30
         const double latency_us = seconds_since(a0) * 1e6;
@@ -309,13 +326,18 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         uint32_t taken = a;
         if (realtime_env) {
           // The world advances on its own clock; our action applies at its next tick.
-          ctx.env.realtime_submit(a);
+          {
+            const CallScope w = ctx.watch(kActSlot, PluginCall::env_realtime_submit);
+            ctx.env.realtime_submit(a);
+          }
           const uint64_t before = tick;
           bool ticked = false;
           // A world that stopped its clock answers at once with no tick; a
           // few empty answers in a row end the episode rather than spin.
-          for (int empty = 0; !ticked && empty < 3 && !bg.stop.load(); ++empty)
+          for (int empty = 0; !ticked && empty < 3 && !bg.stop.load(); ++empty) {
+            const CallScope w = ctx.watch(kActSlot, PluginCall::env_realtime_wait, 10 * period_ns);
             ticked = ctx.env.realtime_wait(10 * period_ns, tick, s_next.data(), r, applied);
+          }
           if (!ticked) {
             cut = bg.stop.load();
             break;
@@ -323,9 +345,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           if (tick > before + 1) rec.deadline_misses += tick - before - 1;
           taken = applied;
         } else {
-          r = ctx.env.step(a, s_next.data());  // line 31
+          r = ctx.step_env(a, s_next.data(), ep, step);  // line 31
         }
-        ctx.check_step(r, s_next.data(), ep, step);
+        if (realtime_env) ctx.check_step(r, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
         bg.updates.push(tx::Experience{s, h, taken, s_next, r.reward, r.terminated});  // line 33
@@ -342,11 +364,14 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           std::this_thread::sleep_until(next);
         }
       }
-      if (realtime_env) ctx.env.realtime_stop();
+      if (realtime_env) {
+        const CallScope w = ctx.watch(kActSlot, PluginCall::env_realtime_stop);
+        ctx.env.realtime_stop();
+      }
       if (cut) break;
       // [single]: no slice may be inside plan(), where planners call the
       // explorer's planning_bonus.
-      bg.planning.exclusive([&] { ctx.explorer.episode_end(rec.episode_return); });
+      bg.planning.exclusive([&] { ctx.episode_end(rec.episode_return); });
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;

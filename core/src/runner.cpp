@@ -23,16 +23,23 @@ LatencySummary summarize_latencies(std::vector<double>& v) {
 }
 
 TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
-                      const EpisodeCallback& on_episode, const std::atomic<bool>* stop) {
+                      const EpisodeCallback& on_episode, const std::atomic<bool>* stop,
+                      detail::CallBoard* board) {
   TrialResult result;
   result.trial = trial;
   result.seed = trial_seed(config, trial);
   try {
     const std::unique_ptr<Session> session = runtime.new_session();
     session->use_virtual_clock(config.architecture.deterministic);
-    detail::TrialContext ctx(*session, config, trial, on_episode, stop);
-    if (config.architecture.type == ArchitectureType::rtmba) detail::run_rtmba(ctx, result);
-    else detail::run_sequential(ctx, result);
+    std::unique_ptr<detail::TrialContext> ctx;
+    {
+      const detail::CallScope w(board, detail::kActSlot, detail::PluginCall::create_agent);
+      ctx = std::make_unique<detail::TrialContext>(*session, config, trial, on_episode, stop, board);
+    }
+    if (config.architecture.type == ArchitectureType::rtmba) detail::run_rtmba(*ctx, result);
+    else detail::run_sequential(*ctx, result);
+    const detail::CallScope w(board, detail::kActSlot, detail::PluginCall::destroy_agent);
+    ctx.reset();
   } catch (const std::exception& e) {
     result.failed = true;
     result.error = e.what();

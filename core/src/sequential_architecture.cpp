@@ -16,10 +16,12 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   const tx_object* explorer_obj = ctx.agent.explorer.c();
   const uint64_t step_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
 
+  const uint64_t planning_ns = static_cast<uint64_t>(arch.planning_time * 1e9);
   auto plan_from = [&](const std::vector<double>& s, const std::vector<uint32_t>& h) -> uint64_t {
     uint64_t max_rollouts = 0, deadline = 0;
     if (arch.deterministic) max_rollouts = arch.rollouts_per_step;
-    else deadline = ctx.session.now_ns() + static_cast<uint64_t>(arch.planning_time * 1e9);
+    else deadline = ctx.session.now_ns() + planning_ns;
+    const CallScope w = ctx.watch(kActSlot, PluginCall::planner_plan, arch.deterministic ? 0 : planning_ns);
     return ctx.planner.plan(model_obj, explorer_obj, s.data(), h.data(), static_cast<uint32_t>(h.size()),
                             max_rollouts, deadline, ctx.rng);
   };
@@ -27,8 +29,8 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   uint64_t updates = 0;
   const auto seeds = ctx.seed_experiences();
   if (!seeds.empty()) {
-    model.update(seeds);  // Sec. 4.2: seed transitions initialise the model
-    ctx.planner.model_changed();
+    ctx.update_model(model, seeds, kActSlot);  // Sec. 4.2: seed transitions initialise the model
+    ctx.model_changed(kActSlot);
     ++updates;
   }
 
@@ -42,8 +44,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     rec.trial = ctx.trial;
     rec.episode = ep;
     const auto t0 = std::chrono::steady_clock::now();
-    ctx.env.reset(ctx.episode_seed(ep), s.data());
-    ctx.check_reset(s.data(), ep);
+    ctx.reset_env(ep, s.data());
     visits.add(s);
     h.clear();
     latencies.clear();
@@ -58,16 +59,16 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
         cut = true;
         break;
       }
+      ctx.at(ep, step);
       const auto a0 = std::chrono::steady_clock::now();
       const uint32_t a = ctx.choose(s, h, q);  // Alg. 3.1 line 6
       latencies.push_back(seconds_since(a0) * 1e6);
-      const tx::StepResult r = ctx.env.step(a, s_next.data());  // line 7
-      ctx.check_step(r, s_next.data(), ep, step);
+      const tx::StepResult r = ctx.step_env(a, s_next.data(), ep, step);  // line 7
       rec.episode_return += r.reward;
       ++rec.steps;
       tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
-      model.update({e});  // line 8
-      ctx.planner.model_changed();
+      ctx.update_model(model, {e}, kActSlot);  // line 8
+      ctx.model_changed(kActSlot);
       ++rec.model_updates;
       ctx.push_history(h, a);
       s.swap(s_next);  // line 10
@@ -80,7 +81,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       rec.rollouts += plan_from(s, h);  // line 9
     }
     if (cut) break;
-    ctx.explorer.episode_end(rec.episode_return);
+    ctx.episode_end(rec.episode_return);
     const LatencySummary lat = summarize_latencies(latencies);
     rec.latency_median_us = lat.median_us;
     rec.latency_p99_us = lat.p99_us;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "call_board.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/sdk/rng.hpp"
 
@@ -51,12 +52,13 @@ struct TrialContext {
   double action_rate_hz;
   const EpisodeCallback& on_episode;
   const std::atomic<bool>* stop;
+  CallBoard* board;  // the watchdog's view of the plugin calls (may be null)
 
   TrialContext(Session& s, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
-               const std::atomic<bool>* stop_flag)
+               const std::atomic<bool>* stop_flag, CallBoard* call_board)
       : session(s), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(s, cfg, seed)),
         env(agent.env), explorer(agent.explorer), planner(agent.planner), rng(seed, 5),
-        on_episode(cb), stop(stop_flag) {
+        on_episode(cb), stop(stop_flag), board(call_board) {
     max_steps = cfg.experiment.max_steps ? cfg.experiment.max_steps
                                          : (agent.spec.max_steps ? agent.spec.max_steps : 1000);
     action_rate_hz = cfg.architecture.action_rate_hz > 0 ? cfg.architecture.action_rate_hz
@@ -67,9 +69,21 @@ struct TrialContext {
   bool stopped() const { return stop && stop->load(std::memory_order_relaxed); }
   uint64_t episode_seed(uint32_t episode) const { return tx::derive_seed(seed, 1000 + episode); }
 
+  // Marks a plugin call on the board for the watchdog, from the thread of `slot`.
+  CallScope watch(uint32_t slot, PluginCall call, uint64_t budget_ns = 0) const {
+    return CallScope(board, slot, call, budget_ns);
+  }
+  // Where the act thread is: `step` is 0-based, kAtReset for the reset.
+  void at(uint32_t episode, uint32_t step) const { mark_position(board, episode, step); }
+  static constexpr uint32_t kAtReset = CallBoard::kNowhere;
+
   std::vector<tx::Experience> seed_experiences() const {
     if (!config.experiment.seed_experiences) return {};
-    std::vector<tx::Experience> seeds = env.seed_experiences(agent.spec.num_features());
+    std::vector<tx::Experience> seeds;
+    {
+      const CallScope w = watch(kActSlot, PluginCall::env_seed_experiences);
+      seeds = env.seed_experiences(agent.spec.num_features());
+    }
     for (size_t i = 0; i < seeds.size(); ++i) {
       const std::string bad = tx::non_finite_part(seeds[i], agent.spec);
       if (!bad.empty()) throw env_fault("returned a non-finite seed experience " + std::to_string(i) + ": " + bad);
@@ -87,11 +101,51 @@ struct TrialContext {
     check_observation(obs, episode, step);
   }
 
+  // The env's reset and step, watched and checked.
+  void reset_env(uint32_t episode, double* obs) const {
+    at(episode, kAtReset);
+    {
+      const CallScope w = watch(kActSlot, PluginCall::env_reset);
+      env.reset(episode_seed(episode), obs);
+    }
+    check_reset(obs, episode);
+  }
+  tx::StepResult step_env(uint32_t a, double* obs, uint32_t episode, uint32_t step) const {
+    tx::StepResult r;
+    {
+      const CallScope w = watch(kActSlot, PluginCall::env_step);
+      r = env.step(a, obs);
+    }
+    check_step(r, obs, episode, step);
+    return r;
+  }
+
+  // UCT-RESET, from the thread of `slot`.
+  void model_changed(uint32_t slot) {
+    const CallScope w = watch(slot, PluginCall::planner_model_changed);
+    planner.model_changed();
+  }
+  void update_model(tx::ModelRef model, const std::vector<tx::Experience>& batch, uint32_t slot) const {
+    const CallScope w = watch(slot, PluginCall::model_update);
+    model.update(batch);
+  }
+  void episode_end(double episode_return) {
+    const CallScope w = watch(kActSlot, PluginCall::explorer_episode_end);
+    explorer.episode_end(episode_return);
+  }
+
   // Explorer's choice from the planner's values, range-checked: a bad index is
   // the explorer's bug and must not reach the environment.
   uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, std::vector<double>& q) {
-    planner.action_values(s.data(), h.data(), static_cast<uint32_t>(h.size()), q.data());
-    const uint32_t a = explorer.choose(s.data(), q.data(), agent.spec.num_actions(), rng);
+    {
+      const CallScope w = watch(kActSlot, PluginCall::planner_action_values);
+      planner.action_values(s.data(), h.data(), static_cast<uint32_t>(h.size()), q.data());
+    }
+    uint32_t a = 0;
+    {
+      const CallScope w = watch(kActSlot, PluginCall::explorer_choose);
+      a = explorer.choose(s.data(), q.data(), agent.spec.num_actions(), rng);
+    }
     if (a >= agent.spec.num_actions())
       throw tx::Error(TX_ERR_INVALID_ARGUMENT,
                       config.explorer.location + ": " + config.explorer.path + ": explorer '" +

@@ -43,6 +43,18 @@ struct ExperimentLimits {
   static constexpr uint64_t max_seed = uint64_t(1) << 62;
 };
 
+// Where the trials of a run execute: each in a child process of its own
+// (isolated: a plugin that crashes, exits or hangs ends only its trial), or
+// in the texplore process; automatic isolates a run that uses a plugin from
+// outside the built-in plugin folder.
+enum class Isolation { automatic, isolated, in_process };
+
+// experiment.call_timeout when the file does not set it, in seconds: a
+// real-time run is broken long before a call takes 5 s; in deterministic
+// mode budgets are rollout counts, and only a call that hangs is caught.
+constexpr double kRealTimeCallTimeout = 5;
+constexpr double kDeterministicCallTimeout = 600;
+
 struct ExperimentConfig {
   uint32_t trials = 1;
   uint32_t episodes = 10;
@@ -55,6 +67,11 @@ struct ExperimentConfig {
   double threshold = std::numeric_limits<double>::quiet_NaN();
   // Record the (integer) states each episode visits, for heat maps.
   bool record_visits = false;
+  Isolation isolate = Isolation::automatic;
+  // Seconds one plugin call may take before its trial fails (0: no limit);
+  // a plan() call is given its own time budget on top. Set by build_config
+  // from the architecture when the file does not say.
+  double call_timeout = kDeterministicCallTimeout;
 };
 
 // How `texplore plot` draws a run's figures.

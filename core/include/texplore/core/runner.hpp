@@ -71,13 +71,19 @@ uint64_t trial_seed(const Config& config, uint32_t trial);
 
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
+namespace detail {
+struct CallBoard;
+}
+
 // Runs one trial in a session of its own (its own clock), so trials may run
 // concurrently on one Runtime. Plugin failures during the run are caught and
 // reported in TrialResult::failed/error (the episodes finished so far are
 // kept). `stop` (may be null) ends the trial early between steps, and marks
-// it interrupted.
+// it interrupted. `board` (internal, may be null) receives every plugin call
+// the trial makes, for the per-call watchdog.
 TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
-                      const EpisodeCallback& on_episode, const std::atomic<bool>* stop);
+                      const EpisodeCallback& on_episode, const std::atomic<bool>* stop,
+                      detail::CallBoard* board = nullptr);
 
 // Latency summary helpers.
 struct LatencySummary {
