@@ -45,6 +45,7 @@ install(DIRECTORY include/texplore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # texplore_run: one agent run -- YAML composition, the runner, the sequential
 # architecture and RTMBA (on oneTBB).
 add_library(texplore_run STATIC
+  src/call_board.cpp
   src/config.cpp
   src/compose.cpp
   src/runner.cpp
@@ -68,6 +69,7 @@ add_library(texplore_lab STATIC
   src/summarize.cpp
   src/book.cpp
   src/mpi.cpp
+  src/trial_process.cpp
 )
 target_link_libraries(texplore_lab
   PUBLIC texplore_run

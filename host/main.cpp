@@ -33,6 +33,7 @@
 #include "texplore/core/runtime.hpp"
 #include "texplore/core/summarize.hpp"
 #include "texplore/core/sweep.hpp"
+#include "texplore/core/trial_process.hpp"
 #include "texplore/sdk/error.hpp"
 #include "texplore/sdk/params.hpp"
 
@@ -65,7 +66,7 @@ const char* kMainHelp =
 
 const char* kRunHelp =
     "usage: texplore run FILE.yaml [options]\n"
-    "       texplore run --resume DIR [--jobs N] [--quiet]\n"
+    "       texplore run --resume DIR [--jobs N] [--quiet] [--isolate|--no-isolate]\n"
     "\n"
     "Runs every trial of the experiment, --jobs at a time, each with its own seed\n"
     "stream and its own runtime (in deterministic mode the results equal those of\n"
@@ -80,7 +81,11 @@ const char* kRunHelp =
     "                        return, time to experiment.threshold\n"
     "(for a sweep, the last four are in one subfolder per run).\n"
     "Ctrl-C stops at the next step, keeps every finished trial and prints how to\n"
-    "resume; --resume DIR then runs only the trials not saved yet (and failed ones).\n"
+    "resume; a second Ctrl-C (or SIGTERM) stops at once, even a stuck plugin call.\n"
+    "--resume DIR then runs only the trials not saved yet (and failed ones).\n"
+    "A trial may run in a process of its own (--isolate; the default when a plugin\n"
+    "from outside the built-in folder is used): a plugin that crashes, exits or\n"
+    "hangs then fails only its trial, with the cause in its record.\n"
     "\n"
     "options:\n"
     "  --output DIR        override experiment.output\n"
@@ -92,8 +97,10 @@ const char* kRunHelp =
     "  --plugin-path DIR   also search DIR for plugins (repeatable)\n"
     "  --quiet             one line per trial instead of a live display or one line\n"
     "                      per episode (the display is live on a terminal only)\n"
+    "  --isolate           run each trial in a process of its own (experiment.isolate)\n"
+    "  --no-isolate        run every trial in this process, even with outside plugins\n"
     "exit status: 0 done, 1 bad input or a write failed, 2 usage error,\n"
-    "             3 some trials failed, 130 interrupted\n";
+    "             3 some trials failed (or a stuck call stopped the run), 130 interrupted\n";
 
 const char* kSweepHelp =
     "usage: texplore sweep FILE.yaml [options]     (options as 'texplore run')\n"
@@ -116,6 +123,7 @@ const char* kSweepHelp =
     "the same layout (see docs/experiments.md for a cluster).\n"
     "\n"
     "options: --output --trials --episodes --seed --jobs --resume --plugin-path --quiet\n"
+    "         --isolate --no-isolate\n"
     "  --list   print the runs and their settings, run nothing\n";
 
 const char* kPlotHelp =
@@ -150,6 +158,7 @@ const char* kReproduceHelp =
     "The files' trial counts are scaled down to run in minutes; each says the book's.\n"
     "\n"
     "options: --output --trials --episodes --seed --jobs --plugin-path --quiet\n"
+    "         --isolate --no-isolate\n"
     "  --list   list the figures available\n";
 
 const char* kCheckHelp =
@@ -202,6 +211,7 @@ struct Args {
   std::map<std::string, std::string> options;  // the valued options given (last one wins)
   std::vector<std::string> plugin_paths;
   bool quiet = false, problems = false, list = false, verbose = false;
+  bool isolate = false, no_isolate = false;
 };
 
 struct UsageError : std::runtime_error {
@@ -314,6 +324,8 @@ class CommandLine {
     for (const char* name : {"--trials", "--episodes", "--seed", "--jobs"}) valued(c, name, "N");
     plugin_path(c);
     c->add_flag("-q,--quiet", args_.quiet);
+    c->add_flag("--isolate", args_.isolate);
+    c->add_flag("--no-isolate", args_.no_isolate);
   }
 
   CLI::App app_{"texplore"};
@@ -368,20 +380,52 @@ Runtime::Options runtime_options(const Args& a) {
 }
 
 std::atomic<bool> g_stop{false};
-// First Ctrl-C: stop at the next step and save; a second one quits at once
-// (every file is written atomically, so nothing saved can be damaged).
+std::atomic<bool> g_stop_now{false};
+// The output folder of the running experiment, for the last-resort line.
+char g_folder[4096] = "";
+// A stop at once that the engine has not completed after this long (the
+// main thread itself stuck in a plugin, say) ends the process from the
+// signal handler: the engine needs about one second.
+constexpr unsigned kBackstopSeconds = 3;
+
+void say(const char* text) {
+  ssize_t ignored = ::write(STDERR_FILENO, text, std::strlen(text));
+  (void)ignored;
+}
+
+extern "C" void on_backstop(int) {
+  say("texplore: stopped at once; every finished trial is saved");
+  if (g_folder[0]) {
+    say("; continue with: texplore run --resume ");
+    say(g_folder);
+  }
+  say("\n");
+  ::_exit(130);
+}
+
+// First Ctrl-C: stop after the current step and save what finished. A
+// second one, or SIGTERM, stops at once: trial processes are killed and the
+// engine says what is saved within about a second, even when a plugin call
+// never returns. A third Ctrl-C quits on the spot. Every file is written
+// atomically, so no stop can damage what is saved.
 extern "C" void on_signal(int sig) {
-  if (g_stop.exchange(true)) {
+  const bool first = !g_stop.exchange(true);
+  if (first && sig == SIGINT) {
+    say("\ntexplore: stopping after the current step (Ctrl-C again to stop at once)\n");
+    return;
+  }
+  if (g_stop_now.exchange(true)) {
     std::signal(sig, SIG_DFL);
     std::raise(sig);
     return;
   }
-  const char msg[] = "\ntexplore: stopping after the current step (Ctrl-C again to quit at once)\n";
-  ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof(msg) - 1);
-  (void)ignored;
+  say(sig == SIGTERM ? "\ntexplore: SIGTERM: stopping at once\n" : "\ntexplore: stopping at once\n");
+  ::alarm(kBackstopSeconds);
 }
 
-void install_signal_handlers() {
+void install_signal_handlers(const std::string& folder) {
+  std::snprintf(g_folder, sizeof(g_folder), "%s", folder.size() < sizeof(g_folder) ? folder.c_str() : "");
+  std::signal(SIGALRM, on_backstop);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 }
@@ -467,6 +511,11 @@ ExperimentOptions experiment_options(const Args& a) {
   o.quiet = a.quiet;
   o.plugin_paths = a.plugin_paths;
   o.stop = &g_stop;
+  o.stop_now = &g_stop_now;
+  if (a.isolate && a.no_isolate) throw UsageError("--isolate and --no-isolate exclude each other");
+  if (a.isolate) o.isolation = Isolation::isolated;
+  if (a.no_isolate) o.isolation = Isolation::in_process;
+  o.trial_program = "/proc/self/exe";
   return o;
 }
 
@@ -518,11 +567,11 @@ int run_or_resume(const Args& a) {
     for (const char* k : {"--output", "--trials", "--episodes", "--seed"})
       if (a.options.count(k))
         throw UsageError(std::string(k) + " cannot be changed on --resume (the folder's configuration is used)");
-    install_signal_handlers();
+    install_signal_handlers(a.options.at("--resume"));
     return resume_experiment(a.options.at("--resume"), o).exit_code();
   }
   const SweepPlan plan = plan_from_args(a);
-  install_signal_handlers();
+  install_signal_handlers(plan.output);
   return run_experiment(plan, o).exit_code();
 }
 
@@ -593,9 +642,9 @@ int cmd_reproduce(const Args& a) {
   const BookFigure fig = find_book_figure(a.positional[0]);
   const SweepPlan plan = plan_with_overrides(a, fig.file);
   std::cout << "texplore: reproducing " << fig.id << " from " << fig.file << "\n";
-  install_signal_handlers();
+  install_signal_handlers(plan.output);
   const ExperimentOutcome out = run_experiment(plan, o);
-  if (out.interrupted) return out.exit_code();
+  if (out.interrupted || out.stopped) return out.exit_code();
   mpi::finalize();  // gnuplot is a child process: not under MPI
   plot_experiment(out.output, PlotOptions{});
   std::cout << "report: " << out.output << "/report.html\n";
@@ -774,6 +823,9 @@ int main(int argc, char** argv) {
   // A file-size limit or a full disk must fail a write with a message, not
   // kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A trial process of an isolated run (before MPI: it inherits mpirun's
+  // environment, but is no rank).
+  if (argc >= 2 && std::strcmp(argv[1], kTrialProcessCommand) == 0) return serve_trial_process(argc, argv);
   struct MpiGuard {
     ~MpiGuard() { mpi::finalize(); }
   } mpi_guard;
@@ -794,7 +846,7 @@ int main(int argc, char** argv) {
     } catch (const std::exception&) {
       o.stop = &g_stop;  // rank 0 reports the usage error and cancels
     }
-    install_signal_handlers();
+    install_signal_handlers("");
     return mpi::serve(o);
   }
   try {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "call_board.hpp"
 #include "folder_lock.hpp"
 #include "scheduler.hpp"
 #include "texplore/core/mpi.hpp"
@@ -68,11 +70,16 @@ Runtime& RunRuntimes::get(uint32_t run, const Config& config) {
 
 TrialRecord execute_trial(RunRuntimes& runtimes, uint32_t run, const Config& config, uint32_t trial,
                           const std::atomic<bool>* stop, const EpisodeCallback& on_episode,
-                          const std::string& worker) {
+                          const std::string& worker, CallBoard* board) {
   TrialResult r;
   current_trial = trial;
   try {
-    r = run_trial(runtimes.get(run, config), config, trial, on_episode, stop);
+    Runtime* runtime = nullptr;
+    {
+      const CallScope w(board, kActSlot, PluginCall::load_plugins);
+      runtime = &runtimes.get(run, config);
+    }
+    r = run_trial(*runtime, config, trial, on_episode, stop, board);
   } catch (const std::exception& e) {
     r.trial = trial;
     r.seed = trial_seed(config, trial);
@@ -80,6 +87,25 @@ TrialRecord execute_trial(RunRuntimes& runtimes, uint32_t run, const Config& con
     r.error = e.what();
   }
   return trial_record(r, worker);
+}
+
+TrialRecord run_trial_job(const TrialEnvironment& env, const TrialJob& job, const EpisodeCallback& on_episode,
+                          CallBoard* board) {
+  if (job.isolated) return run_trial_in_child(env, job, on_episode);
+  if (board) reset_board(*board, job.config->experiment.call_timeout);
+  return execute_trial(*env.runtimes, job.run, *job.config, job.trial, env.stop, on_episode, env.worker, board);
+}
+
+std::string trial_ranges(const std::vector<uint32_t>& trials) {
+  std::string out;
+  for (size_t i = 0; i < trials.size();) {
+    size_t j = i;
+    while (j + 1 < trials.size() && trials[j + 1] == trials[j] + 1) ++j;
+    out += (out.empty() ? "" : ", ") + std::to_string(trials[i] + 1);
+    if (j > i) out += "-" + std::to_string(trials[j] + 1);
+    i = j + 1;
+  }
+  return out;
 }
 
 bool interrupted(const Config& config, const TrialResult& r, const std::atomic<bool>* stop) {
@@ -117,7 +143,12 @@ struct RunState {
   std::string rel;  // folder relative to the output folder ("." for a single run)
   std::string dir;  // output/rel
   std::string resolved;
+  std::string origin;  // the name `config` was parsed under (its locations)
   Config config;  // parsed back from `resolved`: what every rank runs
+  // Some object of the run comes from a library outside the built-in
+  // plugin folder (automatic isolation), and whether its trials run isolated.
+  bool outside_plugins = false;
+  bool isolated = false;
   std::vector<std::pair<std::string, std::string>> settings;
   std::string spec_json = "null";
   std::map<uint32_t, TrialRecord> saved;
@@ -162,6 +193,27 @@ tx::EnvSpec compose_once(Runtime& rt, const SweepPlan& plan, const SweepRun& run
     if (!plan.is_sweep) throw;
     throw tx::Error(e.status(), std::string(e.what()) + " (in sweep run '" + run.name + "')");
   }
+}
+
+// Whether an object `rt` created comes from a library outside the built-in
+// plugin folder: code that texplore's tests do not vouch for.
+bool uses_outside_plugins(const Runtime& rt) {
+  std::error_code ec;
+  const fs::path builtin = fs::weakly_canonical(Runtime::builtin_plugin_dir(), ec);
+  for (const auto& r : rt.default_session().creations())
+    if (fs::weakly_canonical(r.file, ec).parent_path() != builtin) return true;
+  return false;
+}
+
+// Where the trials of a run execute (see Isolation). Throws when isolation
+// is asked for but this program cannot start trial processes.
+bool isolated_run(const Config& config, bool outside_plugins, const ExperimentOptions& o) {
+  const Isolation choice = o.isolation != Isolation::automatic ? o.isolation : config.experiment.isolate;
+  if (choice == Isolation::automatic) return outside_plugins && !o.trial_program.empty();
+  if (choice == Isolation::isolated && o.trial_program.empty())
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, config.file + ": experiment.isolate: this program cannot run trials "
+                                                           "in processes of their own (the texplore command can)");
+  return choice == Isolation::isolated;
 }
 
 std::string yaml_node_json(const YAML::Node& n);
@@ -274,7 +326,10 @@ class Store {
                     (plan.is_sweep ? " of the sweep in " + plan.file : " from " + plan.file) + "\n";
       for (const auto& s : run.assignments) st.resolved += "# sweep: " + s.first + " = " + s.second + "\n";
       st.resolved += resolved_config_yaml(out, &rt);
-      st.config = parse_config(st.resolved, st.dir + "/config.resolved.yaml");
+      st.origin = st.dir + "/config.resolved.yaml";
+      st.config = parse_config(st.resolved, st.origin);
+      st.outside_plugins = uses_outside_plugins(rt);
+      st.isolated = isolated_run(st.config, st.outside_plugins, o);
       runs.push_back(std::move(st));
     }
     claim_fresh(o);
@@ -401,6 +456,7 @@ class Store {
         if (r["spec"]) st.spec_json = yaml_node_json(r["spec"]);
         const std::string cfg_file = st.dir + "/config.resolved.yaml";
         st.resolved = read_text_file(cfg_file, "resolved configuration");
+        st.origin = cfg_file;
         st.config = parse_config(st.resolved, cfg_file);
         st.config.experiment.output = st.dir;
         runs.push_back(std::move(st));
@@ -516,6 +572,55 @@ std::string yaml_node_json(const YAML::Node& n) {
   }
 }
 
+// The trials saved so far, for the lines that say what a stop kept:
+// "trials 1-3, 5" for one run; per run ("a: 1-3; b: none") for a sweep.
+std::string saved_trials_text(const Store& store) {
+  auto saved_of = [](const RunState& r) {
+    std::vector<uint32_t> t;
+    for (const auto& kv : r.saved) t.push_back(kv.first);
+    return t;
+  };
+  if (store.runs.size() == 1) {
+    const auto t = saved_of(store.runs[0]);
+    return t.empty() ? "none" : std::string(t.size() == 1 ? "trial " : "trials ") + detail::trial_ranges(t);
+  }
+  constexpr size_t kShown = 4;
+  std::string text;
+  for (size_t i = 0; i < store.runs.size() && i < kShown; ++i) {
+    const auto t = saved_of(store.runs[i]);
+    text += (i ? "; " : "") + store.runs[i].name + ": " + (t.empty() ? "none" : detail::trial_ranges(t));
+  }
+  if (store.runs.size() > kShown) text += "; ... (index.json lists every run)";
+  return text;
+}
+
+// The failed trials, in one line: how many, which, and the first error.
+std::string failed_trials_line(const Store& store, size_t total) {
+  size_t failed = 0;
+  std::string first, which;
+  for (const auto& r : store.runs) {
+    std::vector<uint32_t> t;
+    for (const auto& kv : r.saved) {
+      if (!kv.second.result.failed) continue;
+      t.push_back(kv.first);
+      if (first.empty()) first = kv.second.result.error;
+    }
+    if (t.empty()) continue;
+    failed += t.size();
+    which += (which.empty() ? "" : "; ") + (store.runs.size() > 1 ? r.name + ": " : "") +
+             (t.size() == 1 ? "trial " : "trials ") + detail::trial_ranges(t);
+  }
+  return "texplore: " + std::to_string(failed) + " of " + std::to_string(total) + " trials failed (" + which +
+         "; the first: " + first + "); they are saved as failed, and 'texplore run --resume " + store.root +
+         "' runs only them again";
+}
+
+// How long a stop at once waits for trials to end before it leaves them:
+// far more than a step takes, far less than anyone waits for Ctrl-C.
+constexpr auto kStopAtOnceGrace = std::chrono::milliseconds(1000);
+// How long the other trials get to end when the watchdog stops the run.
+constexpr auto kWatchdogGrace = std::chrono::milliseconds(2000);
+
 // Runs every task: `jobs` trial threads here, and other ranks under MPI.
 ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t already_saved) {
   std::atomic<bool> own_stop{false};
@@ -548,7 +653,11 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   out.trials = store.trials();
 
   bool realtime = false;
-  for (const auto& r : store.runs) realtime = realtime || !r.config.architecture.deterministic;
+  size_t isolated_runs = 0;
+  for (const auto& r : store.runs) {
+    realtime = realtime || !r.config.architecture.deterministic;
+    isolated_runs += r.isolated ? 1 : 0;
+  }
   {
     std::ostringstream os;
     os << "texplore: " << tasks.size() << " trial" << (tasks.size() == 1 ? "" : "s") << " of " << store.runs.size()
@@ -557,6 +666,8 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     const size_t used = std::max<size_t>(1, std::min<size_t>(jobs, tasks.size()));
     os << " on " << used << " thread" << (used == 1 ? "" : "s");
     if (distributed) os << " x " << mpi::size() << " MPI ranks";
+    if (isolated_runs)
+      os << (isolated_runs == store.runs.size() ? ", each trial in a process of its own" : ", some isolated");
     os << " -> " << store.root;
     progress.note(os.str());
     if (realtime && (jobs > 1 || distributed))
@@ -587,25 +698,74 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   const std::string worker = worker_name();
   auto warn = [&progress](const std::string& s) { progress.warn(s); };
   detail::RunRuntimes runtimes(o.plugin_paths, warn);
+  detail::TrialEnvironment env;
+  env.runtimes = &runtimes;
+  env.program = o.trial_program;
+  env.plugin_paths = o.plugin_paths;
+  env.warn = warn;
+  env.stop = stop;
+  env.stop_now = o.stop_now;
+  env.worker = worker;
+
+  // A trial thread as the watchdog sees it: the board of its in-process
+  // trial (an isolated trial's thread watches its process itself) and the
+  // episodes that trial finished, for its record should it get stuck.
+  struct Slot {
+    detail::CallBoard board{};
+    std::mutex m;
+    bool watched = false;  // an in-process trial is running
+    bool exited = false;   // the thread is done
+    detail::Task task;
+    std::vector<EpisodeRecord> episodes;
+  };
+  const unsigned nthreads = static_cast<unsigned>(std::min<size_t>(jobs, tasks.size()));
+  std::vector<std::unique_ptr<Slot>> slots;
+  for (unsigned i = 0; i < nthreads; ++i) slots.push_back(std::make_unique<Slot>());
 
   std::vector<std::thread> threads;
-  const unsigned nthreads = static_cast<unsigned>(std::min<size_t>(jobs, tasks.size()));
   threads_alive = nthreads;
   for (unsigned i = 0; i < nthreads; ++i) {
-    threads.emplace_back([&] {
+    threads.emplace_back([&, i] {
+      Slot& slot = *slots[i];
       detail::Task t;
       while (take(t)) {
         progress.trial_started(t.run, t.trial);
-        const Config& cfg = store.runs[t.run].config;
-        auto on_episode = [&progress, &t](const EpisodeRecord& r) { progress.episode(t.run, r); };
-        TrialRecord rec = detail::execute_trial(runtimes, t.run, cfg, t.trial, stop, on_episode, worker);
+        const RunState& st = store.runs[t.run];
+        detail::TrialJob job;
+        job.run = t.run;
+        job.trial = t.trial;
+        job.config = &st.config;
+        job.resolved = &st.resolved;
+        job.origin = &st.origin;
+        job.isolated = st.isolated;
+        {
+          std::lock_guard<std::mutex> lock(slot.m);
+          slot.task = t;
+          slot.episodes.clear();
+          slot.watched = !job.isolated;
+        }
+        auto on_episode = [&progress, &slot, &t, &job](const EpisodeRecord& r) {
+          progress.episode(t.run, r);
+          if (job.isolated) return;
+          std::lock_guard<std::mutex> lock(slot.m);
+          slot.episodes.push_back(r);
+        };
+        TrialRecord rec = detail::run_trial_job(env, job, on_episode, &slot.board);
+        {
+          std::lock_guard<std::mutex> lock(slot.m);
+          slot.watched = false;
+        }
         Finished f;
         f.task = t;
         f.result = rec.result;
-        if (!detail::interrupted(cfg, rec.result, stop)) f.text = trial_file_text(rec);
+        if (!detail::interrupted(st.config, rec.result, stop)) f.text = trial_file_text(rec);
         std::lock_guard<std::mutex> lock(fm);
         finished.push_back(std::move(f));
         fcv.notify_all();
+      }
+      {
+        std::lock_guard<std::mutex> lock(slot.m);
+        slot.exited = true;
       }
       std::lock_guard<std::mutex> lock(fm);
       --threads_alive;
@@ -615,7 +775,11 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
 
   std::string fatal;
   tx_status fatal_status = TX_ERR_STATE;
+  // Trials the watchdog recorded as failed while their thread was stuck: what
+  // that thread may still bring back is not saved.
+  std::vector<std::pair<uint32_t, uint32_t>> abandoned;
   auto save = [&](const detail::Task& t, const std::string& text, const TrialResult& result) {
+    if (std::find(abandoned.begin(), abandoned.end(), std::make_pair(t.run, t.trial)) != abandoned.end()) return;
     if (text.empty()) {
       progress.trial_finished(t.run, result, true);
       return;
@@ -638,11 +802,13 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   detail::RemoteHooks hooks;
   if (distributed) {
     std::vector<std::string> names, resolved;
+    std::vector<bool> isolated;
     for (const auto& r : store.runs) {
       names.push_back(r.name);
       resolved.push_back(r.resolved);
+      isolated.push_back(r.isolated);
     }
-    detail::mpi_send_plan(names, resolved);
+    detail::mpi_send_plan(names, resolved, isolated);
     hooks.take = take;
     hooks.result = [&](const detail::Task& t, const std::string& text) {
       TrialResult r;
@@ -663,6 +829,65 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     hooks.episode = [&](uint32_t run, const EpisodeRecord& e) { progress.episode(run, e); };
   }
 
+  // Leaves trial threads that did not end in time (stuck in a plugin call,
+  // which nothing can interrupt in this process): says what is saved and
+  // ends the process, since the threads can neither be joined nor outlive
+  // the plugins they run in.
+  auto leave_at_once = [&](int code, const std::string& why) {
+    progress.end();
+    *o.err << "texplore: " << why << ": " << store.saved() << " of " << store.trials() << " trials saved in "
+           << store.root << " (" << saved_trials_text(store) << "); continue with: texplore run --resume "
+           << store.root << "\n";
+    o.out->flush();
+    o.err->flush();
+    std::fflush(nullptr);
+    ::_exit(code);
+  };
+
+  bool watchdog_fired = false;
+  std::string watchdog_line;
+  size_t stuck_slot = 0;
+  std::chrono::steady_clock::time_point watchdog_deadline, hard_deadline;
+  bool hard = false;
+  // The watchdog of in-process trials: a call past experiment.call_timeout
+  // fails its trial, and stops the run (isolated trials are watched by their
+  // own thread, which kills the trial's process instead).
+  auto watch_in_process = [&] {
+    if (watchdog_fired) return;
+    const uint64_t now = detail::steady_now_ns();
+    for (size_t i = 0; i < slots.size(); ++i) {
+      Slot& slot = *slots[i];
+      TrialRecord rec;
+      detail::Task t;
+      {
+        std::lock_guard<std::mutex> lock(slot.m);
+        if (!slot.watched) continue;
+        const detail::ActiveCall late = detail::overdue_call(slot.board, now);
+        if (late.call == detail::PluginCall::none) continue;
+        t = slot.task;
+        const Config& cfg = store.runs[t.run].config;
+        TrialResult r;
+        r.trial = t.trial;
+        r.seed = trial_seed(cfg, t.trial);
+        r.failed = true;
+        r.error = detail::overdue_message(cfg, slot.board, late) +
+                  "; a call cannot be stopped inside the texplore process, so the run stops (with --isolate "
+                  "each trial runs in a process of its own, and only this one fails)";
+        r.episodes = slot.episodes;
+        rec = trial_record(r, worker);
+      }
+      watchdog_fired = true;
+      stuck_slot = i;
+      save(t, trial_file_text(rec), rec.result);
+      abandoned.emplace_back(t.run, t.trial);
+      watchdog_line = std::string("stopped: ") + (store.runs.size() > 1 ? "[" + store.runs[t.run].name + "] " : "") +
+                      "trial " + std::to_string(t.trial + 1) + " is stuck in a plugin call (see above)";
+      stop->store(true);
+      watchdog_deadline = std::chrono::steady_clock::now() + kWatchdogGrace;
+      return;
+    }
+  };
+
   bool remote_done = !distributed;
   // Often enough for the heartbeat to come on time.
   const auto wake = std::chrono::milliseconds(
@@ -677,9 +902,38 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     }
     for (auto& f : batch) save(f.task, f.text, f.result);
     progress.heartbeat();
+    watch_in_process();
     if (distributed && !remote_done) remote_done = detail::mpi_poll(hooks, stop->load());
-    std::lock_guard<std::mutex> lock(fm);
+    const auto now = std::chrono::steady_clock::now();
+    if (!hard && o.stop_now && o.stop_now->load()) {
+      hard = true;
+      stop->store(true);
+      hard_deadline = now + kStopAtOnceGrace;
+    }
+    std::unique_lock<std::mutex> lock(fm);
     if (threads_alive == 0 && finished.empty() && remote_done) break;
+    if (!finished.empty()) continue;
+    lock.unlock();
+    if (hard && now >= hard_deadline) leave_at_once(130, "stopped at once");
+    if (watchdog_fired) {
+      bool others_done = true;
+      for (size_t i = 0; i < slots.size(); ++i) {
+        std::lock_guard<std::mutex> slot_lock(slots[i]->m);
+        others_done = others_done && (i == stuck_slot || slots[i]->exited);
+      }
+      if ((others_done && remote_done) || now >= watchdog_deadline) {
+        std::lock_guard<std::mutex> slot_lock(slots[stuck_slot]->m);
+        if (!slots[stuck_slot]->exited) {
+          std::deque<Finished> rest;
+          {
+            std::lock_guard<std::mutex> flock(fm);
+            rest.swap(finished);
+          }
+          for (auto& f : rest) save(f.task, f.text, f.result);
+          leave_at_once(3, watchdog_line);
+        }
+      }
+    }
   }
   for (auto& th : threads) th.join();
   {
@@ -696,11 +950,19 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     throw tx::Error(fatal_status, fatal + "; " + std::to_string(out.saved) + " of " + std::to_string(out.trials) +
                                       " trials are saved in " + store.root +
                                       "; once fixed, continue with 'texplore run --resume " + store.root + "'");
-  out.interrupted = good < out.trials && stop->load();
   std::ostream& os = *o.out;
+  if (watchdog_fired) {
+    // The stuck call came back within the grace: the run still stopped.
+    out.stopped = true;
+    *o.err << "texplore: " << watchdog_line << ": " << out.saved << " of " << out.trials << " trials saved in "
+           << store.root << " (" << saved_trials_text(store) << "); continue with: texplore run --resume "
+           << store.root << "\n";
+    return out;
+  }
+  out.interrupted = good < out.trials && stop->load();
   if (out.interrupted) {
     *o.err << "texplore: interrupted: " << out.saved << " of " << out.trials << " trials saved in " << store.root
-           << "; continue with: texplore run --resume " << store.root << "\n";
+           << " (" << saved_trials_text(store) << "); continue with: texplore run --resume " << store.root << "\n";
   } else {
     if (store.runs.size() == 1 && store.runs[0].rel == ".")
       os << "results: " << store.root << "/episodes.csv, " << store.root << "/summary.json\n";
@@ -708,6 +970,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
       os << "results: " << store.root << "/index.json (" << store.runs.size() << " runs, " << out.trials
          << " trials" << (out.failed ? ", " + std::to_string(out.failed) + " failed" : "") << "); plot with: texplore plot "
          << store.root << "\n";
+    if (out.failed) *o.err << failed_trials_line(store, out.trials) << "\n";
   }
   return out;
 }
@@ -741,10 +1004,12 @@ ExperimentOutcome resume_experiment(const std::string& dir, const ExperimentOpti
   for (const auto& r : store.runs)
     for (uint32_t t = 0; t < r.config.experiment.trials; ++t) good += r.done(t) ? 1 : 0;
   // Compose every run once, so a plugin that went missing is reported now.
-  for (const auto& r : store.runs) {
+  for (auto& r : store.runs) {
     Runtime rt(runtime_options(o));
     load_config_plugins(rt, r.config);
     Agent agent = compose(rt, r.config, trial_seed(r.config, 0));
+    r.outside_plugins = uses_outside_plugins(rt);
+    r.isolated = isolated_run(r.config, r.outside_plugins, o);
   }
   // Rewrite what derives from the trials (a kill may have come between a
   // trial file and these).

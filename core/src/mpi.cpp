@@ -120,8 +120,9 @@ int serve(const ExperimentOptions& o) {
   std::string plan;
   bcast_text(plan);
   if (plan.empty()) return 1;  // rank 0 failed before it could plan; it says why
-  // The plan: "N\n" then N times "<name length> <text length>\n<name><text>".
-  std::vector<std::string> names, resolved;
+  // The plan: "N\n" then N times "<name length> <text length> <isolated>\n<name><text>".
+  std::vector<std::string> names, resolved, origins;
+  std::vector<bool> isolated;
   std::vector<Config> configs;
   {
     size_t pos = plan.find('\n');
@@ -131,10 +132,12 @@ int serve(const ExperimentOptions& o) {
       const size_t nl = plan.find('\n', pos);
       std::istringstream head(plan.substr(pos, nl - pos));
       size_t a = 0, b = 0;
-      head >> a >> b;
+      int iso = 0;
+      head >> a >> b >> iso;
       pos = nl + 1;
       names.push_back(plan.substr(pos, a));
       resolved.push_back(plan.substr(pos + a, b));
+      isolated.push_back(iso != 0);
       pos += a + b;
     }
   }
@@ -143,8 +146,10 @@ int serve(const ExperimentOptions& o) {
   const std::string worker = "rank " + std::to_string(g_rank) + " of " + std::to_string(g_size) + " on " + hostname();
   int status = 0;
   try {
-    for (size_t i = 0; i < names.size(); ++i)
-      configs.push_back(parse_config(resolved[i], "rank " + std::to_string(g_rank) + ": run " + names[i]));
+    for (size_t i = 0; i < names.size(); ++i) {
+      origins.push_back("rank " + std::to_string(g_rank) + ": run " + names[i]);
+      configs.push_back(parse_config(resolved[i], origins.back()));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "texplore [%s]: error: %s\n", worker.c_str(), e.what());
     status = 1;
@@ -165,9 +170,16 @@ int serve(const ExperimentOptions& o) {
   std::deque<Done> done;
   std::string events;  // PROGRESS lines not sent yet
 
-  detail::RunRuntimes runtimes(o.plugin_paths, [&worker](const std::string& s) {
-    std::fprintf(stderr, "[%s] %s\n", worker.c_str(), s.c_str());
-  });
+  auto warn = [&worker](const std::string& s) { std::fprintf(stderr, "[%s] %s\n", worker.c_str(), s.c_str()); };
+  detail::RunRuntimes runtimes(o.plugin_paths, warn);
+  detail::TrialEnvironment env;
+  env.runtimes = &runtimes;
+  env.program = o.trial_program;
+  env.plugin_paths = o.plugin_paths;
+  env.warn = warn;
+  env.stop = stop;
+  env.stop_now = o.stop_now;
+  env.worker = worker;
   auto thread_main = [&] {
     while (true) {
       detail::Task t;
@@ -187,7 +199,15 @@ int serve(const ExperimentOptions& o) {
         std::lock_guard<std::mutex> lock(m);
         events += line;
       };
-      TrialRecord rec = detail::execute_trial(runtimes, t.run, cfg, t.trial, stop, on_episode, worker);
+      detail::TrialJob job;
+      job.run = t.run;
+      job.trial = t.trial;
+      job.config = &cfg;
+      job.resolved = &resolved[t.run];
+      job.origin = &origins[t.run];
+      job.isolated = isolated[t.run] && !o.trial_program.empty();
+      // Without a board: the in-process watchdog is rank 0's (see docs/experiments.md).
+      TrialRecord rec = detail::run_trial_job(env, job, on_episode, nullptr);
       Done d;
       d.task = t;
       if (!detail::interrupted(cfg, rec.result, stop)) d.text = trial_file_text(rec);
@@ -269,10 +289,12 @@ int serve(const ExperimentOptions& o) {
 }  // namespace mpi
 
 namespace detail {
-void mpi_send_plan(const std::vector<std::string>& names, const std::vector<std::string>& resolved) {
+void mpi_send_plan(const std::vector<std::string>& names, const std::vector<std::string>& resolved,
+                   const std::vector<bool>& isolated) {
   std::string plan = std::to_string(names.size()) + "\n";
   for (size_t i = 0; i < names.size(); ++i)
-    plan += std::to_string(names[i].size()) + " " + std::to_string(resolved[i].size()) + "\n" + names[i] + resolved[i];
+    plan += std::to_string(names[i].size()) + " " + std::to_string(resolved[i].size()) + " " +
+            (isolated[i] ? "1" : "0") + "\n" + names[i] + resolved[i];
   g_plan_settled = true;
   g_byes = 0;
   g_stop_sent = false;
@@ -362,7 +384,7 @@ void cancel() {}
 int serve(const ExperimentOptions&) { return 0; }
 }  // namespace mpi
 namespace detail {
-void mpi_send_plan(const std::vector<std::string>&, const std::vector<std::string>&) {}
+void mpi_send_plan(const std::vector<std::string>&, const std::vector<std::string>&, const std::vector<bool>&) {}
 bool mpi_poll(const RemoteHooks&, bool) { return true; }
 }  // namespace detail
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "texplore/core/config.hpp"
 #include "texplore/core/sweep.hpp"
 #include "texplore/sdk/spec.hpp"
 
@@ -32,6 +33,18 @@ struct ExperimentOptions {
   // Set by a signal handler to stop; the engine also sets it on a fatal
   // error (e.g. a full disk) so every trial stops.
   std::atomic<bool>* stop = nullptr;
+  // Set by a signal handler to stop at once (a second Ctrl-C, SIGTERM):
+  // trial processes are killed, and trials still running in this process
+  // after a second are left: the engine says what is saved and ends the
+  // process (exit status 130) without waiting for them.
+  const std::atomic<bool>* stop_now = nullptr;
+  // Where trials run: `automatic` follows each run's experiment.isolate.
+  Isolation isolation = Isolation::automatic;
+  // The program isolated trials run in: one whose main() hands
+  // kTrialProcessCommand to serve_trial_process() (texplore/core/
+  // trial_process.hpp); the texplore command gives "/proc/self/exe". Empty:
+  // trials cannot be isolated, and automatic isolation keeps them here.
+  std::string trial_program;
   // Quiet and plain progress: a heartbeat line after this many seconds
   // without one (trials done and running, the running ones' episodes).
   double heartbeat_seconds = 30;
@@ -51,11 +64,14 @@ struct ExperimentOutcome {
   size_t failed = 0;     // of those, failed
   size_t ran = 0;        // finished in this invocation
   bool interrupted = false;
+  // The engine stopped the run: a plugin call in this process overran
+  // experiment.call_timeout (its trial is saved as failed).
+  bool stopped = false;
   // With ExperimentOptions::keep_folder_lock: the output folder's lock (see
   // "Output folders" below), held as long as this outcome or a copy lives.
   std::shared_ptr<const void> folder_lock;
-  // 0 done, 3 some trials failed, 130 interrupted.
-  int exit_code() const { return interrupted ? 130 : failed ? 3 : 0; }
+  // 0 done, 3 some trials failed (or a stuck call stopped the run), 130 interrupted.
+  int exit_code() const { return interrupted ? 130 : failed || stopped ? 3 : 0; }
 };
 
 // What composing one run showed: the environment it runs on.
@@ -76,6 +92,12 @@ std::vector<RunCheck> check_plan(const SweepPlan& plan, const ExperimentOptions&
 // process holds, naming its pid. A folder that is not a texplore results
 // folder, or whose experiment is damaged, is never deleted or overwritten:
 // both refuse it with tx::Error naming the path and what it holds.
+
+// Trials in this process that cannot be stopped (a plugin call past
+// experiment.call_timeout, or still running a second after a stop at once)
+// can neither be joined nor outlive their plugins: then run_experiment() and
+// resume_experiment() say what is saved and end the process (_exit, status
+// 3 or 130) instead of returning.
 
 // Runs a planned experiment into plan.output, which must not exist, be
 // empty, or hold a finished experiment (it is replaced). Refuses a folder
