@@ -6,16 +6,20 @@ texplore_add_plugin(nan_env SOURCES fixtures/nan_env.cpp FIXTURE
   OUTPUT_DIRECTORY ${TEXPLORE_EXP_FIXTURE_DIR})
 texplore_add_plugin(bad_learner SOURCES fixtures/bad_learner.cpp FIXTURE
   OUTPUT_DIRECTORY ${TEXPLORE_EXP_FIXTURE_DIR})
+texplore_add_plugin(misbehaving_envs SOURCES fixtures/misbehaving_envs.cpp FIXTURE
+  OUTPUT_DIRECTORY ${TEXPLORE_EXP_FIXTURE_DIR})
 
 find_program(TEXPLORE_MPIRUN NAMES mpirun mpiexec)
 find_program(TEXPLORE_GNUPLOT NAMES gnuplot)
 texplore_add_test(test_experiments
   SOURCES test_sweep.cpp test_experiment.cpp test_faults.cpp test_safety.cpp test_plot.cpp test_summarize.cpp
-          test_mpi.cpp
-  DEPENDS texplore flaky_env nan_env bad_learner LIBRARIES yaml-cpp)  # test_experiment reads index.json
+          test_mpi.cpp test_isolation.cpp
+  DEPENDS texplore flaky_env nan_env bad_learner misbehaving_envs bad_action_explorer slow_model
+  LIBRARIES yaml-cpp)  # test_experiment reads index.json
 target_compile_definitions(test_experiments PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEXPLORE_EXP_FIXTURE_DIR="${TEXPLORE_EXP_FIXTURE_DIR}"
+  TEXPLORE_CORE_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test/core-fixtures"
   TEXPLORE_MPIRUN="$<IF:$<BOOL:${TEXPLORE_MPIRUN}>,${TEXPLORE_MPIRUN},>"
   TEXPLORE_TEST_WITH_MPI=$<BOOL:${TEXPLORE_WITH_MPI}>)
