@@ -89,6 +89,19 @@ TrialRecord execute_trial(RunRuntimes& runtimes, uint32_t run, const Config& con
   return trial_record(r, worker);
 }
 
+TrialEnvironment trial_environment(RunRuntimes& runtimes, const ExperimentOptions& o, const std::atomic<bool>* stop,
+                                   std::function<void(const std::string&)> warn, const std::string& worker) {
+  TrialEnvironment env;
+  env.runtimes = &runtimes;
+  env.program = o.trial_program;
+  env.plugin_paths = o.plugin_paths;
+  env.warn = std::move(warn);
+  env.stop = stop;
+  env.stop_now = o.stop_now;
+  env.worker = worker;
+  return env;
+}
+
 TrialRecord run_trial_job(const TrialEnvironment& env, const TrialJob& job, const EpisodeCallback& on_episode,
                           CallBoard* board) {
   if (job.isolated) return run_trial_in_child(env, job, on_episode);
@@ -698,14 +711,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   const std::string worker = worker_name();
   auto warn = [&progress](const std::string& s) { progress.warn(s); };
   detail::RunRuntimes runtimes(o.plugin_paths, warn);
-  detail::TrialEnvironment env;
-  env.runtimes = &runtimes;
-  env.program = o.trial_program;
-  env.plugin_paths = o.plugin_paths;
-  env.warn = warn;
-  env.stop = stop;
-  env.stop_now = o.stop_now;
-  env.worker = worker;
+  const detail::TrialEnvironment env = detail::trial_environment(runtimes, o, stop, warn, worker);
 
   // A trial thread as the watchdog sees it: the board of its in-process
   // trial (an isolated trial's thread watches its process itself) and the

@@ -172,14 +172,7 @@ int serve(const ExperimentOptions& o) {
 
   auto warn = [&worker](const std::string& s) { std::fprintf(stderr, "[%s] %s\n", worker.c_str(), s.c_str()); };
   detail::RunRuntimes runtimes(o.plugin_paths, warn);
-  detail::TrialEnvironment env;
-  env.runtimes = &runtimes;
-  env.program = o.trial_program;
-  env.plugin_paths = o.plugin_paths;
-  env.warn = warn;
-  env.stop = stop;
-  env.stop_now = o.stop_now;
-  env.worker = worker;
+  const detail::TrialEnvironment env = detail::trial_environment(runtimes, o, stop, warn, worker);
   auto thread_main = [&] {
     while (true) {
       detail::Task t;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "texplore/core/config.hpp"
+#include "texplore/core/experiment.hpp"
 #include "texplore/core/results.hpp"
 #include "texplore/core/runner.hpp"
 
@@ -70,6 +71,10 @@ struct TrialEnvironment {
   const std::atomic<bool>* stop_now = nullptr;   // stop at once: kill trial processes
   std::string worker;
 };
+
+// The environment of the trials a scheduler of `o` runs.
+TrialEnvironment trial_environment(RunRuntimes& runtimes, const ExperimentOptions& o, const std::atomic<bool>* stop,
+                                   std::function<void(const std::string&)> warn, const std::string& worker);
 
 // Runs `job` in this process (its calls on `board`, which the caller
 // watches) or, isolated, in a child process that this call watches itself.
