@@ -840,6 +840,17 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   // ends the process, since the threads can neither be joined nor outlive
   // the plugins they run in.
   auto leave_at_once = [&](int code, const std::string& why) {
+    // Threads that are done are joined, the others let go: nothing is left
+    // that a thread checker would report as leaked.
+    for (size_t i = 0; i < threads.size(); ++i) {
+      bool exited = false;
+      {
+        std::lock_guard<std::mutex> lock(slots[i]->m);
+        exited = slots[i]->exited;
+      }
+      if (exited) threads[i].join();
+      else threads[i].detach();
+    }
     progress.end();
     *o.err << "texplore: " << why << ": " << store.saved() << " of " << store.trials() << " trials saved in "
            << store.root << " (" << saved_trials_text(store) << "); continue with: texplore run --resume "
@@ -922,22 +933,22 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     lock.unlock();
     if (hard && now >= hard_deadline) leave_at_once(130, "stopped at once");
     if (watchdog_fired) {
-      bool others_done = true;
+      // The other trials end after their step; the stuck one may never.
+      bool others_done = true, stuck_done = false;
       for (size_t i = 0; i < slots.size(); ++i) {
         std::lock_guard<std::mutex> slot_lock(slots[i]->m);
-        others_done = others_done && (i == stuck_slot || slots[i]->exited);
+        if (i == stuck_slot) stuck_done = slots[i]->exited;
+        else others_done = others_done && slots[i]->exited;
       }
-      if ((others_done && remote_done) || now >= watchdog_deadline) {
-        std::lock_guard<std::mutex> slot_lock(slots[stuck_slot]->m);
-        if (!slots[stuck_slot]->exited) {
-          std::deque<Finished> rest;
-          {
-            std::lock_guard<std::mutex> flock(fm);
-            rest.swap(finished);
-          }
-          for (auto& f : rest) save(f.task, f.text, f.result);
-          leave_at_once(3, watchdog_line);
+      const bool all_done = others_done && stuck_done;
+      if (!all_done && ((others_done && remote_done) || now >= watchdog_deadline)) {
+        std::deque<Finished> rest;
+        {
+          std::lock_guard<std::mutex> flock(fm);
+          rest.swap(finished);
         }
+        for (auto& f : rest) save(f.task, f.text, f.result);
+        leave_at_once(3, watchdog_line);
       }
     }
   }

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 #include "helpers.hpp"
@@ -26,9 +27,15 @@ namespace {
 
 using namespace txtest;
 
-// The crashes below are meant: no core files from them.
-[[maybe_unused]] const bool kNoCoreFiles = [] {
+// The crashes below are meant: no core files from them, and under a
+// sanitizer the texplore processes this test starts leave SIGSEGV to the
+// kernel (a sanitizer would report it and exit with a status instead).
+[[maybe_unused]] const bool kCrashesAsIs = [] {
   const rlimit none{0, 0};
+  for (const char* name : {"ASAN_OPTIONS", "TSAN_OPTIONS"}) {
+    const char* old = std::getenv(name);
+    setenv(name, (std::string(old ? old : "") + (old && *old ? ":" : "") + "handle_segv=0").c_str(), 1);
+  }
   return setrlimit(RLIMIT_CORE, &none) == 0;
 }();
 
