@@ -245,7 +245,6 @@ void spawn_and_watch(const detail::TrialEnvironment& env, const detail::TrialJob
     if (n <= 0) break;
     sent += static_cast<size_t>(n);
   }
-  Descriptor& report = channel;
 
   FrameReader reader;
   bool eof = false, reaped = false, malformed = false;
@@ -285,10 +284,10 @@ void spawn_and_watch(const detail::TrialEnvironment& env, const detail::TrialJob
   char buf[65536];
   while (!(eof && reaped)) {
     if (!eof) {
-      pollfd p{report.get(), POLLIN, 0};
+      pollfd p{channel.get(), POLLIN, 0};
       const int ready = ::poll(&p, 1, reaped ? 0 : kWatchMs);
       if (ready > 0) {
-        const ssize_t n = ::read(report.get(), buf, sizeof(buf));
+        const ssize_t n = ::read(channel.get(), buf, sizeof(buf));
         if (n > 0) {
           reader.add(buf, static_cast<size_t>(n));
           take_frames();
@@ -297,7 +296,7 @@ void spawn_and_watch(const detail::TrialEnvironment& env, const detail::TrialJob
         }
       } else if (reaped) {
         // Reaped and nothing left to read: a process the plugin started
-        // may still hold the pipe, but this trial's process is gone.
+        // may still hold the socket, but this trial's process is gone.
         eof = true;
       }
     } else {
