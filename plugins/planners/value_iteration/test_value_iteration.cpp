@@ -54,8 +54,10 @@ struct Agent {
   Agent(const tx::EnvSpec& s, const std::string& planner_yaml, const std::string& model_yaml,
         uint32_t k = 0)
       : spec(s) {
-    model = create(TX_KIND_MODEL, "tabular_model", model_yaml, k);
+    // The planner first: its own refusals are under test, and a grid too
+    // large for tabular_model's key is refused by the model as well.
     planner = create(TX_KIND_PLANNER, "value_iteration", planner_yaml, k);
+    model = create(TX_KIND_MODEL, "tabular_model", model_yaml, k);
   }
   tx::Object create(tx_kind kind, const std::string& name, const std::string& yaml, uint32_t k) const {
     texplore::CreateRequest req;
