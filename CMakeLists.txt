@@ -27,6 +27,7 @@ if(TEXPLORE_SANITIZE)
   add_link_options(-fsanitize=${TEXPLORE_SANITIZE})
 endif()
 include(cmake/TexploreFuzz.cmake)
+include(cmake/TexploreRos.cmake)
 
 # The build tree mirrors the install tree: bin/texplore finds its built-in
 # plugins in ../lib/texplore/plugins in both.

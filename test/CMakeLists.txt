@@ -8,6 +8,9 @@ add_subdirectory(abi)
 add_subdirectory(conformance)
 add_subdirectory(experiments)
 add_subdirectory(reliability)
+if(TEXPLORE_ROS_ENABLED)
+  add_subdirectory(ros)
+endif()
 
 # In-tree plugins are built exactly as a third party's: their sources include
 # only sdk/ headers (tests in plugin folders may use the core runtime).

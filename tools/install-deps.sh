@@ -14,6 +14,10 @@ packages=(
   openmpi-bin libopenmpi-dev # OpenMPI 4.1: texplore sweep over many machines (optional)
   gnuplot-nox               # gnuplot 5.4: texplore plot (PNG/SVG learning curves)
   clang libclang-rt-14-dev  # clang 14 and its libFuzzer/sanitizer runtimes: fuzz/ (tools/test.sh)
+  libroscpp-dev             # ROS 1 roscpp 1.15 (Noetic): ros_env, texplore ros-serve (-DTEXPLORE_WITH_ROS=ON)
+  python3-rosmaster         # rosmaster: the ROS master the ROS tests start on a free port
+  python3-genmsg python3-genpy # ROS's message tools: test_rl_msgs checks rl_msgs' MD5 sums and bytes against them
+  python3-rostopic          # rostopic echo/pub (docs/ros.md)
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

@@ -13,7 +13,7 @@ sanitizers=1
 step() { echo; echo "=== $* ($(date +%T))"; }
 
 step "build (Release, -Werror)"
-cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DTEXPLORE_WERROR=ON >/dev/null
+cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DTEXPLORE_WERROR=ON -DTEXPLORE_WITH_ROS=ON >/dev/null
 cmake --build build-ci -j"$jobs"
 step "tests"
 ctest --test-dir build-ci --output-on-failure -j"$jobs" --timeout 600

@@ -1,0 +1,9 @@
+float32 num_actions
+float32 num_states
+float32[] min_state_range
+float32[] max_state_range
+float32 max_reward
+float32 reward_range
+bool stochastic
+bool episodic
+string title

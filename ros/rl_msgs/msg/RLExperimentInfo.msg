@@ -1,0 +1,3 @@
+int32 episode_number
+float32 episode_reward
+int32 number_actions

@@ -1,0 +1,3 @@
+float32[] state
+float32 reward
+bool terminal
