@@ -28,6 +28,18 @@ const std::map<std::string, std::string>& required_params() {
   return table;
 }
 
+// Plugins whose objects stand for something outside the process, which the
+// suites (copies, seeded determinism) cannot apply to; each says why.
+const std::map<std::string, std::string>& remote_plugins() {
+  static const std::map<std::string, std::string> table{
+      // Built with TEXPLORE_WITH_ROS: needs a ROS master and an environment
+      // node, cannot be copied and starts where the remote side says;
+      // test/ros runs it against `texplore ros-serve`.
+      {"ros_env", "a remote environment over ROS"},
+  };
+  return table;
+}
+
 bool in_builtin_folder(const texplore::PluginInfo& p) {
   std::error_code ec;
   const fs::path dir = fs::weakly_canonical(texplore::Runtime::builtin_plugin_dir(), ec);
@@ -37,7 +49,7 @@ bool in_builtin_folder(const texplore::PluginInfo& p) {
 std::vector<texplore::PluginInfo> builtin_plugins() {
   std::vector<texplore::PluginInfo> out;
   for (const auto& p : tc::runtime().plugins())
-    if (in_builtin_folder(p)) out.push_back(p);
+    if (in_builtin_folder(p) && !remote_plugins().count(p.name)) out.push_back(p);
   return out;
 }
 
