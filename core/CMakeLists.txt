@@ -50,6 +50,7 @@ add_library(texplore_run STATIC
   src/runner.cpp
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp
+  src/ros_agent_config.cpp
 )
 target_link_libraries(texplore_run
   PUBLIC texplore_host
@@ -90,3 +91,12 @@ else()
   message(STATUS "texplore: MPI not found: 'texplore sweep' runs on one machine only")
 endif()
 set(TEXPLORE_WITH_MPI ${MPI_C_FOUND} CACHE INTERNAL "texplore_lab was built with MPI")
+
+# texplore_ros: `texplore ros-serve`, an env plugin served as a ROS 1
+# environment node (with TEXPLORE_WITH_ROS and roscpp; cmake/TexploreRos.cmake).
+if(TEXPLORE_ROS_ENABLED)
+  add_library(texplore_ros STATIC src/ros_serve.cpp)
+  target_link_libraries(texplore_ros
+    PUBLIC texplore_run
+    PRIVATE texplore_warnings texplore_rl_msgs Threads::Threads)
+endif()

@@ -29,6 +29,7 @@
 #include "texplore/core/mpi.hpp"
 #include "texplore/core/plot.hpp"
 #include "texplore/core/results.hpp"
+#include "texplore/core/ros_interface.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
 #include "texplore/core/summarize.hpp"
@@ -57,6 +58,8 @@ const char* kMainHelp =
     "  plugins              list every plugin found (kind, name, version, file)\n"
     "  describe NAME        show a plugin's description and parameters\n"
     "  conform PLUGIN       run the conformance suite of a plugin's kind on it\n"
+    "  ros-serve FILE.yaml  serve the file's env plugin as a ROS environment node\n"
+    "  ros-agent FILE.yaml  run the file's agent as a ROS agent node (on ros_env)\n"
     "\n"
     "Run 'texplore <command> --help' for a command's options.\n"
     "Plugins are searched in the built-in folder, the folders in TEXPLORE_PLUGIN_PATH\n"
@@ -196,6 +199,53 @@ const char* kConformHelp =
     "exit status: 0 every check passed or was skipped, 1 a check failed or bad\n"
     "             input, 2 usage error\n";
 
+const char* kRosServeHelp =
+    "usage: texplore ros-serve FILE.yaml [options]\n"
+    "\n"
+    "Serves the experiment's env plugin as a ROS 1 environment node over the book's\n"
+    "rl_msgs topics (docs/ros.md): the description on rl_env/rl_env_description\n"
+    "(latched), seeds on rl_env/rl_seed, state-rewards on rl_env/rl_state_reward;\n"
+    "actions from rl_agent/rl_action, episode ends from rl_agent/rl_experiment_info.\n"
+    "Each agent that connects is served one trial of experiment.episodes episodes,\n"
+    "with the env seeds an in-process 'texplore run' uses, so the same file run as\n"
+    "'texplore ros-agent FILE.yaml' gives the same returns in deterministic mode.\n"
+    "It steps once per action, or, for architecture rtmba with deterministic: false,\n"
+    "runs in real time (the env's own clock, or architecture.action_rate_hz), the\n"
+    "last action held. The file's ros: block gives the namespace. Needs a ROS master\n"
+    "(ROS_MASTER_URI). Writes, under the output folder (default: the experiment's\n"
+    "output + '-served'):\n"
+    "  episodes.csv   one row per served episode: return, steps, how it ended, ticks,\n"
+    "                 held ticks (no action in time), act latency over ROS (publish\n"
+    "                 of a state-reward to the action's arrival) median/p99/max\n"
+    "  summary.json   the counts and every return\n"
+    "Stops after experiment.trials trials, on Ctrl-C or when ROS shuts down.\n"
+    "\n"
+    "options:\n"
+    "  --output DIR        the folder for the files above\n"
+    "  --trials N          override experiment.trials\n"
+    "  --episodes N        override experiment.episodes\n"
+    "  --seed N            override experiment.seed\n"
+    "  --plugin-path DIR   also search DIR for plugins (repeatable)\n"
+    "exit status: 0 done, 1 bad input (no master, an action out of range), 2 usage\n"
+    "             error, 130 interrupted (Ctrl-C, ROS shut down)\n";
+
+const char* kRosAgentHelp =
+    "usage: texplore ros-agent FILE.yaml [options]\n"
+    "\n"
+    "Runs the experiment's agent as a ROS 1 agent node: as 'texplore run', with the\n"
+    "env replaced by ros_env (the remote environment on the book's rl_msgs topics,\n"
+    "docs/ros.md), whose parameters are the file's ros: block (timeout, namespace,\n"
+    "discount, integer_states, max_steps, ...; see 'texplore describe ros_env').\n"
+    "A file whose env is ros_env already runs as it is. Trials run one at a time\n"
+    "(one remote environment). Writes the files 'texplore run' writes; a trial whose\n"
+    "environment stops answering fails after ros.timeout seconds with the episodes\n"
+    "it finished saved. Needs a ROS master (ROS_MASTER_URI) and an environment node\n"
+    "(e.g. 'texplore ros-serve FILE.yaml' in another terminal).\n"
+    "\n"
+    "options: --output --trials --episodes --seed --plugin-path --quiet (as 'run')\n"
+    "exit status: 0 done, 1 bad input, 2 usage error, 3 a trial failed (e.g. the\n"
+    "             environment stopped answering), 130 interrupted\n";
+
 // What the command line gave, as CLI11 parsed it.
 struct Args {
   std::vector<std::string> positional;
@@ -255,6 +305,8 @@ class CommandLine {
     valued(conform, "--inputs", "N");
     plugin_path(conform);
     conform->add_flag("--verbose", args_.verbose);
+    experiment_options(command("ros-serve", kRosServeHelp));
+    experiment_options(command("ros-agent", kRosAgentHelp));
   }
 
   // Throws CLI::CallForHelp for --help, another CLI::ParseError for a
@@ -755,6 +807,57 @@ int run(const Args& a) {
 
 }  // namespace conform
 
+namespace ros_commands {
+
+void require_ros(const std::string& cmd) {
+#ifndef TEXPLORE_WITH_ROS
+  throw tx::Error(TX_ERR_UNSUPPORTED, "'texplore " + cmd +
+                                          "' needs the ROS interface, and this texplore was built without it "
+                                          "(configure with -DTEXPLORE_WITH_ROS=ON, roscpp installed; docs/ros.md)");
+#else
+  (void)cmd;
+#endif
+}
+
+// The plan of FILE, with the command line's overrides: one run.
+SweepPlan single_run(const Args& a, const std::string& cmd) {
+  if (a.options.count("--jobs")) throw UsageError("--jobs: " + cmd + " runs one trial at a time (one remote env)");
+  SweepPlan plan = plan_from_args(a);
+  if (plan.is_sweep || plan.runs.size() != 1)
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, plan.runs.front().config.file + ": " + cmd +
+                                                 " runs one experiment; this file has a sweep: block (" +
+                                                 std::to_string(plan.runs.size()) + " runs)");
+  return plan;
+}
+
+int serve(const Args& a) {
+  require_ros("ros-serve");
+  const SweepPlan plan = single_run(a, "ros-serve");
+  const Config& cfg = plan.runs.front().config;
+#ifdef TEXPLORE_WITH_ROS
+  RosServeOptions o;
+  o.output = a.options.count("--output") ? a.options.at("--output") : cfg.experiment.output + "-served";
+  o.plugin_paths = a.plugin_paths;
+  o.stop = &g_stop;
+  install_signal_handlers();
+  return serve_ros_environment(cfg, o).exit_code();
+#else
+  return 1;
+#endif
+}
+
+int agent(const Args& a) {
+  require_ros("ros-agent");
+  SweepPlan plan = single_run(a, "ros-agent");
+  plan.runs.front().config = ros_agent_config(plan.runs.front().config);
+  ExperimentOptions o = experiment_options(a);
+  o.jobs = 1;
+  install_signal_handlers();
+  return run_experiment(plan, o).exit_code();
+}
+
+}  // namespace ros_commands
+
 int run_command(const std::string& cmd, const Args& a) {
   warn_missing_plugin_paths(a);
   if (cmd == "run") return run_or_resume(a);
@@ -765,6 +868,8 @@ int run_command(const std::string& cmd, const Args& a) {
   if (cmd == "check") return cmd_check(a);
   if (cmd == "plugins") return cmd_plugins(a);
   if (cmd == "conform") return conform::run(a);
+  if (cmd == "ros-serve") return ros_commands::serve(a);
+  if (cmd == "ros-agent") return ros_commands::agent(a);
   return cmd_describe(a);
 }
 

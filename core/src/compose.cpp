@@ -29,6 +29,8 @@ uint64_t trial_seed(const Config& config, uint32_t trial) {
   return tx::derive_seed(config.experiment.seed, trial);
 }
 
+uint64_t episode_seed(uint64_t trial_seed, uint32_t episode) { return tx::derive_seed(trial_seed, 1000 + episode); }
+
 namespace {
 tx::Object create_part(Session& rt, tx_kind kind, const PluginChoice& choice, uint64_t seed,
                        const tx_env_spec* env, uint32_t history) {
@@ -52,9 +54,13 @@ Agent compose(Runtime& rt, const Config& config, uint64_t seed) {
   return compose(rt.default_session(), config, seed);
 }
 
+tx::Object compose_env(Session& rt, const Config& config, uint64_t seed) {
+  return create_part(rt, TX_KIND_ENV, config.env, tx::derive_seed(seed, 1), nullptr, 0);
+}
+
 Agent compose(Session& rt, const Config& config, uint64_t seed) {
   Agent a;
-  a.env = create_part(rt, TX_KIND_ENV, config.env, tx::derive_seed(seed, 1), nullptr, 0);
+  a.env = compose_env(rt, config, seed);
   a.spec = tx::EnvRef(a.env).spec();
   a.spec_c.assign(a.spec);
   const tx_env_spec* spec = a.spec_c.c();

@@ -150,7 +150,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   // shapes what `texplore plot` draws.
   // `provenance` is written into config.resolved.yaml for the record only.
   allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment", "sweep", "plot",
-                 "provenance"});
+                 "provenance", "ros"});
   cfg.name = get_string(r, "name", fs::path(file).stem().string());
   cfg.description = get_string(r, "description", "");
 
@@ -161,6 +161,13 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   }
 
   cfg.env = plugin_choice(require(r, "env"), file);
+  // The ros_env parameters of `texplore ros-agent` (checked by ros_env's
+  // schema when it runs); other commands leave the block alone.
+  if (const ParamNode* ros = child(r, "ros")) {
+    if (ros->type != TX_NODE_MAP && ros->type != TX_NODE_NULL)
+      fail(*ros, "expected a map of ros_env parameters (timeout, namespace, discount, ...)");
+    cfg.ros = ros->type == TX_NODE_MAP ? ros->shared_from_this() : empty_params(*ros, "ros");
+  }
   const ParamNode& agent = require(r, "agent");
   allow_keys(agent, {"history", "model", "planner", "explorer"});
   cfg.history = get_uint<uint32_t>(agent, "history", 0, 0, 16);

@@ -65,7 +65,7 @@ struct TrialContext {
   }
 
   bool stopped() const { return stop && stop->load(std::memory_order_relaxed); }
-  uint64_t episode_seed(uint32_t episode) const { return tx::derive_seed(seed, 1000 + episode); }
+  uint64_t episode_seed(uint32_t episode) const { return texplore::episode_seed(seed, episode); }
 
   std::vector<tx::Experience> seed_experiences() const {
     if (!config.experiment.seed_experiences) return {};

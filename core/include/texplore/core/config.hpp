@@ -78,6 +78,9 @@ struct Config {
   ArchitectureConfig architecture;
   ExperimentConfig experiment;
   PlotConfig plot;
+  // The `ros:` block: parameters of the ros_env that `texplore ros-agent`
+  // runs the agent on (docs/ros.md); null when the file has none.
+  std::shared_ptr<const ParamNode> ros;
   std::shared_ptr<const ParamNode> root;
 };
 

@@ -68,6 +68,13 @@ void load_config_plugins(Runtime& runtime, const Config& config);
 
 // The seed of trial `trial` of an experiment.
 uint64_t trial_seed(const Config& config, uint32_t trial);
+// The seed the environment of a trial with seed `trial_seed` is reset with
+// at the start of episode `episode` (from 0).
+uint64_t episode_seed(uint64_t trial_seed, uint32_t episode);
+
+// Creates only the environment of a trial, as compose() does (the same
+// seed), e.g. to serve it to a remote agent that composes the rest.
+tx::Object compose_env(Session& session, const Config& config, uint64_t trial_seed);
 
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
