@@ -10,3 +10,11 @@ texplore_add_test(test_rl_msgs SOURCES test_rl_msgs.cpp LIBRARIES texplore_rl_ms
 target_compile_definitions(test_rl_msgs PRIVATE
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEXPLORE_ROS_PYTHON="${TEXPLORE_ROS_PYTHON}")
+
+# The round trips and faults start their own rosmaster (Debian's
+# python3-rosmaster) on a free localhost port and run the texplore executable.
+set(TEXPLORE_ROS_TEST_DEFINITIONS
+  TEXPLORE_EXE="$<TARGET_FILE:texplore>"
+  TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+texplore_add_test(test_ros_round_trip SOURCES test_ros_round_trip.cpp DEPENDS texplore)
+target_compile_definitions(test_ros_round_trip PRIVATE ${TEXPLORE_ROS_TEST_DEFINITIONS})
