@@ -461,9 +461,13 @@ class Server {
 
   enum class Outcome { finished, agent_left_after, agent_left, stopped };
 
-  void publish(const rl_msgs::RLStateReward& m, LatencyLog& lat) {
+  // The time is taken before the message goes: an answer can come back
+  // before this thread runs again (publishing wakes ROS's threads).
+  Clock::time_point publish(const rl_msgs::RLStateReward& m, LatencyLog& lat) {
+    const auto t = Clock::now();
+    lat.sent(t);
     state_pub_.publish(m);
-    lat.sent(Clock::now());
+    return t;
   }
 
   void refuse(int32_t a) {
@@ -631,7 +635,7 @@ class Server {
     uint32_t held = 0;
     // A tick is held when no action arrived between the previous
     // state-reward and it (the env applied the one before).
-    auto published = Clock::now();
+    auto published = lat.pending ? *lat.pending : Clock::now();  // the start state's
     std::optional<Clock::time_point> newest_action;
     for (;;) {
       if (stopping()) return Outcome::stopped;
@@ -651,8 +655,7 @@ class Server {
       rec.ticks += tick - before;
       if (!newest_action || *newest_action <= published || *newest_action > ticked_at) ++rec.held_ticks;
       count_step(rec, r);
-      publish(state_reward(s, r.reward, r.terminated), lat);
-      published = Clock::now();
+      published = publish(state_reward(s, r.reward, r.terminated), lat);
       if (r.terminated || r.truncated) return Outcome::finished;
       if (left) return Outcome::agent_left;
       if (info) {
