@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -54,8 +55,15 @@ class Inbox {
     Clock::time_point at;
   };
 
-  void action(int32_t a) {
+  // The agent is the node whose action comes first in a trial; actions
+  // from any other node are dropped (and counted).
+  void action(int32_t a, const std::string& from) {
     std::lock_guard<std::mutex> lock(m_);
+    if (agent_.empty()) agent_ = from;
+    if (from != agent_) {
+      ++foreign_actions_;
+      return;
+    }
     const Action arrival{a, Clock::now()};
     if (latch_ && a >= 0 && static_cast<uint32_t>(a) < num_actions_) latch_(static_cast<uint32_t>(a));
     actions_.push_back(arrival);
@@ -66,17 +74,30 @@ class Inbox {
     infos_.push_back(i);
     cv_.notify_all();
   }
-  void agent_joined() {
+  // Subscribers of the state-rewards come and go by node name: the agent,
+  // and observers such as `rostopic echo`, whose leaving ends nothing.
+  void joined(const std::string& node) {
     std::lock_guard<std::mutex> lock(m_);
+    ++subscribers_[node];
     ++agents_;
-    ++joins_;
     cv_.notify_all();
   }
-  void agent_left() {
+  void left(const std::string& node) {
     std::lock_guard<std::mutex> lock(m_);
     if (agents_ > 0) --agents_;
     ++leaves_;
+    if (--subscribers_[node] <= 0) subscribers_.erase(node);
+    // Before its first action the agent is not known: the trial is over
+    // when nobody is left.
+    if (agent_.empty() ? agents_ == 0 : !subscribers_.count(agent_)) agent_gone_ = true;
     cv_.notify_all();
+  }
+  void new_trial() {
+    std::lock_guard<std::mutex> lock(m_);
+    agent_.clear();
+    agent_gone_ = false;
+    actions_.clear();
+    infos_.clear();
   }
   void wake() { cv_.notify_all(); }
 
@@ -100,7 +121,10 @@ class Inbox {
   std::deque<Action> actions_;
   std::deque<rl_msgs::RLExperimentInfo> infos_;
   int agents_ = 0;
-  uint64_t joins_ = 0, leaves_ = 0;
+  uint64_t leaves_ = 0, foreign_actions_ = 0;
+  bool agent_gone_ = false;
+  std::string agent_;
+  std::map<std::string, int> subscribers_;
 
  private:
   std::function<void(uint32_t)> latch_;
@@ -323,14 +347,18 @@ class Server {
     description_pub_ = nh_->advertise<rl_msgs::RLEnvDescription>("rl_env/rl_env_description", 1, true);
     seed_pub_ = nh_->advertise<rl_msgs::RLEnvSeedExperience>("rl_env/rl_seed", 100000);
     ros::AdvertiseOptions state_opts = ros::AdvertiseOptions::create<rl_msgs::RLStateReward>(
-        "rl_env/rl_state_reward", 1000, [this](const ros::SingleSubscriberPublisher&) { inbox_.agent_joined(); },
-        [this](const ros::SingleSubscriberPublisher&) { inbox_.agent_left(); }, ros::VoidConstPtr(), nullptr);
+        "rl_env/rl_state_reward", 1000,
+        [this](const ros::SingleSubscriberPublisher& p) { inbox_.joined(p.getSubscriberName()); },
+        [this](const ros::SingleSubscriberPublisher& p) { inbox_.left(p.getSubscriberName()); }, ros::VoidConstPtr(),
+        nullptr);
     state_pub_ = nh_->advertise(state_opts);
-    const boost::function<void(const rl_msgs::RLAction::ConstPtr&)> on_action =
-        [this](const rl_msgs::RLAction::ConstPtr& m) { inbox_.action(m->action); };
+    const boost::function<void(const ros::MessageEvent<const rl_msgs::RLAction>&)> on_action =
+        [this](const ros::MessageEvent<const rl_msgs::RLAction>& e) {
+          inbox_.action(e.getMessage()->action, e.getPublisherName());
+        };
     const boost::function<void(const rl_msgs::RLExperimentInfo::ConstPtr&)> on_info =
         [this](const rl_msgs::RLExperimentInfo::ConstPtr& m) { inbox_.info(*m); };
-    action_sub_ = nh_->subscribe("rl_agent/rl_action", 1000, on_action);
+    action_sub_ = nh_->subscribe<rl_msgs::RLAction>("rl_agent/rl_action", 1000, on_action);
     info_sub_ = nh_->subscribe("rl_agent/rl_experiment_info", 1000, on_info);
     topic_action_ = nh_->resolveName("rl_agent/rl_action");
     topic_state_ = nh_->resolveName("rl_env/rl_state_reward");
@@ -374,12 +402,7 @@ class Server {
     env_obj_ = compose_env(runtime_->default_session(), cfg_, seed);
     env_tick_ = 0;
     tx::EnvRef env(env_obj_);
-    {
-      std::lock_guard<std::mutex> lock(inbox_.m_);
-      inbox_.actions_.clear();
-      inbox_.infos_.clear();
-    }
-    leaves_seen_ = inbox_.leaves_;
+    inbox_.new_trial();
     if (cfg_.experiment.seed_experiences) {
       for (const tx::Experience& e : env.seed_experiences(spec_.num_features())) {
         rl_msgs::RLEnvSeedExperience m;
@@ -414,7 +437,7 @@ class Server {
     }
     // The trial ends when its agent leaves (a next one may be waiting).
     while (!stopping() && !agent_gone())
-      inbox_.wait_until(Clock::now() + std::chrono::milliseconds(50), [&] { return inbox_.leaves_ > leaves_seen_; });
+      inbox_.wait_until(Clock::now() + std::chrono::milliseconds(50), [&] { return inbox_.agent_gone_; });
     if (stopping()) return Served::stopped;
     *o_.out << "ros-serve: trial " << trial + 1 << ": agent left\n";
     o_.out->flush();
@@ -423,7 +446,7 @@ class Server {
 
   bool agent_gone() {
     std::lock_guard<std::mutex> lock(inbox_.m_);
-    return inbox_.leaves_ > leaves_seen_;
+    return inbox_.agent_gone_;
   }
 
   // Waits for an agent subscribed to the state-rewards and publishing
@@ -495,13 +518,13 @@ class Server {
       if (stopping()) return Outcome::stopped;
       std::unique_lock<std::mutex> lock(inbox_.m_);
       inbox_.cv_.wait_for(lock, std::chrono::milliseconds(50),
-                          [&] { return !inbox_.infos_.empty() || inbox_.leaves_ > leaves_seen_; });
+                          [&] { return !inbox_.infos_.empty() || inbox_.agent_gone_; });
       if (!inbox_.infos_.empty()) {
         inbox_.infos_.pop_front();
         inbox_.actions_.clear();  // sent before the agent saw the episode end
         break;
       }
-      if (inbox_.leaves_ > leaves_seen_) {
+      if (inbox_.agent_gone_) {
         left = true;
         break;
       }
@@ -525,7 +548,7 @@ class Server {
         inbox_.actions_.pop_front();
         return Heard::action;
       }
-      if (inbox_.leaves_ > leaves_seen_) return Heard::left;
+      if (inbox_.agent_gone_) return Heard::left;
       if ((o_.stop && o_.stop->load()) || !ros::ok()) return Heard::stop;
       const auto slice = std::min(until, Clock::now() + std::chrono::milliseconds(50));
       inbox_.cv_.wait_until(lock, slice);
@@ -586,7 +609,7 @@ class Server {
       inbox_.infos_.pop_front();
       info = true;
     }
-    left = inbox_.leaves_ > leaves_seen_;
+    left = inbox_.agent_gone_;
     return any;
   }
 
@@ -676,7 +699,6 @@ class Server {
   std::unique_ptr<ServedLog> log_;
 
   Inbox inbox_;
-  uint64_t leaves_seen_ = 0;
   bool answered_ = false;  // the trial's agent has sent an action
   std::unique_ptr<ros::NodeHandle> nh_;
   ros::Publisher description_pub_, seed_pub_, state_pub_;

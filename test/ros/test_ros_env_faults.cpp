@@ -255,4 +255,26 @@ TEST_F(FakeEnvTest, ActionOutOfRangeStopsRosServeWithTheCause) {
   EXPECT_TRUE(contains(read_file(dir.path / "served" / "summary.json"), "\"stopped_by\": \"error\""));
 }
 
+// An observer (as `rostopic echo`) that subscribes to the state-rewards and
+// leaves again is not the agent: the agent's trial goes on.
+TEST_F(FakeEnvTest, AnObserverComingAndGoingDoesNotEndTheTrial) {
+  TempDir dir("serve-observer");
+  const std::string file = std::string(TEXPLORE_SOURCE_DIR) + "/experiments/ros/two_rooms.yaml";
+  Process serve(texplore({"ros-serve", file, "--output", (dir.path / "served").string(), "--episodes", "3"}),
+                dir.path / "serve.log");
+  Process agent(texplore({"ros-agent", file, "--output", (dir.path / "agent").string(), "--quiet", "--episodes", "3"}),
+                dir.path / "agent.log");
+  ASSERT_TRUE(eventually([&] { return contains(serve.output(), "trial 1: agent connected"); }, 30)) << serve.output();
+  {
+    std::atomic<int> seen{0};
+    const boost::function<void(const rl_msgs::RLStateReward::ConstPtr&)> on_state =
+        [&](const rl_msgs::RLStateReward::ConstPtr&) { ++seen; };
+    ros::Subscriber observer = node_->subscribe("rl_env/rl_state_reward", 10, on_state);
+    EXPECT_TRUE(eventually([&] { return seen.load() >= 3; }, 20));
+  }  // the observer leaves mid-episode
+  EXPECT_EQ(agent.wait(60), 0) << agent.output() << "\n--- ros-serve:\n" << serve.output();
+  EXPECT_EQ(serve.wait(30), 0) << serve.output();
+  EXPECT_EQ(returns_of(dir.path / "served" / "episodes.csv").size(), 3u);
+}
+
 }  // namespace

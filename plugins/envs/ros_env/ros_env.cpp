@@ -406,6 +406,13 @@ class RosEnv final : public tx::Env {
   // ---- what goes out --------------------------------------------------------
 
   void send(uint32_t action) {
+    // A message published before the environment's subscription has
+    // connected is lost, and an environment may send its first state as
+    // soon as this node subscribes: wait for the connection first.
+    if (action_pub_.getNumSubscribers() == 0 &&
+        !pump_until([&] { return action_pub_.getNumSubscribers() > 0; }, timeout_))
+      throw tx::Error(TX_ERR_STATE, "ros_env: nothing subscribes to " + action_pub_.getTopic() + " within " +
+                                        number(timeout_) + " s (timeout): the environment node does not take actions");
     rl_msgs::RLAction a;
     a.action = static_cast<int32_t>(action);
     action_pub_.publish(a);
