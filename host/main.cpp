@@ -832,9 +832,9 @@ SweepPlan single_run(const Args& a, const std::string& cmd) {
 
 int serve(const Args& a) {
   require_ros("ros-serve");
+#ifdef TEXPLORE_WITH_ROS
   const SweepPlan plan = single_run(a, "ros-serve");
   const Config& cfg = plan.runs.front().config;
-#ifdef TEXPLORE_WITH_ROS
   RosServeOptions o;
   o.output = a.options.count("--output") ? a.options.at("--output") : cfg.experiment.output + "-served";
   o.plugin_paths = a.plugin_paths;
@@ -842,6 +842,7 @@ int serve(const Args& a) {
   install_signal_handlers();
   return serve_ros_environment(cfg, o).exit_code();
 #else
+  (void)a;
   return 1;
 #endif
 }
