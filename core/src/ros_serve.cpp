@@ -321,6 +321,14 @@ class Server {
     if (out.interrupted) why = stop_reason();
     log_->finish(out.interrupted, why);
     shutdown();
+    uint64_t foreign = 0;
+    {
+      std::lock_guard<std::mutex> lock(inbox_.m_);
+      foreign = inbox_.foreign_actions_;
+    }
+    if (foreign)
+      *o_.out << "ros-serve: note: " << foreign << " actions on " << topic_action_
+              << " came from other nodes than the agent of their trial and were ignored\n";
     *o_.out << "ros-serve: " << out.episodes << " episodes of " << out.trials << " trial" << (out.trials == 1 ? "" : "s")
             << " served" << (out.interrupted ? " (" + why + ")" : "") << "; " << o_.output << "/episodes.csv, "
             << o_.output << "/summary.json\n";

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "texplore/core/config.hpp"
+#include "texplore/core/ros_interface.hpp"
 #include "texplore/sdk/error.hpp"
 
 using texplore::parse_config;
@@ -25,6 +26,42 @@ const char* kValid =
     "agent:\n"
     "  model: tabular_model\n"
     "  planner: value_iteration\n";
+
+// The ros: block holds the parameters of the ros_env `texplore ros-agent`
+// runs the agent on (docs/ros.md); other commands leave it alone.
+TEST(Config, RosBlockBecomesTheParametersOfRosEnvForRosAgent) {
+  const auto c = parse_config(std::string(kValid) + "ros: {timeout: 2, namespace: car1}\n", "exp.yaml");
+  ASSERT_TRUE(c.ros);
+  EXPECT_EQ(c.env.name, "two_rooms");
+  const auto agent = texplore::ros_agent_config(c);
+  EXPECT_EQ(agent.env.name, "ros_env");
+  ASSERT_TRUE(agent.env.params);
+  ASSERT_NE(agent.env.params->get("namespace"), nullptr);
+  EXPECT_EQ(agent.env.params->get("namespace")->scalar, "car1");
+  EXPECT_EQ(agent.env.location, "exp.yaml:5:6");
+  EXPECT_EQ(agent.model.name, "tabular_model");
+  // Without the block, ros_env's defaults.
+  const auto plain = texplore::ros_agent_config(parse_config(kValid, "exp.yaml"));
+  EXPECT_EQ(plain.env.name, "ros_env");
+  ASSERT_TRUE(plain.env.params);
+  EXPECT_EQ(plain.env.params->type, TX_NODE_MAP);
+}
+
+TEST(Config, RosBlockMustBeAMapAndNotDoubleAnRosEnv) {
+  const std::string e = error_of(std::string(kValid) + "ros: 5\n");
+  EXPECT_NE(e.find("exp.yaml:5:6: ros: expected a map of ros_env parameters"), std::string::npos) << e;
+  const auto both = parse_config(
+      "env: {name: ros_env, params: {timeout: 1}}\nagent: {model: tabular_model, planner: value_iteration}\n"
+      "ros: {timeout: 2}\n",
+      "exp.yaml");
+  try {
+    texplore::ros_agent_config(both);
+    ADD_FAILURE() << "a file with ros_env and a ros: block was accepted";
+  } catch (const tx::Error& err) {
+    EXPECT_NE(std::string(err.what()).find("exp.yaml:3:6: ros: the env is ros_env already"), std::string::npos)
+        << err.what();
+  }
+}
 
 TEST(Config, ValidMinimalFileGetsDefaults) {
   const auto c = parse_config(kValid, "dir/exp.yaml");
