@@ -18,6 +18,6 @@ set(TEXPLORE_ROS_TEST_DEFINITIONS
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 texplore_add_test(test_ros_round_trip SOURCES test_ros_round_trip.cpp DEPENDS texplore)
 target_compile_definitions(test_ros_round_trip PRIVATE ${TEXPLORE_ROS_TEST_DEFINITIONS})
-texplore_add_test(test_ros_faults SOURCES test_ros_env_faults.cpp test_ros_serve_faults.cpp
+texplore_add_test(test_ros_faults SOURCES test_ros_env_faults.cpp test_ros_serve_faults.cpp test_ros_cli.cpp
   LIBRARIES texplore_rl_msgs DEPENDS texplore)
 target_compile_definitions(test_ros_faults PRIVATE ${TEXPLORE_ROS_TEST_DEFINITIONS})
