@@ -82,4 +82,31 @@ TEST(RosServeFaults, RosShuttingTheNodeDownStopsRosServeCleanly) {
   EXPECT_EQ(second.wait(20), 130) << second.output();
 }
 
+TEST(RosServeFaults, RosShuttingTheAgentDownEndsItsTrialKeepingFinishedEpisodes) {
+  TempDir dir("agent-replaced");
+  Master master(dir.path);
+  Process serve(texplore({"ros-serve", kTwoRooms, "--output", (dir.path / "served").string(), "--episodes", "1000"}),
+                dir.path / "serve.log");
+  Process agent(texplore({"ros-agent", kTwoRooms, "--output", (dir.path / "agent").string(), "--quiet",
+                          "--episodes", "1000"}),
+                dir.path / "agent.log");
+  ASSERT_TRUE(eventually([&] { return returns_of(dir.path / "served" / "episodes.csv").size() >= 2; }, 60))
+      << serve.output();
+  // Another agent node of the same name (on topics of its own) makes the
+  // master shut the first one down.
+  const fs::path other = dir.path / "other.yaml";
+  write_file(other,
+             "env: {name: ros_env, params: {namespace: elsewhere, connect_timeout: 1}}\n"
+             "agent: {model: tabular_model, planner: value_iteration}\n");
+  Process intruder(texplore({"ros-agent", other.string(), "--output", (dir.path / "other").string(), "--quiet"}),
+                   dir.path / "other.log");
+  EXPECT_EQ(agent.wait(30), 3) << agent.output();
+  EXPECT_TRUE(contains(agent.output(), "ros_env: ROS shut down")) << agent.output();
+  EXPECT_GE(returns_of(dir.path / "agent" / "episodes.csv").size(), 2u) << agent.output();
+  intruder.wait(30);
+  // The file's one trial is over for ros-serve when its agent left.
+  EXPECT_EQ(serve.wait(20), 0) << serve.output();
+  EXPECT_EQ(returns_of(dir.path / "served" / "episodes.csv"), returns_of(dir.path / "agent" / "episodes.csv"));
+}
+
 }  // namespace
