@@ -175,6 +175,20 @@ inline std::vector<std::string> texplore(std::vector<std::string> args) {
   return args;
 }
 
+// `texplore ros-serve FILE` and `texplore ros-agent FILE` against each other
+// for `episodes` episodes, writing under DIR/served and DIR/agent (logs
+// DIR/serve.log and DIR/agent.log).
+struct ServeAndLearn {
+  Process serve, agent;
+  ServeAndLearn(const std::string& file, const fs::path& dir, const std::string& episodes) {
+    serve = Process(texplore({"ros-serve", file, "--output", (dir / "served").string(), "--episodes", episodes}),
+                    dir / "serve.log");
+    agent = Process(texplore({"ros-agent", file, "--output", (dir / "agent").string(), "--quiet", "--episodes",
+                              episodes}),
+                    dir / "agent.log");
+  }
+};
+
 // The `return` column of an episodes.csv (the agent's or ros-serve's).
 inline std::vector<std::string> returns_of(const fs::path& csv) {
   std::ifstream in(csv);

@@ -260,10 +260,8 @@ TEST_F(FakeEnvTest, ActionOutOfRangeStopsRosServeWithTheCause) {
 TEST_F(FakeEnvTest, AnObserverComingAndGoingDoesNotEndTheTrial) {
   TempDir dir("serve-observer");
   const std::string file = std::string(TEXPLORE_SOURCE_DIR) + "/experiments/ros/two_rooms.yaml";
-  Process serve(texplore({"ros-serve", file, "--output", (dir.path / "served").string(), "--episodes", "3"}),
-                dir.path / "serve.log");
-  Process agent(texplore({"ros-agent", file, "--output", (dir.path / "agent").string(), "--quiet", "--episodes", "3"}),
-                dir.path / "agent.log");
+  ServeAndLearn run(file, dir.path, "3");
+  Process &serve = run.serve, &agent = run.agent;
   ASSERT_TRUE(eventually([&] { return contains(serve.output(), "trial 1: agent connected"); }, 30)) << serve.output();
   {
     std::atomic<int> seen{0};

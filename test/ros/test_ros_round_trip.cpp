@@ -41,11 +41,8 @@ Split run_split(const std::string& name, const std::string& file, const std::str
   }
   Master master(dir.path);
   EXPECT_TRUE(master.up());
-  Process serve(texplore({"ros-serve", file, "--output", (dir.path / "served").string(), "--episodes", episodes}),
-                dir.path / "serve.log");
-  Process agent(texplore({"ros-agent", file, "--output", (dir.path / "agent").string(), "--quiet", "--episodes",
-                          episodes}),
-                dir.path / "agent.log");
+  ServeAndLearn run(file, dir.path, episodes);
+  Process &serve = run.serve, &agent = run.agent;
   EXPECT_EQ(agent.wait(120), 0) << agent.output() << "\n--- ros-serve:\n" << serve.output();
   EXPECT_EQ(serve.wait(30), 0) << serve.output();
   s.agent = numbers(returns_of(dir.path / "agent" / "episodes.csv"));
@@ -98,11 +95,8 @@ TEST(RosRoundTrip, VehicleInRealTimeAt10HzWithRtmba) {
   text.replace(text.find("realtime_period_ms: 100}"), 24, "realtime_period_ms: 100, max_steps: 30}");
   text.replace(text.find("max_steps: 100"), 14, "max_steps: 30");
   write_file(yaml, text);
-  Process serve(texplore({"ros-serve", yaml.string(), "--output", (dir.path / "served").string(), "--episodes", "2"}),
-                dir.path / "serve.log");
-  Process agent(texplore({"ros-agent", yaml.string(), "--output", (dir.path / "agent").string(), "--quiet",
-                          "--episodes", "2"}),
-                dir.path / "agent.log");
+  ServeAndLearn run(yaml.string(), dir.path, "2");
+  Process &serve = run.serve, &agent = run.agent;
   ASSERT_EQ(agent.wait(60), 0) << agent.output() << "\n--- ros-serve:\n" << serve.output();
   ASSERT_EQ(serve.wait(30), 0) << serve.output();
   EXPECT_TRUE(contains(serve.output(), "real time on the env's own clock")) << serve.output();

@@ -19,11 +19,8 @@ const std::string kTwoRooms = std::string(TEXPLORE_SOURCE_DIR) + "/experiments/r
 TEST(RosServeFaults, MasterGoingAwayMidEpisodeLosesNothing) {
   TempDir dir("master-away");
   Master master(dir.path);
-  Process serve(texplore({"ros-serve", kTwoRooms, "--output", (dir.path / "served").string(), "--episodes", "3"}),
-                dir.path / "serve.log");
-  Process agent(texplore({"ros-agent", kTwoRooms, "--output", (dir.path / "agent").string(), "--quiet",
-                          "--episodes", "3"}),
-                dir.path / "agent.log");
+  ServeAndLearn run(kTwoRooms, dir.path, "3");
+  Process &serve = run.serve, &agent = run.agent;
   // Episode 1 (over 200 steps) is under way when the master goes.
   ASSERT_TRUE(eventually([&] { return contains(serve.output(), "trial 1: agent connected"); }, 30)) << serve.output();
   master.stop();
@@ -53,11 +50,8 @@ TEST(RosServeFaults, CtrlCStopsRosServeAndKeepsItsLog) {
 TEST(RosServeFaults, CtrlCStopsRosAgentResumably) {
   TempDir dir("agent-ctrl-c");
   Master master(dir.path);
-  Process serve(texplore({"ros-serve", kTwoRooms, "--output", (dir.path / "served").string(), "--episodes", "1000"}),
-                dir.path / "serve.log");
-  Process agent(texplore({"ros-agent", kTwoRooms, "--output", (dir.path / "agent").string(), "--quiet",
-                          "--episodes", "1000"}),
-                dir.path / "agent.log");
+  ServeAndLearn run(kTwoRooms, dir.path, "1000");
+  Process &serve = run.serve, &agent = run.agent;
   ASSERT_TRUE(eventually([&] { return contains(serve.output(), "trial 1: agent connected"); }, 30)) << serve.output();
   agent.signal(SIGINT);
   EXPECT_EQ(agent.wait(30), 130) << agent.output();
@@ -85,11 +79,8 @@ TEST(RosServeFaults, RosShuttingTheNodeDownStopsRosServeCleanly) {
 TEST(RosServeFaults, RosShuttingTheAgentDownEndsItsTrialKeepingFinishedEpisodes) {
   TempDir dir("agent-replaced");
   Master master(dir.path);
-  Process serve(texplore({"ros-serve", kTwoRooms, "--output", (dir.path / "served").string(), "--episodes", "1000"}),
-                dir.path / "serve.log");
-  Process agent(texplore({"ros-agent", kTwoRooms, "--output", (dir.path / "agent").string(), "--quiet",
-                          "--episodes", "1000"}),
-                dir.path / "agent.log");
+  ServeAndLearn run(kTwoRooms, dir.path, "1000");
+  Process &serve = run.serve, &agent = run.agent;
   ASSERT_TRUE(eventually([&] { return returns_of(dir.path / "served" / "episodes.csv").size() >= 2; }, 60))
       << serve.output();
   // Another agent node of the same name (on topics of its own) makes the
