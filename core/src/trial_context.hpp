@@ -67,7 +67,7 @@ struct TrialContext {
   }
 
   bool stopped() const { return stop && stop->load(std::memory_order_relaxed); }
-  uint64_t episode_seed(uint32_t episode) const { return tx::derive_seed(seed, 1000 + episode); }
+  uint64_t episode_seed(uint32_t episode) const { return texplore::episode_seed(seed, episode); }
 
   // Marks a plugin call on the board for the watchdog, from the thread of `slot`.
   CallScope watch(uint32_t slot, PluginCall call, uint64_t budget_ns = 0) const {
