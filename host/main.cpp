@@ -888,7 +888,7 @@ int serve(const Args& a) {
   o.output = a.options.count("--output") ? a.options.at("--output") : cfg.experiment.output + "-served";
   o.plugin_paths = a.plugin_paths;
   o.stop = &g_stop;
-  install_signal_handlers();
+  install_signal_handlers("");  // nothing to resume: a served env keeps no trials to continue
   return serve_ros_environment(cfg, o).exit_code();
 #else
   (void)a;
@@ -902,7 +902,7 @@ int agent(const Args& a) {
   plan.runs.front().config = ros_agent_config(plan.runs.front().config);
   ExperimentOptions o = experiment_options(a);
   o.jobs = 1;
-  install_signal_handlers();
+  install_signal_handlers(plan.output);
   return run_experiment(plan, o).exit_code();
 }
 
