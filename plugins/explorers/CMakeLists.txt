@@ -1,3 +1,4 @@
 # One line per plugin folder.
 add_subdirectory(greedy)
 add_subdirectory(epsilon_greedy)
+add_subdirectory(boltzmann)
