@@ -47,6 +47,7 @@ install(DIRECTORY include/texplore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 add_library(texplore_run STATIC
   src/config.cpp
   src/compose.cpp
+  src/exploration_planning.cpp
   src/runner.cpp
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp

@@ -12,7 +12,7 @@ add_subdirectory(reliability)
 # In-tree plugins are built exactly as a third party's: their sources include
 # only sdk/ headers (tests in plugin folders may use the core runtime).
 add_test(NAME layout.plugins_include_only_sdk
-  COMMAND bash -c "! grep -rlE '#include *[<\"]texplore/core/' plugins --include=*.cpp --include=*.hpp | grep -v -e '/test_[^/]*$' -e '/env_testing.hpp$'"
+  COMMAND bash -c "! grep -rlE '#include *[<\"]texplore/core/' plugins --include=*.cpp --include=*.hpp | grep -v -e '/test_[^/]*$' -e '/env_testing.hpp$' -e '/explorer_testing.hpp$'"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Docs, plugin descriptions and comments stand alone: nothing may point at a

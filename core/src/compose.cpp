@@ -30,6 +30,80 @@ uint64_t trial_seed(const Config& config, uint32_t trial) {
 }
 
 namespace {
+
+// What the explorer asks of the rest of the agent (abi.h's targeted
+// exploration extensions), checked against what the model offers.
+struct ExplorerNeeds {
+  uint32_t objectives = 1;
+  bool shapes_rewards = false;  // a planning reward or several objectives
+  tx::EnvSpec planning_spec;    // the env's, or members x actions
+};
+
+std::string explorer_named(const Config& c) {
+  return c.explorer.location + ": " + c.explorer.path + ": explorer '" + c.explorer.name + "'";
+}
+std::string model_named(const Config& c) { return "model '" + c.model.name + "' (" + c.model.path + ")"; }
+
+ExplorerNeeds check_explorer_needs(const Config& config, const Agent& a) {
+  ExplorerNeeds needs;
+  needs.planning_spec = a.spec;
+  const tx::ExplorerRef explorer(a.explorer);
+  const tx::ModelRef model(a.model);
+  uint32_t stats = 0;
+  if (const auto* objectives = explorer.objectives_ext()) {
+    needs.objectives = explorer.num_objectives();
+    if (needs.objectives == 0)
+      throw tx::Error(TX_ERR_INTERNAL, explorer_named(config) + " declares 0 objectives");
+    for (uint32_t j = 0; j < needs.objectives; ++j) stats |= objectives->stats_needed(a.explorer.c()->instance, j);
+    needs.shapes_rewards = true;
+  } else if (const auto* reward = explorer.planning_reward_ext()) {
+    stats = reward->stats_needed(a.explorer.c()->instance);
+    needs.shapes_rewards = true;
+  }
+  if (stats != 0) {
+    uint32_t provided = 0;
+    if (!model.stats_provided(provided))
+      throw tx::ParameterError(explorer_named(config) + " plans with the model's " + tx::stats_names(stats) +
+                               " statistics, and " + model_named(config) +
+                               " does not say which statistics it reports (it offers no " TX_MODEL_EXT_STATS ")");
+    const uint32_t missing = stats & ~provided;
+    if (missing != 0)
+      throw tx::ParameterError(explorer_named(config) + " plans with the model's " + tx::stats_names(missing) +
+                               " statistics, which " + model_named(config) + " does not report (it reports: " +
+                               (provided ? tx::stats_names(provided) : std::string("none")) + ")");
+  }
+  const uint32_t view = explorer.view_kind();
+  if (view != TX_MODEL_VIEW_AGGREGATE) {
+    if (view != TX_MODEL_VIEW_MEMBER && view != TX_MODEL_VIEW_OPTIMISTIC)
+      throw tx::Error(TX_ERR_INTERNAL, explorer_named(config) + " asks for model view " + std::to_string(view) +
+                                           ", unknown to this host");
+    if (!model.members())
+      throw tx::ParameterError(explorer_named(config) + " plans on " +
+                               (view == TX_MODEL_VIEW_MEMBER ? "one member of the model at a time"
+                                                             : "every member of the model as its own actions") +
+                               ", and " + model_named(config) + " has no members (it offers no " TX_MODEL_EXT_MEMBERS
+                               ")");
+    if (view == TX_MODEL_VIEW_OPTIMISTIC) {
+      const uint32_t m = model.num_members();
+      tx::EnvSpec& p = needs.planning_spec;
+      p.actions.clear();
+      for (uint32_t i = 0; i < m; ++i)
+        for (const auto& name : a.spec.actions) p.actions.push_back(name + "@" + std::to_string(i));
+    }
+  }
+  return needs;
+}
+
+void check_planner_applies_rewards(Session& rt, const Config& config) {
+  tx::FactoryView planner;
+  if (!tx::Host(rt.host()).find_plugin(config.planner.name, planner)) return;
+  if (!planner.has(TX_FEATURE_PLANNER_PLANNING_REWARD))
+    throw tx::ParameterError(config.planner.location + ": " + config.planner.path + ": planner '" +
+                             config.planner.name + "' does not apply an explorer's planning reward (it does not " +
+                             "declare " TX_FEATURE_PLANNER_PLANNING_REWARD "), which explorer '" +
+                             config.explorer.name + "' (" + config.explorer.path + ") plans with");
+}
+
 tx::Object create_part(Session& rt, tx_kind kind, const PluginChoice& choice, uint64_t seed,
                        const tx_env_spec* env, uint32_t history) {
   CreateRequest req;
@@ -59,8 +133,18 @@ Agent compose(Session& rt, const Config& config, uint64_t seed) {
   a.spec_c.assign(a.spec);
   const tx_env_spec* spec = a.spec_c.c();
   a.model = create_part(rt, TX_KIND_MODEL, config.model, tx::derive_seed(seed, 2), spec, config.history);
-  a.planner = create_part(rt, TX_KIND_PLANNER, config.planner, tx::derive_seed(seed, 3), spec, config.history);
+  // The explorer before the planners: what it asks for decides how many
+  // planners there are and over which actions they plan.
   a.explorer = create_part(rt, TX_KIND_EXPLORER, config.explorer, tx::derive_seed(seed, 4), spec, config.history);
+  const ExplorerNeeds needs = check_explorer_needs(config, a);
+  a.planning_spec_c.assign(needs.planning_spec);
+  const tx_env_spec* planning = a.planning_spec_c.c();
+  const uint64_t planner_seed = tx::derive_seed(seed, 3);
+  a.planner = create_part(rt, TX_KIND_PLANNER, config.planner, planner_seed, planning, config.history);
+  for (uint32_t j = 1; j < needs.objectives; ++j)
+    a.objective_planners.push_back(
+        create_part(rt, TX_KIND_PLANNER, config.planner, tx::derive_seed(planner_seed, j), planning, config.history));
+  if (needs.shapes_rewards) check_planner_applies_rewards(rt, config);
   return a;
 }
 

@@ -343,34 +343,42 @@ std::shared_ptr<ParamNode> with_defaults(const ParamNode* given, const PluginInf
   return m;
 }
 
-// The child of map `m` at `key`, made a (mutable) map when it is not one.
-ParamNode& child_map(ParamNode& m, const std::string& key) {
+// The place a path segment names under map `m`: "key", a map entry (added,
+// as an empty map, when absent), or "key[i]", item i of the list at key
+// (a plugin choice written in a list; NULL when there is no such item).
+std::shared_ptr<const ParamNode>* slot_of(ParamNode& m, const std::string& part) {
+  std::string key = part;
+  size_t index = std::string::npos;
+  if (const size_t open = part.find('['); open != std::string::npos && part.back() == ']') {
+    key = part.substr(0, open);
+    index = std::strtoull(part.c_str() + open + 1, nullptr, 10);
+  }
   for (size_t i = 0; i < m.keys.size(); ++i) {
     if (m.keys[i] != key) continue;
-    auto copy = std::make_shared<ParamNode>(*m.items[i]);
-    if (copy->type != TX_NODE_MAP) {
-      copy->type = TX_NODE_MAP;
-      copy->keys.clear();
-      copy->items.clear();
-    }
-    m.items[i] = copy;
-    return *copy;
+    if (index == std::string::npos) return &m.items[i];
+    if (m.items[i]->type != TX_NODE_LIST) return nullptr;
+    auto list = std::make_shared<ParamNode>(*m.items[i]);
+    m.items[i] = list;
+    return index < list->items.size() ? &list->items[index] : nullptr;
   }
+  if (index != std::string::npos) return nullptr;
   auto fresh = std::make_shared<ParamNode>();
   fresh->type = TX_NODE_MAP;
   m.keys.push_back(key);
   m.items.push_back(fresh);
-  return *fresh;
+  return &m.items.back();
 }
 
-void set_child(ParamNode& m, const std::string& key, std::shared_ptr<const ParamNode> value) {
-  for (size_t i = 0; i < m.keys.size(); ++i)
-    if (m.keys[i] == key) {
-      m.items[i] = std::move(value);
-      return;
-    }
-  m.keys.push_back(key);
-  m.items.push_back(std::move(value));
+// The node in `slot`, made a (mutable) map when it is not one.
+ParamNode& as_map(std::shared_ptr<const ParamNode>& slot) {
+  auto copy = std::make_shared<ParamNode>(*slot);
+  if (copy->type != TX_NODE_MAP) {
+    copy->type = TX_NODE_MAP;
+    copy->keys.clear();
+    copy->items.clear();
+  }
+  slot = copy;
+  return *copy;
 }
 
 std::vector<std::string> split_dots(const std::string& path) {
@@ -401,12 +409,18 @@ std::string resolved_params(const PluginChoice& part, const Runtime* runtime,
     const std::vector<std::string> keys = split_dots(r->instance.substr(prefix.size()));
     if (keys.empty()) continue;
     ParamNode* at = root.get();
-    for (size_t i = 0; i + 1 < keys.size(); ++i) at = &child_map(*at, keys[i]);
+    std::shared_ptr<const ParamNode>* slot = nullptr;
+    for (size_t i = 0; i < keys.size(); ++i) {
+      slot = slot_of(*at, keys[i]);
+      if (!slot) break;
+      if (i + 1 < keys.size()) at = &as_map(*slot);
+    }
+    if (!slot) continue;  // not where the record says: left as written
     auto choice = std::make_shared<ParamNode>();
     choice->type = TX_NODE_MAP;
     choice->keys.push_back("name");
     choice->items.push_back(scalar_node(r->plugin));
-    if (const ParamNode* old = at->get(keys.back()); old && old->type == TX_NODE_MAP) {
+    if (const ParamNode* old = slot->get(); old && old->type == TX_NODE_MAP) {
       if (const ParamNode* f = old->get("file"); f && f->type == TX_NODE_SCALAR) {
         std::string file = f->scalar;
         if (!fs::path(file).is_absolute()) file = (fs::path(config_file).parent_path() / file).string();
@@ -416,7 +430,7 @@ std::string resolved_params(const PluginChoice& part, const Runtime* runtime,
     }
     choice->keys.push_back("params");
     choice->items.push_back(with_defaults(r->params.get(), runtime ? runtime->find(r->plugin) : nullptr));
-    set_child(*at, keys.back(), choice);
+    *slot = choice;
   }
   return to_yaml_text(*root);
 }

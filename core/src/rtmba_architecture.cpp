@@ -122,21 +122,20 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   const auto& arch = ctx.config.architecture;
   const uint32_t n = ctx.agent.spec.num_features();
   const uint64_t period_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
-  const tx_object* explorer_obj = ctx.agent.explorer.c();
   Background bg(std::move(ctx.agent.model));
 
   // Alg. A.1 lines 15-19, one batch of experiences.
   auto learn = [&](const std::vector<tx::Experience>& batch) {
     auto copy = std::make_shared<tx::Object>(*bg.model.get());  // line 15: tmpModel <- M.COPY
     tx::ModelRef(*copy).update(batch);                           // line 16
-    bg.model.replace(std::move(copy), ctx.planner);              // lines 18-19: swap in, then UCT-RESET
+    bg.model.replace(std::move(copy), ctx.planning);             // lines 18-19: swap in, then UCT-RESET
     bg.model_updates.fetch_add(1);
   };
 
   const auto seeds = ctx.seed_experiences();
   if (!seeds.empty()) learn(seeds);
 
-  std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
+  std::vector<double> s(n), s_next(n);
   std::vector<uint32_t> h;
   std::vector<double> latencies;
   VisitCounter visits(ctx.config.experiment.record_visits);
@@ -161,16 +160,17 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           break;
         }
         auto m = bg.model.get();
-        bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, s.data(), h.data(),
-                                        static_cast<uint32_t>(h.size()), arch.rollouts_per_step, 0, ctx.rng);
+        bg.rollouts += ctx.planning.plan(m->c(), s, h, arch.rollouts_per_step, 0, 0, ctx.rng);
         const auto a0 = std::chrono::steady_clock::now();
-        const uint32_t a = ctx.choose(s, h, q);
+        const uint32_t a = ctx.choose(s, h);
         latencies.push_back(seconds_since(a0) * 1e6);
         const tx::StepResult r = ctx.env.step(a, s_next.data());
         ctx.check_step(r, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
-        learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}});
+        tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
+        ctx.planning.observe(e);
+        learn({std::move(e)});
         ctx.push_history(h, a);
         s.swap(s_next);
         visits.add(s);
@@ -181,7 +181,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
       }
       if (cut) break;
-      ctx.explorer.episode_end(rec.episode_return);
+      ctx.planning.episode_end(rec.episode_return);
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;
@@ -254,9 +254,8 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         const auto* b = static_cast<const Background*>(data);
         return b->stop.load(std::memory_order_relaxed) || b->planning.closing() ? 1 : 0;
       };
-      bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, ps.data(), ph.data(),
-                                      static_cast<uint32_t>(ph.size()), 0,
-                                      ctx.session.now_ns() + slice_ns, rng, should_stop, &bg);
+      const uint64_t now = ctx.session.now_ns();
+      bg.rollouts += ctx.planning.plan(m->c(), ps, ph, 0, now + slice_ns, now, rng, should_stop, &bg);
     } catch (const std::exception& e) {
       failure = std::string("planning: ") + e.what();
     }
@@ -301,7 +300,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
           break;
         }
         const auto a0 = std::chrono::steady_clock::now();
-        const uint32_t a = ctx.choose(s, h, q);  // line 29-30
+        const uint32_t a = ctx.choose(s, h);  // line 29-30
         const double latency_us = seconds_since(a0) * 1e6;
         latencies.push_back(latency_us);
         if (latency_us * 1e3 > static_cast<double>(period_ns)) ++rec.deadline_misses;
@@ -328,7 +327,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         ctx.check_step(r, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
-        bg.updates.push(tx::Experience{s, h, taken, s_next, r.reward, r.terminated});  // line 33
+        tx::Experience e{s, h, taken, s_next, r.reward, r.terminated};
+        ctx.planning.observe(e);
+        bg.updates.push(std::move(e));                                                    // line 33
         ctx.push_history(h, taken);                                                       // lines 34-37
         s.swap(s_next);                                                                   // line 38
         visits.add(s);
@@ -346,7 +347,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       if (cut) break;
       // [single]: no slice may be inside plan(), where planners call the
       // explorer's planning_bonus.
-      bg.planning.exclusive([&] { ctx.explorer.episode_end(rec.episode_return); });
+      bg.planning.exclusive([&] { ctx.planning.episode_end(rec.episode_return); });
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;

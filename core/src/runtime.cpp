@@ -117,7 +117,8 @@ std::string vtable_problem(uint32_t kind, const void* vtable) {
 bool feature_known(const std::string& id) {
   static const char* known[] = {TX_FEATURE_ENV_REALTIME,       TX_FEATURE_LEARNER_ENSEMBLE,
                                 TX_FEATURE_LEARNER_FEATURE_DROP, TX_FEATURE_MODEL_DISTRIBUTION,
-                                TX_FEATURE_EXPLORER_PLANNING_BONUS, TX_FEATURE_EXPLORER_EPISODE_END};
+                                TX_FEATURE_EXPLORER_PLANNING_BONUS, TX_FEATURE_EXPLORER_EPISODE_END,
+                                TX_FEATURE_PLANNER_PLANNING_REWARD};
   for (const char* k : known)
     if (id == k) return true;
   return false;
@@ -404,6 +405,9 @@ tx_status host_copy_object(void*, const tx_object* src, tx_object* out, tx_error
   return tx::detail::guarded(err, [&] {
     if (!src || !src->instance || !out) throw tx::InvalidArgument("copy_object: null object");
     auto* ref = static_cast<const ObjectRef*>(src->host_ref);
+    // The host's own views (a model view, an objective's explorer view) live
+    // for one call and belong to no library.
+    if (!ref) throw tx::Error(TX_ERR_UNSUPPORTED, "copy_object: a view the host made for one call cannot be copied");
     void* inst = nullptr;
     tx_error e{};
     tx::check(header_of(src)->copy(src->instance, &inst, &e), e,

@@ -13,26 +13,25 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   const uint32_t n = ctx.agent.spec.num_features();
   tx::ModelRef model(ctx.agent.model);
   const tx_object* model_obj = ctx.agent.model.c();
-  const tx_object* explorer_obj = ctx.agent.explorer.c();
   const uint64_t step_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
 
   auto plan_from = [&](const std::vector<double>& s, const std::vector<uint32_t>& h) -> uint64_t {
     uint64_t max_rollouts = 0, deadline = 0;
+    const uint64_t now = ctx.session.now_ns();
     if (arch.deterministic) max_rollouts = arch.rollouts_per_step;
-    else deadline = ctx.session.now_ns() + static_cast<uint64_t>(arch.planning_time * 1e9);
-    return ctx.planner.plan(model_obj, explorer_obj, s.data(), h.data(), static_cast<uint32_t>(h.size()),
-                            max_rollouts, deadline, ctx.rng);
+    else deadline = now + static_cast<uint64_t>(arch.planning_time * 1e9);
+    return ctx.planning.plan(model_obj, s, h, max_rollouts, deadline, now, ctx.rng);
   };
 
   uint64_t updates = 0;
   const auto seeds = ctx.seed_experiences();
   if (!seeds.empty()) {
     model.update(seeds);  // Sec. 4.2: seed transitions initialise the model
-    ctx.planner.model_changed();
+    ctx.planning.model_changed();
     ++updates;
   }
 
-  std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
+  std::vector<double> s(n), s_next(n);
   std::vector<uint32_t> h;
   std::vector<double> latencies;
   VisitCounter visits(ctx.config.experiment.record_visits);
@@ -59,15 +58,16 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
         break;
       }
       const auto a0 = std::chrono::steady_clock::now();
-      const uint32_t a = ctx.choose(s, h, q);  // Alg. 3.1 line 6
+      const uint32_t a = ctx.choose(s, h);  // Alg. 3.1 line 6
       latencies.push_back(seconds_since(a0) * 1e6);
       const tx::StepResult r = ctx.env.step(a, s_next.data());  // line 7
       ctx.check_step(r, s_next.data(), ep, step);
       rec.episode_return += r.reward;
       ++rec.steps;
       tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
+      ctx.planning.observe(e);
       model.update({e});  // line 8
-      ctx.planner.model_changed();
+      ctx.planning.model_changed();
       ++rec.model_updates;
       ctx.push_history(h, a);
       s.swap(s_next);  // line 10
@@ -80,7 +80,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       rec.rollouts += plan_from(s, h);  // line 9
     }
     if (cut) break;
-    ctx.explorer.episode_end(rec.episode_return);
+    ctx.planning.episode_end(rec.episode_return);
     const LatencySummary lat = summarize_latencies(latencies);
     rec.latency_median_us = lat.median_us;
     rec.latency_p99_us = lat.p99_us;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "exploration_planning.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/sdk/rng.hpp"
 
@@ -44,8 +45,8 @@ struct TrialContext {
   uint64_t seed;
   Agent agent;
   tx::EnvRef env;
-  tx::ExplorerRef explorer;
-  tx::PlannerRef planner;
+  // The planners and the explorer, as the explorer's extensions ask.
+  ExplorationPlanning planning;
   tx::Rng rng;  // the agent's own stream: action choice and planning
   uint32_t max_steps;
   double action_rate_hz;
@@ -55,7 +56,7 @@ struct TrialContext {
   TrialContext(Session& s, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
                const std::atomic<bool>* stop_flag)
       : session(s), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(s, cfg, seed)),
-        env(agent.env), explorer(agent.explorer), planner(agent.planner), rng(seed, 5),
+        env(agent.env), planning(agent), rng(seed, 5),
         on_episode(cb), stop(stop_flag) {
     max_steps = cfg.experiment.max_steps ? cfg.experiment.max_steps
                                          : (agent.spec.max_steps ? agent.spec.max_steps : 1000);
@@ -89,9 +90,8 @@ struct TrialContext {
 
   // Explorer's choice from the planner's values, range-checked: a bad index is
   // the explorer's bug and must not reach the environment.
-  uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, std::vector<double>& q) {
-    planner.action_values(s.data(), h.data(), static_cast<uint32_t>(h.size()), q.data());
-    const uint32_t a = explorer.choose(s.data(), q.data(), agent.spec.num_actions(), rng);
+  uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h) {
+    const uint32_t a = planning.choose(s, h, rng);
     if (a >= agent.spec.num_actions())
       throw tx::Error(TX_ERR_INVALID_ARGUMENT,
                       config.explorer.location + ": " + config.explorer.path + ": explorer '" +

@@ -104,7 +104,27 @@ size_t tx_abi10_enum_size(void);
   X(tx_model_vtable, get_extension) X(tx_plan_budget, should_stop)                          \
   X(tx_plan_budget, stop_data) X(tx_planner_vtable, get_extension)                          \
   X(tx_explorer_vtable, get_extension) X(tx_factory, id) X(tx_factory, num_features)        \
-  X(tx_factory, features)
+  X(tx_factory, features)                                                                   \
+  X(tx_model_stats_ext, struct_size) X(tx_model_stats_ext, provided)                        \
+  X(tx_model_members_ext, struct_size) X(tx_model_members_ext, num_members)                 \
+  X(tx_model_members_ext, sample_member)                                                    \
+  X(tx_planning_step, struct_size) X(tx_planning_step, state) X(tx_planning_step, history)  \
+  X(tx_planning_step, history_length) X(tx_planning_step, action)                           \
+  X(tx_planning_step, next_state) X(tx_planning_step, reward) X(tx_planning_step, terminal) \
+  X(tx_planning_step, stats)                                                                \
+  X(tx_planning_reward, struct_size) X(tx_planning_reward, task_weight)                     \
+  X(tx_planning_reward, intrinsic)                                                          \
+  X(tx_explorer_planning_reward_ext, struct_size)                                           \
+  X(tx_explorer_planning_reward_ext, stats_needed) X(tx_explorer_planning_reward_ext, reward) \
+  X(tx_explorer_objectives_ext, struct_size) X(tx_explorer_objectives_ext, num_objectives)  \
+  X(tx_explorer_objectives_ext, stats_needed) X(tx_explorer_objectives_ext, reward)         \
+  X(tx_explorer_objectives_ext, act)                                                        \
+  X(tx_explorer_observer_ext, struct_size) X(tx_explorer_observer_ext, observe)             \
+  X(tx_explorer_model_view_ext, struct_size) X(tx_explorer_model_view_ext, kind)            \
+  X(tx_explorer_model_view_ext, member)                                                     \
+  X(tx_explorer_strategies_ext, struct_size) X(tx_explorer_strategies_ext, num_strategies)  \
+  X(tx_explorer_strategies_ext, strategy_name) X(tx_explorer_strategies_ext, weight)        \
+  X(tx_explorer_strategies_ext, current)
 
 #define TX_ABI_LAYOUT_FIELDS(X) TX_ABI10_LAYOUT_FIELDS(X) TX_ABI11_ADDED_FIELDS(X)
 

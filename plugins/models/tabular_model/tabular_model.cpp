@@ -49,7 +49,9 @@ class TabularModel final : public tx::Model {
             "worth rmax/(1-gamma) (reward rmax/(1-gamma), terminal), which drives R-MAX's "
             "exploration. Known state-actions predict the empirical distribution of next cells "
             "(each reported at its mean next state), mean reward and majority terminal flag. "
-            "Offers the exact distribution, so value iteration can plan on it.",
+            "Offers the exact distribution, so value iteration can plan on it. stats() reports the "
+            "visits of the cell (and novelty 1 for a cell never seen, else 0, which is not the "
+            "distance of book Eq. 21), so org.texplore.model.stats states only visits.",
             {tx::param::uint32("known_count", "1",
                                 "Visits after which a state-action is known (R-MAX's m). Use 1 "
                                 "for deterministic domains, more for stochastic ones.")
@@ -111,6 +113,10 @@ class TabularModel final : public tx::Model {
     }
     return false;  // unreachable: counts add up
   }
+
+  // Its novelty is only "never seen" (1) or not (0), not Eq. 21's distance,
+  // and a table has no members to disagree.
+  uint32_t stats_provided() const override { return TX_STATS_VISITS; }
 
   tx::ModelStats stats(const double* state, const uint32_t* history, uint32_t history_length,
                        uint32_t action) const override {

@@ -399,6 +399,104 @@ TEST_F(ModelTest, SingleLearnerStats) {
   EXPECT_EQ(st.visits, 2.0);
 }
 
+// org.texplore.model.stats: a forest reports every statistic, a single tree
+// per feature nothing that needs members.
+TEST_F(ModelTest, StatsProvidedDependOnMembers) {
+  REQUIRE_LEARNER("random_forest");
+  const auto spec = make_spec({{"x", 0, 10, true}}, 2);
+  uint32_t bits = 0;
+  tx::Object forest = make_model(spec, "{learner: {name: random_forest, params: {trees: 4}}}");
+  ASSERT_TRUE(tx::ModelRef(forest).stats_provided(bits));
+  EXPECT_EQ(bits, TX_STATS_VARIANCE | TX_STATS_DISAGREEMENT | TX_STATS_NOVELTY | TX_STATS_VISITS);
+  EXPECT_EQ(tx::ModelRef(forest).num_members(), 4u);
+  tx::Object tree = make_model(spec, "{learner: c45_tree}");
+  ASSERT_TRUE(tx::ModelRef(tree).stats_provided(bits));
+  EXPECT_EQ(bits, TX_STATS_NOVELTY | TX_STATS_VISITS);
+  EXPECT_EQ(tx::ModelRef(tree).num_members(), 1u);
+}
+
+// Member j answers from tree j of every forest alone (Alg. 5.1's tree_curr):
+// a tree the only example did not reach has no prediction, though the
+// aggregate (Eq. 16) has one.
+TEST_F(ModelTest, MembersAnswerFromOneTreeEach) {
+  REQUIRE_LEARNER("random_forest");
+  const auto spec = make_spec({{"x", 0, 10, true}}, 1);
+  const double s[1] = {5};
+  bool some_unknown = false;
+  for (uint64_t seed = 1; seed <= 20 && !some_unknown; ++seed) {
+    tx::Object m = make_model(spec, "{learner: {name: random_forest, params: {trees: 5, sample_prob: 0.5}}}", 0, seed);
+    const tx::ModelRef M(m);
+    M.update({exp1({5}, {}, 0, {6}, -1)});
+    tx::Rng rng(seed);
+    double next[1] = {0}, r = 0;
+    bool t = false;
+    if (!M.sample(s, nullptr, 0, 0, rng, next, r, t)) continue;  // no tree got it: nothing to compare
+    uint32_t unknown = 0;
+    for (uint32_t j = 0; j < 5; ++j) {
+      next[0] = -7;
+      if (!M.sample_member(j, s, nullptr, 0, 0, rng, next, r, t)) {
+        ++unknown;
+        EXPECT_EQ(next[0], -7) << "nothing written for an unknown member";
+        continue;
+      }
+      EXPECT_EQ(next[0], 6);
+      EXPECT_EQ(r, -1);
+    }
+    some_unknown = unknown > 0;
+  }
+  EXPECT_TRUE(some_unknown) << "in 20 seeds every tree got the example; the test shows nothing";
+  tx::Object m = make_model(spec, "{learner: {name: random_forest, params: {trees: 5}}}");
+  tx::Rng rng(1);
+  double next[1], r;
+  bool t;
+  try {
+    tx::ModelRef(m).sample_member(5, s, nullptr, 0, 0, rng, next, r, t);
+    ADD_FAILURE() << "member 5 of 5 accepted";
+  } catch (const tx::Error& e) {
+    EXPECT_EQ(e.status(), TX_ERR_INVALID_ARGUMENT) << e.what();
+    EXPECT_NE(std::string(e.what()).find("member 5"), std::string::npos) << e.what();
+  }
+}
+
+// Eq. 16: the aggregate is the members' average, so the members' outcome
+// frequencies average to the aggregate distribution's probabilities.
+TEST_F(ModelTest, MemberDrawsAverageToTheAggregate) {
+  REQUIRE_LEARNER("random_forest");
+  const auto spec = make_spec({{"x", 0, 10, true}}, 1);
+  std::vector<tx::Experience> noisy;
+  tx::Rng gen(8);
+  for (int i = 0; i < 12; ++i) noisy.push_back(exp1({5}, {}, 0, {gen.bernoulli(0.5) ? 6.0 : 4.0}));
+  tx::Object m = make_model(spec, "{learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6}}}", 0, 4);
+  const tx::ModelRef M(m);
+  M.update(noisy);
+  const double s[1] = {5};
+  std::vector<double> dist;
+  uint32_t count = 0;
+  ASSERT_TRUE(M.distribution(s, nullptr, 0, 0, 1, dist, count));
+  double p6 = 0;
+  for (uint32_t o = 0; o < count; ++o)
+    if (dist[o * 4 + 3] == 6) p6 += dist[o * 4];
+  constexpr int kDraws = 4000;
+  tx::Rng rng(12);
+  double mean = 0;
+  std::vector<double> per_member;
+  for (uint32_t j = 0; j < 5; ++j) {
+    int six = 0, known = 0;
+    for (int i = 0; i < kDraws; ++i) {
+      double next[1], r;
+      bool t;
+      if (!M.sample_member(j, s, nullptr, 0, 0, rng, next, r, t)) continue;
+      ++known;
+      six += next[0] == 6;
+    }
+    ASSERT_EQ(known, kDraws);
+    per_member.push_back(static_cast<double>(six) / kDraws);
+    mean += per_member.back() / 5;
+  }
+  // Each member's frequency is within 5 sigma of its own p; so is their mean.
+  EXPECT_NEAR(mean, p6, 5 * std::sqrt(0.25 / (5.0 * kDraws)));
+}
+
 // Eq. 21: L1 distance to the nearest state where the same action was taken,
 // each feature normalised by the env's range.
 TEST_F(ModelTest, NoveltyGrowsWithDistance) {

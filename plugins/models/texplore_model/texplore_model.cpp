@@ -115,7 +115,12 @@ class TexploreModel final : public tx::Model {
         "averaged distributions (conditioned on the branch's lower features with synchronic "
         "arcs), with the reward's expected value and the terminal probability split into two "
         "outcomes; it is offered only up to max_outcomes outcomes and is empty while any "
-        "learner is untrained.";
+        "learner is untrained. (6) Members (org.texplore.model.members, for explorers that plan "
+        "on one tree at a time or on every tree as its own actions, book Algs. 5.1-5.2): member j "
+        "draws every learner's prediction from that learner's member j mod m (m its member count; "
+        "a single learner is its own member 0), one uniform number per draw; there are as many "
+        "members as the first feature learner has. (7) org.texplore.model.stats: novelty and "
+        "visits always, variance and disagreement only with more than one member.";
     i.params = {
         tx::param::node("learner", "random_forest",
                         "Learner plugin for every state feature (and for reward and terminal unless "
@@ -241,13 +246,42 @@ class TexploreModel final : public tx::Model {
   bool sample(const double* state, const uint32_t* history, uint32_t history_length,
               uint32_t action, tx::Rng& rng, double* next_state, double& reward,
               bool& terminal) const override {
+    return sample_from(nullptr, state, history, history_length, action, rng, next_state, reward, terminal);
+  }
+
+  // The members of the model are the learners' members: member j asks member
+  // j mod m of every learner with m members (a single learner is its own
+  // member 0), so with one forest type j is the j-th tree of every forest.
+  uint32_t num_members() const override {
+    return n_ > 0 ? feature_learner(0).members() : reward_learner().members();
+  }
+  bool sample_member(uint32_t member, const double* state, const uint32_t* history, uint32_t history_length,
+                     uint32_t action, tx::Rng& rng, double* next_state, double& reward,
+                     bool& terminal) const override {
+    return sample_from(&member, state, history, history_length, action, rng, next_state, reward, terminal);
+  }
+  // A single tree per feature has no variance or disagreement to report.
+  uint32_t stats_provided() const override {
+    uint32_t bits = TX_STATS_NOVELTY | TX_STATS_VISITS;
+    if (num_members() > 1) bits |= TX_STATS_VARIANCE | TX_STATS_DISAGREEMENT;
+    return bits;
+  }
+
+ private:
+  // Alg. A.3 QUERY-MODEL, from every learner's aggregate (member null) or
+  // from one member of each (Alg. 5.1's tree_curr).
+  bool sample_from(const uint32_t* member, const double* state, const uint32_t* history, uint32_t history_length,
+                   uint32_t action, tx::Rng& rng, double* next_state, double& reward, bool& terminal) const {
     thread_local std::vector<double> in, next_buf;
     in.resize(width_ + n_);
     next_buf.resize(n_);
     fill_base(state, history, history_length, action, in.data());
+    auto draw = [&](const tx::LearnerRef& L, double& v) {
+      return member ? draw_member(L, *member, in.data(), rng, v) : L.sample(in.data(), rng, v);
+    };
     for (uint32_t i = 0; i < n_; ++i) {
       double v = 0;
-      if (!feature_learner(i).sample(in.data(), rng, v)) return false;
+      if (!draw(feature_learner(i), v)) return false;
       double next = relative_ ? state[i] + v : v;
       if (clip_) next = std::clamp(next, env_.features[i].min, env_.features[i].max);
       next_buf[i] = next;
@@ -255,16 +289,18 @@ class TexploreModel final : public tx::Model {
       in[width_ + i] = relative_ ? next - state[i] : next;
     }
     double r = 0;
-    if (!reward_learner().sample(in.data(), rng, r)) return false;
+    if (!draw(reward_learner(), r)) return false;
     bool term = false;
     if (threshold_terminal_) {
       thread_local std::vector<tx_outcome> d;
-      terminal_learner().predict(in.data(), d);
+      const tx::LearnerRef T = terminal_learner();
+      if (member) T.predict_member(*member % T.members(), in.data(), d);
+      else T.predict(in.data(), d);
       if (d.empty()) return false;
       term = terminal_probability(d) >= 0.5;
     } else {
       double t = 0;
-      if (!terminal_learner().sample(in.data(), rng, t)) return false;
+      if (!draw(terminal_learner(), t)) return false;
       t = std::clamp(t, 0.0, 1.0);
       term = t >= 1.0 ? true : (t <= 0.0 ? false : rng.bernoulli(t));
     }
@@ -274,6 +310,26 @@ class TexploreModel final : public tx::Model {
     terminal = term;
     return true;
   }
+
+  // One draw (one uniform number) from member `member` mod m of L.
+  static bool draw_member(const tx::LearnerRef& L, uint32_t member, const double* in, tx::Rng& rng, double& out) {
+    thread_local std::vector<tx_outcome> d;
+    L.predict_member(member % L.members(), in, d);
+    if (d.empty()) return false;
+    const double u = rng.uniform();
+    double acc = 0;
+    for (const auto& o : d) {
+      acc += o.probability;
+      if (u < acc) {
+        out = o.value;
+        return true;
+      }
+    }
+    out = d.back().value;
+    return true;
+  }
+
+ public:
 
   tx::ModelStats stats(const double* state, const uint32_t* history, uint32_t history_length,
                        uint32_t action) const override {

@@ -89,11 +89,14 @@ class UctPlanner final : public tx::Planner {
         "max_depth had been reached, and the step that could not be predicted is not updated; "
         "(5) plan() does not call UCT-RESET itself (Alg. A.2 line 7 belongs to the sequential "
         "architecture); the caller calls model_changed() when it swaps in a new model "
-        "(Alg. A.1 line 18); (6) an explorer with a planning bonus gets the model's stats for "
-        "every simulated (s, h, a), and its bonus is added to the sampled reward; whether an "
-        "explorer has one is probed once per plan() call (a probe answer of exactly 0 counts as "
-        "no bonus); (7) the table grows without bound (one entry per visited "
+        "(Alg. A.1 line 18); (6) an explorer with a planning reward (org.texplore.explorer."
+        "planning_reward) sets the reward of every simulated step, task_weight * the sampled "
+        "reward + its intrinsic reward, given the step and, when it asks for them, the model's "
+        "stats of (s, h, a); an explorer with only a planning bonus gets the stats of every "
+        "simulated (s, h, a) and its bonus is added to the sampled reward; what an explorer "
+        "offers is probed once per plan() call; (7) the table grows without bound (one entry per visited "
         "state-history).";
+    i.features = {TX_FEATURE_PLANNER_PLANNING_REWARD};
     i.params = {
         tx::param::uint32("max_depth", "200",
                            "maxDepth of Alg. A.2: the longest rollout, in steps (code default "
@@ -198,15 +201,15 @@ class UctPlanner final : public tx::Planner {
   uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* state,
                 const uint32_t* history, uint32_t history_length, const tx::Budget& budget,
                 tx::Rng& rng) override {
-    // An explorer without a bonus leaves it absent (abi.h), so the model's
-    // statistics are asked for only when they are used.
-    const bool bonus = explorer.valid() && explorer.has_bonus();
+    // An explorer without a bonus or planning reward leaves it absent
+    // (abi.h), so the model's statistics are asked for only when used.
+    const tx::RewardShaping shaping(explorer);
     uint64_t done = 0;
     Rollout ro;
     while (budget.max_rollouts == 0 || done < budget.max_rollouts) {
       if (budget.deadline_ns != 0 && host_.now_ns() >= budget.deadline_ns) break;
       if (budget.stop_requested()) break;
-      search(model, bonus ? &explorer : nullptr, state, history, history_length, rng, ro);
+      search(model, shaping.active() ? &shaping : nullptr, state, history, history_length, rng, ro);
       ++done;
     }
     return done;
@@ -282,7 +285,7 @@ class UctPlanner final : public tx::Planner {
   // One UCT-SEARCH (Alg. A.2 lines 24-40), unrolled: walk forward choosing
   // actions and sampling the model, then apply the updates from the deepest
   // step back to the root, carrying the λ-return.
-  void search(const tx::ModelRef& model, const tx::ExplorerRef* explorer, const double* state,
+  void search(const tx::ModelRef& model, const tx::RewardShaping* shaping, const double* state,
               const uint32_t* history, uint32_t history_length, tx::Rng& rng, Rollout& ro) {
     ro.steps.clear();
     ro.s.assign(state, state + n_);
@@ -310,9 +313,12 @@ class UctPlanner final : public tx::Planner {
         at_depth_limit = false;  // unknown prediction: the rollout ends here, value 0
         break;
       }
-      if (explorer)
-        r += explorer->planning_bonus(
-            model.stats(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), a));
+      if (shaping) {
+        const uint32_t hl = static_cast<uint32_t>(ro.h.size());
+        tx::ModelStats st;
+        if (shaping->needs_stats()) st = model.stats(ro.s.data(), ro.h.data(), hl, a);
+        r = shaping->reward(&st, ro.s.data(), ro.h.data(), hl, a, ro.next.data(), r, terminal);
+      }
       const bool first = !first_visit_only_ || ro.seen.insert(e).second;
       ro.steps.push_back({e, sh, a, r, first});
       if (k_ > 0) {  // Alg. A.2 lines 31-34

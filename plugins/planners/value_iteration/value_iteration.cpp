@@ -45,13 +45,16 @@ class ValueIteration final : public tx::Planner {
   }
 
   static tx::Info info() {
-    return {"value_iteration", "1.0.0",
+    return tx::Info("value_iteration", "1.0.0",
             "Value iteration over every discretized state and k-action history: the exact planner "
             "of the sequential architecture (Alg. 3.1). Each plan() call sweeps until the largest "
             "value change is below epsilon or max_sweeps (or the budget's rollout count, read as "
             "sweeps, or its deadline) is reached, warm-starting from the previous values. Uses "
             "the model's exact distribution when offered, else averages `samples` draws. A "
-            "state-action the model cannot predict keeps value 0.",
+            "state-action the model cannot predict keeps value 0. An explorer's planning reward "
+            "(org.texplore.explorer.planning_reward) sets the reward of every outcome, given the "
+            "outcome's next state and the model's stats of the state-action; a planning bonus "
+            "alone is added to every outcome's reward.",
             {tx::param::real("gamma", "0", "Discount; 0 = the environment's discount.").range(0, 1),
              tx::param::real("epsilon", "1e-4", "Stop sweeping when no value changes by more than this.")
                  .at_least(0),
@@ -65,7 +68,8 @@ class ValueIteration final : public tx::Planner {
                  .at_least(0),
              tx::param::uint64("max_states", "2000000",
                                 "Refuse discretizations with more state-histories than this.")
-                 .at_least(1)}};
+                 .at_least(1)})
+        .with_feature(TX_FEATURE_PLANNER_PLANNING_REWARD);
   }
 
   std::unique_ptr<tx::Planner> clone() const override {
@@ -76,6 +80,7 @@ class ValueIteration final : public tx::Planner {
   uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double*, const uint32_t*,
                 uint32_t, const tx::Budget& budget, tx::Rng& rng) override {
     std::lock_guard<std::mutex> plan_lock(plan_mutex_);  // sweeps are not parallel
+    const tx::RewardShaping shaping(explorer);
     const uint32_t n = spec_.num_features(), na = spec_.num_actions();
     std::vector<double> q;
     {
@@ -93,7 +98,7 @@ class ValueIteration final : public tx::Planner {
       for (uint64_t idx = 0; idx < states_; ++idx) {
         uint32_t hl = decode(idx, s.data(), h.data());
         for (uint32_t a = 0; a < na; ++a) {
-          const double v = backup(model, explorer, s.data(), h.data(), hl, a, q, dist, next,
+          const double v = backup(model, shaping, s.data(), h.data(), hl, a, q, dist, next,
                                   next_history.data(), rng);
           double& cell = q[idx * na + a];
           delta = std::max(delta, std::fabs(v - cell));
@@ -151,7 +156,7 @@ class ValueIteration final : public tx::Planner {
     for (uint32_t a = 1; a < na; ++a) best = std::max(best, q[idx * na + a]);
     return best;
   }
-  double backup(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* s, const uint32_t* h,
+  double backup(const tx::ModelRef& model, const tx::RewardShaping& shaping, const double* s, const uint32_t* h,
                 uint32_t hl, uint32_t a, const std::vector<double>& q, std::vector<double>& dist,
                 std::vector<double>& next, uint32_t* h2, tx::Rng& rng) const {
     const uint32_t n = spec_.num_features();
@@ -162,17 +167,22 @@ class ValueIteration final : public tx::Planner {
       h2[hl2++] = a;
       for (uint32_t i = 0; i < hl && hl2 < k_; ++i) h2[hl2++] = h[i];
     }
-    const double bonus = explorer.has_bonus() ? explorer.planning_bonus(model.stats(s, h, hl, a)) : 0.0;
+    tx::ModelStats stats;
+    if (shaping.needs_stats()) stats = model.stats(s, h, hl, a);
+    auto reward = [&](const double* s2, double r, bool terminal) {
+      return shaping.active() ? shaping.reward(&stats, s, h, hl, a, s2, r, terminal) : r;
+    };
     uint32_t count = 0;
     if (model.distribution(s, h, hl, a, n, dist, count)) {
       if (count == 0) return 0.0;
       double v = 0;
       for (uint32_t o = 0; o < count; ++o) {
         const double* out = &dist[static_cast<size_t>(o) * (n + 3)];
-        const double future = out[2] > 0.5 ? 0.0 : state_value(q, out + 3, h2, hl2);
-        v += out[0] * (out[1] + gamma_ * future);
+        const bool terminal = out[2] > 0.5;
+        const double future = terminal ? 0.0 : state_value(q, out + 3, h2, hl2);
+        v += out[0] * (reward(out + 3, out[1], terminal) + gamma_ * future);
       }
-      return v + bonus;
+      return v;
     }
     double total = 0;
     uint32_t known = 0;
@@ -180,10 +190,10 @@ class ValueIteration final : public tx::Planner {
       double r = 0;
       bool terminal = false;
       if (!model.sample(s, h, hl, a, rng, next.data(), r, terminal)) continue;
-      total += r + (terminal ? 0.0 : gamma_ * state_value(q, next.data(), h2, hl2));
+      total += reward(next.data(), r, terminal) + (terminal ? 0.0 : gamma_ * state_value(q, next.data(), h2, hl2));
       ++known;
     }
-    return known ? total / known + bonus : 0.0;
+    return known ? total / known : 0.0;
   }
 
   tx::EnvSpec spec_;

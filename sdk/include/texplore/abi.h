@@ -34,7 +34,11 @@
  * prefix every vtable shares; every vtable and tx_host gained get_extension;
  * factories gained a stable reverse-DNS `id` and a `features` list; enum
  * typed struct fields became uint32_t (same size and alignment);
- * tx_plan_budget gained a stop condition; host extensions TX_HOST_EXT_*.
+ * tx_plan_budget gained a stop condition; host extensions TX_HOST_EXT_*;
+ * the targeted-exploration extensions at the end of this header (model
+ * statistics and members, explorer planning rewards, objectives, observer,
+ * model views and strategies; the [act] tag) and
+ * TX_FEATURE_PLANNER_PLANNING_REWARD.
  * test/abi keeps a frozen copy of the 1.0 header and loads binaries built
  * from it.
  *
@@ -124,6 +128,11 @@ typedef const void* (*tx_get_extension_fn)(const void* self, const char* id);
 #define TX_FEATURE_MODEL_DISTRIBUTION "org.texplore.model.distribution"
 #define TX_FEATURE_EXPLORER_PLANNING_BONUS "org.texplore.explorer.planning_bonus"
 #define TX_FEATURE_EXPLORER_EPISODE_END "org.texplore.explorer.episode_end"
+/* The planner applies an explorer's TX_EXPLORER_EXT_PLANNING_REWARD (and
+ * so the rewards of the host's per-objective explorer views) to every
+ * simulated step. A host refuses to plan an explorer that shapes rewards
+ * that way with a planner that does not declare it. */
+#define TX_FEATURE_PLANNER_PLANNING_REWARD "org.texplore.planner.planning_reward"
 
 /* ------------------------------------------------------------------ */
 /* Random streams                                                      */
@@ -541,6 +550,171 @@ typedef struct tx_explorer_vtable {
   /* 1.1 [any] Extensions (may be NULL: none). */
   tx_get_extension_fn get_extension;
 } tx_explorer_vtable;
+
+/* ------------------------------------------------------------------ */
+/* Extensions for targeted exploration (1.1)                           */
+/* ------------------------------------------------------------------ */
+
+/* A thread-safety tag of its own for the explorer functions the host calls
+ * while acting:
+ *   [act]  called only by the thread that acts (the one calling choose),
+ *          never concurrently with itself, another [act] function or
+ *          episode_end; it may mutate the explorer and may run while
+ *          planning threads make [const] calls on it (planning_bonus, the
+ *          planning rewards below), so whatever those read the explorer
+ *          synchronises itself. In the sequential architecture and in
+ *          deterministic RTMBA nothing else runs meanwhile. */
+
+/* Bits naming the statistics of tx_model_stats. */
+#define TX_STATS_VARIANCE 0x1u     /* tx_model_stats.variance     */
+#define TX_STATS_DISAGREEMENT 0x2u /* tx_model_stats.disagreement */
+#define TX_STATS_NOVELTY 0x4u      /* tx_model_stats.novelty      */
+#define TX_STATS_VISITS 0x8u       /* tx_model_stats.visits       */
+
+/* Model extension TX_MODEL_EXT_STATS: which statistics this object fills
+ * with a meaningful value (a forest's disagreement, not a single tree's
+ * constant 0). A model without it states nothing, and a host refuses it to
+ * an explorer that needs a statistic. */
+#define TX_MODEL_EXT_STATS "org.texplore.model.stats"
+typedef struct tx_model_stats_ext {
+  uint32_t struct_size;
+  /* [const] TX_STATS_* bits; fixed for the object's life. */
+  uint32_t (*provided)(const void* self);
+} tx_model_stats_ext;
+
+/* Model extension TX_MODEL_EXT_MEMBERS: the hypotheses an ensemble model
+ * aggregates, one at a time (a forest's trees: book Algs. 5.1 and 5.2). */
+#define TX_MODEL_EXT_MEMBERS "org.texplore.model.members"
+typedef struct tx_model_members_ext {
+  uint32_t struct_size;
+  /* [const] The number of members, >= 1; fixed for the object's life. */
+  uint32_t (*num_members)(const void* self);
+  /* [const] As tx_model_vtable.sample, from member `member` alone (every
+   * learner of the model answers from its own member `member`). An index
+   * >= num_members is refused with TX_ERR_INVALID_ARGUMENT. */
+  tx_status (*sample_member)(const void* self, uint32_t member,
+                             const double* state, const uint32_t* history,
+                             uint32_t history_length, uint32_t action,
+                             tx_rng* rng, double* next_state,
+                             tx_model_sample* out, uint8_t* known,
+                             tx_error* err);
+} tx_model_members_ext;
+
+/* One simulated step a planner asks an explorer to reward. */
+typedef struct tx_planning_step {
+  uint32_t struct_size; /* set by the planner */
+  const double* state;
+  const uint32_t* history; /* most recent first */
+  uint32_t history_length;
+  uint32_t action;
+  const double* next_state;
+  double reward; /* the model's (task) reward of the step */
+  uint8_t terminal;
+  /* The model's statistics of (state, history, action); NULL when the
+   * explorer asked for none (stats_needed 0). */
+  const tx_model_stats* stats;
+} tx_planning_step;
+
+/* The reward the planner uses for a step: task_weight * step->reward +
+ * intrinsic. Filled by the explorer; struct_size is set by the planner. */
+typedef struct tx_planning_reward {
+  uint32_t struct_size;
+  double task_weight; /* 1: keep the task reward, 0: replace it */
+  double intrinsic;
+} tx_planning_reward;
+
+/* Explorer extension TX_EXPLORER_EXT_PLANNING_REWARD: the reward of every
+ * simulated step, in place of the planning_bonus (a planner declaring
+ * TX_FEATURE_PLANNER_PLANNING_REWARD uses this instead of planning_bonus
+ * when both are offered). */
+#define TX_EXPLORER_EXT_PLANNING_REWARD "org.texplore.explorer.planning_reward"
+typedef struct tx_explorer_planning_reward_ext {
+  uint32_t struct_size;
+  /* [const] The TX_STATS_* bits reward() reads from step->stats (0: the
+   * planner may pass NULL and skip the model's stats); fixed for life. */
+  uint32_t (*stats_needed)(const void* self);
+  /* [const] */
+  tx_status (*reward)(const void* self, const tx_planning_step* step,
+                      tx_planning_reward* out, tx_error* err);
+} tx_explorer_planning_reward_ext;
+
+/* Explorer extension TX_EXPLORER_EXT_OBJECTIVES: the explorer chooses from
+ * several value functions, each planned on a reward of its own (book Alg.
+ * 6.1's exploit and explore policies, Alg. 6.4's strategy policies). The
+ * host plans every objective with a planner of its own and passes the
+ * planner an explorer view whose planning reward is the objective's.
+ * Objective 0 should be what planning_bonus / the planning reward describe,
+ * so that a host without this extension plans something sensible. */
+#define TX_EXPLORER_EXT_OBJECTIVES "org.texplore.explorer.objectives"
+typedef struct tx_explorer_objectives_ext {
+  uint32_t struct_size;
+  /* [const] >= 1; fixed for the object's life. */
+  uint32_t (*num_objectives)(const void* self);
+  /* [const] As tx_explorer_planning_reward_ext, per objective. */
+  uint32_t (*stats_needed)(const void* self, uint32_t objective);
+  tx_status (*reward)(const void* self, uint32_t objective,
+                      const tx_planning_step* step, tx_planning_reward* out,
+                      tx_error* err);
+  /* [act] The action at `state` from the values of every objective:
+   * values[objective * num_actions + a]. Replaces choose for this host. */
+  tx_status (*act)(void* self, const double* state, const double* values,
+                   uint32_t num_objectives, uint32_t num_actions, tx_rng* rng,
+                   uint32_t* action, tx_error* err);
+} tx_explorer_objectives_ext;
+
+/* Explorer extension TX_EXPLORER_EXT_OBSERVER: every real experience, right
+ * after the step (in RTMBA with a real-time env, the action the env
+ * applied). */
+#define TX_EXPLORER_EXT_OBSERVER "org.texplore.explorer.observer"
+typedef struct tx_explorer_observer_ext {
+  uint32_t struct_size;
+  /* [act] */
+  tx_status (*observe)(void* self, const tx_experience* experience,
+                       tx_error* err);
+} tx_explorer_observer_ext;
+
+/* Explorer extension TX_EXPLORER_EXT_MODEL_VIEW: the view of the model the
+ * explorer wants planned on instead of the model itself. The host builds
+ * the view from the model's TX_MODEL_EXT_MEMBERS (and refuses a model
+ * without it). */
+#define TX_EXPLORER_EXT_MODEL_VIEW "org.texplore.explorer.model_view"
+typedef enum tx_model_view_kind {
+  TX_MODEL_VIEW_AGGREGATE = 0, /* the model itself (book Eq. 16)          */
+  /* One member's predictions alone, the member the explorer names (book
+   * Alg. 5.1: one tree per episode). */
+  TX_MODEL_VIEW_MEMBER = 1,
+  /* Every member as its own set of the actions: the planner plans over
+   * members x actions, planning action p meaning action p mod |A| of member
+   * p / |A|, and the host merges the values by max over members (book Alg.
+   * 5.2 and Eqs. 10-12, BOSS's optimistic merge). */
+  TX_MODEL_VIEW_OPTIMISTIC = 2
+} tx_model_view_kind;
+typedef struct tx_explorer_model_view_ext {
+  uint32_t struct_size;
+  /* [const] A tx_model_view_kind; fixed for the object's life. */
+  uint32_t (*kind)(const void* self);
+  /* [const] For TX_MODEL_VIEW_MEMBER: the member to plan on now, given the
+   * model's member count; it may change only in episode_end (after which
+   * the host tells the planners that their model changed). */
+  tx_status (*member)(const void* self, uint32_t num_members, uint32_t* member,
+                      tx_error* err);
+} tx_explorer_model_view_ext;
+
+/* Explorer extension TX_EXPLORER_EXT_STRATEGIES: an explorer that chooses
+ * among strategies by learnt weights (book Alg. 6.3) shows them, e.g. to
+ * record or plot them (Fig. 6.13). */
+#define TX_EXPLORER_EXT_STRATEGIES "org.texplore.explorer.strategies"
+typedef struct tx_explorer_strategies_ext {
+  uint32_t struct_size;
+  /* [const] Fixed for the object's life. */
+  uint32_t (*num_strategies)(const void* self);
+  /* [const] Valid as long as the object; NULL for an index out of range. */
+  const char* (*strategy_name)(const void* self, uint32_t strategy);
+  /* [act] Strategy `strategy`'s weight now (NaN out of range), and the
+   * strategy followed now. */
+  double (*weight)(const void* self, uint32_t strategy);
+  uint32_t (*current)(const void* self);
+} tx_explorer_strategies_ext;
 
 /* ------------------------------------------------------------------ */
 /* Library descriptor and entry point                                  */

@@ -53,13 +53,22 @@ struct TrialResult {
 // Everything one trial creates, through the real ABI.
 struct Agent {
   tx::Object env, model, planner, explorer;
+  // An explorer with several objectives (TX_EXPLORER_EXT_OBJECTIVES) has
+  // each planned by a planner of its own: `planner` plans objective 0,
+  // these objectives 1, 2, ... (the same plugin and parameters).
+  std::vector<tx::Object> objective_planners;
   tx::EnvSpec spec;
   tx::EnvSpecMirror spec_c;
+  // What the planners were created for: the env's spec, or for an explorer
+  // asking for the optimistic model view, members x actions.
+  tx::EnvSpecMirror planning_spec_c;
 };
 
-// Creates env, model, planner and explorer for one trial (in `session`, or
-// in the runtime's default session). Throws tx::Error with the file/line of
-// the offending part of the configuration.
+// Creates env, model, explorer and planner(s) for one trial (in `session`,
+// or in the runtime's default session), and checks that the explorer gets
+// what it needs: the model statistics and members it reads, a planner that
+// applies its planning reward. Throws tx::Error with the file/line of the
+// offending part of the configuration.
 Agent compose(Session& session, const Config& config, uint64_t trial_seed);
 Agent compose(Runtime& runtime, const Config& config, uint64_t trial_seed);
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -369,6 +370,74 @@ struct ModelHolder : HolderBase {
 };
 
 template <class T>
+constexpr bool model_has_members() {
+  constexpr bool count = TX_OVERRIDES(T, Model, num_members);
+  constexpr bool sample = TX_OVERRIDES(T, Model, sample_member);
+  static_assert(count == sample, "a model with members overrides num_members and sample_member together");
+  return count;
+}
+
+// The SDK's own model extensions (abi.h), then the class's.
+template <class T>
+const void* model_extension(const void* self, const char* id) noexcept {
+  if (!self || !id) return nullptr;
+  if constexpr (TX_OVERRIDES(T, Model, stats_provided)) {
+    if (std::strcmp(id, TX_MODEL_EXT_STATS) == 0) {
+      static const tx_model_stats_ext ext = [] {
+        tx_model_stats_ext e{};
+        e.struct_size = sizeof(e);
+        e.provided = [](const void* instance) -> uint32_t {
+          const auto* h = static_cast<const ModelHolder*>(instance);
+          uint32_t bits = 0;
+          guarded_void(h, "stats_provided", [&] { bits = h->impl->stats_provided(); });
+          return bits;
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  if constexpr (model_has_members<T>()) {
+    if (std::strcmp(id, TX_MODEL_EXT_MEMBERS) == 0) {
+      static const tx_model_members_ext ext = [] {
+        tx_model_members_ext e{};
+        e.struct_size = sizeof(e);
+        e.num_members = [](const void* instance) -> uint32_t {
+          const auto* h = static_cast<const ModelHolder*>(instance);
+          uint32_t n = 1;
+          guarded_void(h, "num_members", [&] { n = h->impl->num_members(); });
+          return n;
+        };
+        e.sample_member = [](const void* instance, uint32_t member, const double* s, const uint32_t* hist,
+                             uint32_t hl, uint32_t a, tx_rng* rng, double* next, tx_model_sample* out,
+                             uint8_t* known, tx_error* err) {
+          return guarded(err, [&] {
+            const auto* h = static_cast<const ModelHolder*>(instance);
+            check_action(a, h->num_actions, h->name);
+            check_history(hl, h->history_length);
+            const uint32_t m = h->impl->num_members();
+            if (member >= m)
+              throw InvalidArgument("member " + std::to_string(member) + " is out of range: '" + h->name +
+                                    "' has " + std::to_string(m) + " members");
+            double r = 0;
+            bool term = false;
+            const bool ok = h->impl->sample_member(member, s, hist, hl, a, Rng::from(rng), next, r, term);
+            *known = ok ? 1 : 0;
+            if (ok) {
+              if (TX_HAS_FIELD(out, tx_model_sample, reward)) out->reward = r;
+              if (TX_HAS_FIELD(out, tx_model_sample, terminal)) out->terminal = term;
+            }
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  return holder_extension<ModelHolder>(self, id);
+}
+
+template <class T>
 const tx_model_vtable* model_vtable() {
   static const tx_model_vtable vt = [] {
     tx_model_vtable v{};
@@ -452,7 +521,7 @@ const tx_model_vtable* model_vtable() {
         return g != TX_OK ? g : st;
       };
     }
-    v.get_extension = holder_extension<ModelHolder>;
+    v.get_extension = model_extension<T>;
     return v;
   }();
   return &vt;
@@ -522,6 +591,7 @@ const tx_planner_vtable* planner_vtable() {
 
 struct ExplorerHolder : HolderBase {
   PluginPtr<Explorer> impl;
+  uint32_t num_features = 0;  // of the env's states (observe)
 };
 
 inline ModelStats stats_from_c(const tx_model_stats* c) {
@@ -533,6 +603,163 @@ inline ModelStats stats_from_c(const tx_model_stats* c) {
   s.novelty = TX_SPEC_FIELD(c, tx_model_stats, novelty, 0.0);
   s.visits = TX_SPEC_FIELD(c, tx_model_stats, visits, 0.0);
   return s;
+}
+
+inline PlanningStep step_from_c(const tx_planning_step* c, ModelStats& stats) {
+  PlanningStep st;
+  if (!c) throw InvalidArgument("planning reward: no step given");
+  st.state = TX_SPEC_FIELD(c, tx_planning_step, state, nullptr);
+  st.history = TX_SPEC_FIELD(c, tx_planning_step, history, nullptr);
+  st.history_length = TX_SPEC_FIELD(c, tx_planning_step, history_length, 0u);
+  st.action = TX_SPEC_FIELD(c, tx_planning_step, action, 0u);
+  st.next_state = TX_SPEC_FIELD(c, tx_planning_step, next_state, nullptr);
+  st.reward = TX_SPEC_FIELD(c, tx_planning_step, reward, 0.0);
+  st.terminal = TX_SPEC_FIELD(c, tx_planning_step, terminal, uint8_t{0}) != 0;
+  const tx_model_stats* cs = TX_SPEC_FIELD(c, tx_planning_step, stats, nullptr);
+  if (cs) {
+    stats = stats_from_c(cs);
+    st.stats = &stats;
+  }
+  if (!st.state || !st.next_state) throw InvalidArgument("planning reward: the step has no state or next state");
+  return st;
+}
+
+inline void write_planning_reward(tx_planning_reward* out, const PlanningReward& r) {
+  if (!out) throw InvalidArgument("planning reward: no output given");
+  if (TX_HAS_FIELD(out, tx_planning_reward, task_weight)) out->task_weight = r.task_weight;
+  if (TX_HAS_FIELD(out, tx_planning_reward, intrinsic)) out->intrinsic = r.intrinsic;
+}
+
+template <class T>
+constexpr bool explorer_has_objectives() {
+  constexpr bool count = TX_OVERRIDES(T, Explorer, num_objectives);
+  constexpr bool reward = TX_OVERRIDES(T, Explorer, objective_reward);
+  constexpr bool act = TX_OVERRIDES(T, Explorer, act);
+  static_assert(count == reward && reward == act,
+                "an explorer with objectives overrides num_objectives, objective_reward and act together");
+  return count;
+}
+
+// The SDK's own explorer extensions (abi.h), then the class's.
+template <class T>
+const void* explorer_extension(const void* self, const char* id) noexcept {
+  if (!self || !id) return nullptr;
+  if constexpr (TX_OVERRIDES(T, Explorer, planning_reward)) {
+    if (std::strcmp(id, TX_EXPLORER_EXT_PLANNING_REWARD) == 0) {
+      static const tx_explorer_planning_reward_ext ext = [] {
+        tx_explorer_planning_reward_ext e{};
+        e.struct_size = sizeof(e);
+        e.stats_needed = [](const void* instance) -> uint32_t {
+          const auto* h = static_cast<const ExplorerHolder*>(instance);
+          uint32_t bits = 0;
+          guarded_void(h, "stats_needed", [&] { bits = h->impl->stats_needed(); });
+          return bits;
+        };
+        e.reward = [](const void* instance, const tx_planning_step* step, tx_planning_reward* out, tx_error* err) {
+          return guarded(err, [&] {
+            ModelStats stats;
+            const PlanningStep st = step_from_c(step, stats);
+            write_planning_reward(out, static_cast<const ExplorerHolder*>(instance)->impl->planning_reward(st));
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  if constexpr (explorer_has_objectives<T>()) {
+    if (std::strcmp(id, TX_EXPLORER_EXT_OBJECTIVES) == 0) {
+      static const tx_explorer_objectives_ext ext = [] {
+        tx_explorer_objectives_ext e{};
+        e.struct_size = sizeof(e);
+        e.num_objectives = [](const void* instance) -> uint32_t {
+          const auto* h = static_cast<const ExplorerHolder*>(instance);
+          uint32_t n = 1;
+          guarded_void(h, "num_objectives", [&] { n = h->impl->num_objectives(); });
+          return n;
+        };
+        e.stats_needed = [](const void* instance, uint32_t objective) -> uint32_t {
+          const auto* h = static_cast<const ExplorerHolder*>(instance);
+          uint32_t bits = 0;
+          guarded_void(h, "objective_stats_needed", [&] { bits = h->impl->objective_stats_needed(objective); });
+          return bits;
+        };
+        e.reward = [](const void* instance, uint32_t objective, const tx_planning_step* step,
+                      tx_planning_reward* out, tx_error* err) {
+          return guarded(err, [&] {
+            const auto* h = static_cast<const ExplorerHolder*>(instance);
+            const uint32_t k = h->impl->num_objectives();
+            if (objective >= k)
+              throw InvalidArgument("objective " + std::to_string(objective) + " is out of range: '" + h->name +
+                                    "' has " + std::to_string(k));
+            ModelStats stats;
+            const PlanningStep st = step_from_c(step, stats);
+            write_planning_reward(out, h->impl->objective_reward(objective, st));
+          });
+        };
+        e.act = [](void* instance, const double* state, const double* values, uint32_t k, uint32_t n,
+                   tx_rng* rng, uint32_t* action, tx_error* err) {
+          return guarded(err, [&] {
+            auto* h = static_cast<ExplorerHolder*>(instance);
+            if (n == 0) throw InvalidArgument("act: no actions");
+            if (k != h->impl->num_objectives())
+              throw InvalidArgument("act: values of " + std::to_string(k) + " objectives given, '" + h->name +
+                                    "' has " + std::to_string(h->impl->num_objectives()));
+            const uint32_t a = h->impl->act(state, values, k, n, Rng::from(rng));
+            check_action(a, n, h->name + " (act)");
+            *action = a;
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  if constexpr (TX_OVERRIDES(T, Explorer, observe)) {
+    if (std::strcmp(id, TX_EXPLORER_EXT_OBSERVER) == 0) {
+      static const tx_explorer_observer_ext ext = [] {
+        tx_explorer_observer_ext e{};
+        e.struct_size = sizeof(e);
+        e.observe = [](void* instance, const tx_experience* x, tx_error* err) {
+          return guarded(err, [&] {
+            auto* h = static_cast<ExplorerHolder*>(instance);
+            if (!x) throw InvalidArgument("observe: no experience given");
+            h->impl->observe(experience_from_c(*x, h->num_features));
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  if constexpr (TX_OVERRIDES(T, Explorer, model_view)) {
+    if (std::strcmp(id, TX_EXPLORER_EXT_MODEL_VIEW) == 0) {
+      static const tx_explorer_model_view_ext ext = [] {
+        tx_explorer_model_view_ext e{};
+        e.struct_size = sizeof(e);
+        e.kind = [](const void* instance) -> uint32_t {
+          const auto* h = static_cast<const ExplorerHolder*>(instance);
+          uint32_t k = TX_MODEL_VIEW_AGGREGATE;
+          guarded_void(h, "model_view", [&] { k = h->impl->model_view(); });
+          return k;
+        };
+        e.member = [](const void* instance, uint32_t members, uint32_t* member, tx_error* err) {
+          return guarded(err, [&] {
+            const auto* h = static_cast<const ExplorerHolder*>(instance);
+            if (members == 0) throw InvalidArgument("view member: a model without members");
+            const uint32_t m = h->impl->view_member(members);
+            if (m >= members)
+              throw Error(TX_ERR_INTERNAL, "view_member() returned " + std::to_string(m) + " of " +
+                                               std::to_string(members) + " members");
+            *member = m;
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  return holder_extension<ExplorerHolder>(self, id);
 }
 
 template <class T>
@@ -575,7 +802,7 @@ const tx_explorer_vtable* explorer_vtable() {
         guarded_void(h, "episode_end", [&] { h->impl->episode_end(ret); });
       };
     }
-    v.get_extension = holder_extension<ExplorerHolder>;
+    v.get_extension = explorer_extension<T>;
     return v;
   }();
   return &vt;
@@ -661,6 +888,7 @@ tx_status create(const tx_create_args* args, void** out, tx_error* err) {
       auto h = std::make_unique<ExplorerHolder>();
       fill(*h);
       h->impl = std::move(impl);
+      h->num_features = ctx.has_env() ? ctx.env().num_features() : 0;
       *out = h.release();
     }
   });

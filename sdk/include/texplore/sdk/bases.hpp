@@ -102,6 +102,17 @@ class Model {
                             std::vector<double>& /*out*/) const {
     return false;
   }
+  // Optional (TX_MODEL_EXT_STATS): the TX_STATS_* bits stats() fills with
+  // meaningful values for this object; must not change over its lifetime.
+  virtual uint32_t stats_provided() const { return 0; }
+  // Optional, together (TX_MODEL_EXT_MEMBERS): the hypotheses of an ensemble
+  // model, one at a time. `member` is already checked to be < num_members().
+  virtual uint32_t num_members() const { return 1; }
+  virtual bool sample_member(uint32_t /*member*/, const double* /*state*/, const uint32_t* /*history*/,
+                             uint32_t /*history_length*/, uint32_t /*action*/, Rng& /*rng*/,
+                             double* /*next_state*/, double& /*reward*/, bool& /*terminal*/) const {
+    throw Unsupported("this model offers no members");
+  }
   virtual const void* extension(const char* /*id*/) const { return nullptr; }
 };
 
@@ -142,6 +153,35 @@ class Explorer {
   // Optional: feedback at the end of an episode (never concurrent with choose
   // or planning_bonus).
   virtual void episode_end(double /*episode_return*/) {}
+
+  // The targeted-exploration extensions (abi.h). Each is offered only when
+  // the class overrides it.
+  // Optional (TX_EXPLORER_EXT_PLANNING_REWARD): the reward a planner plans on
+  // for a simulated step, in place of planning_bonus; stats_needed() names
+  // the statistics it reads from step.stats (null when it names none).
+  virtual PlanningReward planning_reward(const PlanningStep& /*step*/) const { return {}; }
+  virtual uint32_t stats_needed() const { return 0; }
+  // Optional, together (TX_EXPLORER_EXT_OBJECTIVES): several value functions,
+  // each planned on its own reward; act() chooses from all of them
+  // (values[objective * num_actions + a]). act() and observe() are [act]:
+  // called by the acting thread only, possibly while planning threads call
+  // the const functions, so what those read must be synchronised.
+  virtual uint32_t num_objectives() const { return 1; }
+  virtual uint32_t objective_stats_needed(uint32_t /*objective*/) const { return stats_needed(); }
+  virtual PlanningReward objective_reward(uint32_t /*objective*/, const PlanningStep& step) const {
+    return planning_reward(step);
+  }
+  virtual uint32_t act(const double* state, const double* values, uint32_t /*num_objectives*/,
+                       uint32_t num_actions, Rng& rng) {
+    return choose(state, values, num_actions, rng);
+  }
+  // Optional (TX_EXPLORER_EXT_OBSERVER): every real experience.
+  virtual void observe(const Experience& /*experience*/) {}
+  // Optional, together (TX_EXPLORER_EXT_MODEL_VIEW): the view of the model to
+  // plan on (a tx_model_view_kind, fixed) and, for TX_MODEL_VIEW_MEMBER, the
+  // member now (< num_members; it may change only in episode_end).
+  virtual uint32_t model_view() const { return TX_MODEL_VIEW_AGGREGATE; }
+  virtual uint32_t view_member(uint32_t /*num_members*/) const { return 0; }
   virtual const void* extension(const char* /*id*/) const { return nullptr; }
 };
 

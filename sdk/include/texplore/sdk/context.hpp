@@ -105,6 +105,36 @@ class Context {
     PluginChoiceText choice;
     if (n == nullptr || api->type(n) == TX_NODE_NULL) choice.name = params_.get_string(key);  // the schema default
     else choice = parse_plugin_choice(api, n);
+    // Named by the choice's YAML path, so messages and the resolved
+    // configuration point at the place the user wrote it.
+    return create_chosen(kind, choice, n, params_.path_of(key), params_.where(key), seed, inputs, overrides);
+  }
+
+  // Creates the object a plugin choice written at `node` names (any node of
+  // this object's parameters, e.g. an item of a list of choices).
+  Object create_plugin_at(tx_kind kind, const tx_param_node* node, uint64_t seed,
+                          const std::vector<Feature>& inputs = {},
+                          const std::vector<std::string>& overrides = {}) const {
+    const tx_params_api* api = host_.params_api();
+    if (!api || !node) throw InvalidArgument(instance_name() + ": create_plugin_at: no plugin choice given");
+    const PluginChoiceText choice = parse_plugin_choice(api, node);
+    return create_chosen(kind, choice, node, api->path(node), node_where(api, node), seed, inputs, overrides);
+  }
+
+  // Creates plugin `name` with its default parameters, named `instance`
+  // (a YAML path) in messages and the resolved configuration.
+  Object create_named(tx_kind kind, const std::string& name, const std::string& instance, uint64_t seed,
+                      const std::vector<Feature>& inputs = {}) const {
+    PluginChoiceText choice;
+    choice.name = name;
+    return create_chosen(kind, choice, nullptr, instance, instance, seed, inputs, {});
+  }
+
+ private:
+  Object create_chosen(tx_kind kind, const PluginChoiceText& choice, const tx_param_node* n,
+                       const std::string& instance, const std::string& where, uint64_t seed,
+                       const std::vector<Feature>& inputs, const std::vector<std::string>& overrides) const {
+    const tx_params_api* api = host_.params_api();
     if (!choice.file.empty()) {
       std::string file = choice.file;
       const std::string folder = file.front() == '/' ? "" : node_folder(api, n);
@@ -112,15 +142,12 @@ class Context {
       try {
         host_.load_plugin_file(file);
       } catch (const Error& e) {
-        throw Error(e.status(), params_.where(key) + ".file: " + e.what());
+        throw Error(e.status(), where + ".file: " + e.what());
       }
     }
     const std::vector<tx_feature_spec> c_inputs = features_to_c(inputs);
     std::vector<const char*> ov;
     for (const auto& o : overrides) ov.push_back(o.c_str());
-    // Named by the choice's YAML path, so messages and the resolved
-    // configuration point at the place the user wrote it.
-    const std::string instance = params_.path_of(key);
     tx_create_args a{};
     a.struct_size = sizeof(a);
     a.host = host_.c();
@@ -139,11 +166,10 @@ class Context {
     } catch (const Error& e) {
       // Parameter and unknown-plugin errors already name their YAML place.
       if (e.status() == TX_ERR_PARAMETER || e.status() == TX_ERR_NOT_FOUND) throw;
-      throw Error(e.status(), params_.where(key) + ": " + e.what());
+      throw Error(e.status(), where + ": " + e.what());
     }
   }
 
- private:
   const tx_create_args* args_;
   Host host_;
   Params params_;

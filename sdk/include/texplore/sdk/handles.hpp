@@ -327,6 +327,43 @@ class ModelRef {
           "model stats");
     return {out.members, out.variance, out.disagreement, out.novelty, out.visits};
   }
+  // The TX_STATS_* bits the model states it fills (TX_MODEL_EXT_STATS);
+  // false when it states nothing.
+  bool stats_provided(uint32_t& bits) const {
+    const auto* ext = static_cast<const tx_model_stats_ext*>(object_extension(obj_, TX_MODEL_EXT_STATS));
+    if (!ext || !TX_VT_HAS(ext, tx_model_stats_ext, provided)) return false;
+    bits = ext->provided(self_);
+    return true;
+  }
+  // The model's members (TX_MODEL_EXT_MEMBERS), NULL when it offers none.
+  const tx_model_members_ext* members() const {
+    const auto* ext = static_cast<const tx_model_members_ext*>(object_extension(obj_, TX_MODEL_EXT_MEMBERS));
+    if (!ext || !TX_VT_HAS(ext, tx_model_members_ext, num_members) ||
+        !TX_VT_HAS(ext, tx_model_members_ext, sample_member))
+      return nullptr;
+    return ext;
+  }
+  uint32_t num_members() const {
+    const tx_model_members_ext* ext = members();
+    return ext ? ext->num_members(self_) : 1;
+  }
+  // As sample(), from member `member` alone; the model must offer members.
+  bool sample_member(uint32_t member, const double* state, const uint32_t* history, uint32_t history_length,
+                     uint32_t action, Rng& rng, double* next_state, double& reward, bool& terminal) const {
+    const tx_model_members_ext* ext = members();
+    if (!ext) throw Unsupported("model sample_member: the model offers no members (" TX_MODEL_EXT_MEMBERS ")");
+    tx_error err;
+    tx_model_sample out;
+    out.struct_size = sizeof(out);
+    uint8_t known = 0;
+    check(ext->sample_member(self_, member, state, history, history_length, action, rng.c(), next_state, &out,
+                             &known, &err),
+          err, "model sample_member");
+    if (!known) return false;
+    reward = out.reward;
+    terminal = out.terminal != 0;
+    return true;
+  }
   // Full outcome distribution, (num_features + 3) doubles per outcome (see
   // abi.h). Returns false when the model does not offer it.
   bool distribution(const double* state, const uint32_t* history, uint32_t history_length,
@@ -361,9 +398,89 @@ class ExplorerRef {
   ExplorerRef() = default;
   explicit ExplorerRef(const tx_object* o)
       : vt_(o ? static_cast<const tx_explorer_vtable*>(o->vtable) : nullptr),
-        self_(o ? o->instance : nullptr) {}
+        self_(o ? o->instance : nullptr),
+        obj_(o) {}
   explicit ExplorerRef(const Object& o) : ExplorerRef(o.c()) {}
   bool valid() const { return vt_ != nullptr; }
+  const tx_object* object() const { return obj_; }
+
+  // The targeted-exploration extensions (abi.h), NULL when not offered.
+  const tx_explorer_planning_reward_ext* planning_reward_ext() const {
+    const auto* e = static_cast<const tx_explorer_planning_reward_ext*>(ext(TX_EXPLORER_EXT_PLANNING_REWARD));
+    return e && TX_VT_HAS(e, tx_explorer_planning_reward_ext, reward) &&
+                   TX_VT_HAS(e, tx_explorer_planning_reward_ext, stats_needed)
+               ? e
+               : nullptr;
+  }
+  const tx_explorer_objectives_ext* objectives_ext() const {
+    const auto* e = static_cast<const tx_explorer_objectives_ext*>(ext(TX_EXPLORER_EXT_OBJECTIVES));
+    return e && TX_VT_HAS(e, tx_explorer_objectives_ext, act) ? e : nullptr;
+  }
+  const tx_explorer_observer_ext* observer_ext() const {
+    const auto* e = static_cast<const tx_explorer_observer_ext*>(ext(TX_EXPLORER_EXT_OBSERVER));
+    return e && TX_VT_HAS(e, tx_explorer_observer_ext, observe) ? e : nullptr;
+  }
+  const tx_explorer_model_view_ext* model_view_ext() const {
+    const auto* e = static_cast<const tx_explorer_model_view_ext*>(ext(TX_EXPLORER_EXT_MODEL_VIEW));
+    return e && TX_VT_HAS(e, tx_explorer_model_view_ext, member) ? e : nullptr;
+  }
+
+  // The planning reward of a step (planning_reward_ext must be offered).
+  PlanningReward planning_reward(const PlanningStep& step) const {
+    const auto* e = planning_reward_ext();
+    if (!e) throw Unsupported("explorer planning_reward: not offered (" TX_EXPLORER_EXT_PLANNING_REWARD ")");
+    return call_reward(step, [&](const tx_planning_step* c, tx_planning_reward* out, tx_error* err) {
+      return e->reward(self_, c, out, err);
+    });
+  }
+  uint32_t num_objectives() const {
+    const auto* e = objectives_ext();
+    return e ? e->num_objectives(self_) : 1;
+  }
+  uint32_t objective_stats_needed(uint32_t objective) const {
+    const auto* e = objectives_ext();
+    if (!e) throw Unsupported("explorer objective_stats_needed: no objectives (" TX_EXPLORER_EXT_OBJECTIVES ")");
+    return e->stats_needed(self_, objective);
+  }
+  PlanningReward objective_reward(uint32_t objective, const PlanningStep& step) const {
+    const auto* e = objectives_ext();
+    if (!e) throw Unsupported("explorer objective_reward: no objectives (" TX_EXPLORER_EXT_OBJECTIVES ")");
+    return call_reward(step, [&](const tx_planning_step* c, tx_planning_reward* out, tx_error* err) {
+      return e->reward(self_, objective, c, out, err);
+    });
+  }
+  // [act] values: num_objectives x num_actions.
+  uint32_t act(const double* state, const double* values, uint32_t num_objectives, uint32_t num_actions,
+               Rng& rng) const {
+    const auto* e = objectives_ext();
+    if (!e) throw Unsupported("explorer act: no objectives (" TX_EXPLORER_EXT_OBJECTIVES ")");
+    tx_error err;
+    uint32_t a = 0;
+    check(e->act(self_, state, values, num_objectives, num_actions, rng.c(), &a, &err), err, "explorer act");
+    return a;
+  }
+  // [act] Does nothing for an explorer without the observer extension.
+  void observe(const Experience& x) const {
+    const auto* e = observer_ext();
+    if (!e) return;
+    const tx_experience c = experience_to_c(x);
+    tx_error err;
+    check(e->observe(self_, &c, &err), err, "explorer observe");
+  }
+  uint32_t view_kind() const {
+    const auto* e = model_view_ext();
+    return e && TX_VT_HAS(e, tx_explorer_model_view_ext, kind) ? e->kind(self_) : uint32_t{TX_MODEL_VIEW_AGGREGATE};
+  }
+  uint32_t view_member(uint32_t num_members) const {
+    const auto* e = model_view_ext();
+    if (!e) return 0;
+    uint32_t m = 0;
+    tx_error err;
+    check(e->member(self_, num_members, &m, &err), err, "explorer view member");
+    if (m >= num_members)
+      throw Error(TX_ERR_INTERNAL, "explorer view member: " + std::to_string(m) + " of " + std::to_string(num_members));
+    return m;
+  }
 
   uint32_t choose(const double* state, const double* values, uint32_t num_actions, Rng& rng) const {
     tx_error err;
@@ -399,8 +516,87 @@ class ExplorerRef {
   }
 
  private:
+  const void* ext(const char* id) const { return object_extension(obj_, id); }
+  template <class Call>
+  static PlanningReward call_reward(const PlanningStep& step, Call&& call) {
+    tx_model_stats cs{};
+    cs.struct_size = sizeof(cs);
+    if (step.stats) {
+      cs.members = step.stats->members;
+      cs.variance = step.stats->variance;
+      cs.disagreement = step.stats->disagreement;
+      cs.novelty = step.stats->novelty;
+      cs.visits = step.stats->visits;
+    }
+    tx_planning_step c{};
+    c.struct_size = sizeof(c);
+    c.state = step.state;
+    c.history = step.history;
+    c.history_length = step.history_length;
+    c.action = step.action;
+    c.next_state = step.next_state;
+    c.reward = step.reward;
+    c.terminal = step.terminal ? 1 : 0;
+    c.stats = step.stats ? &cs : nullptr;
+    tx_planning_reward out{};
+    out.struct_size = sizeof(out);
+    out.task_weight = 1;
+    tx_error err;
+    check(call(&c, &out, &err), err, "explorer planning reward");
+    PlanningReward r{out.task_weight, out.intrinsic};
+    if (!std::isfinite(r.task_weight) || !std::isfinite(r.intrinsic))
+      throw Error(TX_ERR_INTERNAL, "explorer planning reward: not finite (task weight " + std::to_string(r.task_weight) +
+                                       ", intrinsic " + std::to_string(r.intrinsic) + ")");
+    return r;
+  }
   const tx_explorer_vtable* vt_ = nullptr;
   void* self_ = nullptr;
+  const tx_object* obj_ = nullptr;
+};
+
+// How a planner turns a simulated step's model reward into the reward it
+// plans on, whatever the explorer offers: the planning reward extension
+// when it has one, else the model reward plus the planning bonus, else the
+// model reward. Probe once per plan() call; reward() is [const].
+class RewardShaping {
+ public:
+  RewardShaping() = default;
+  explicit RewardShaping(const ExplorerRef& explorer) : explorer_(explorer) {
+    if (!explorer.valid()) return;
+    if (const auto* e = explorer.planning_reward_ext()) {
+      ext_ = true;
+      stats_ = e->stats_needed(explorer.object()->instance) != 0;
+    } else if (explorer.has_bonus()) {
+      bonus_ = true;
+      stats_ = true;
+    }
+  }
+  // False: plan on the model's reward as it is (no statistics needed).
+  bool active() const { return ext_ || bonus_; }
+  // True when reward() reads the model's statistics of (s, h, a).
+  bool needs_stats() const { return stats_; }
+  // `stats` may be null unless needs_stats().
+  double reward(const ModelStats* stats, const double* s, const uint32_t* h, uint32_t hl, uint32_t a,
+                const double* next, double r, bool terminal) const {
+    if (ext_) {
+      PlanningStep step;
+      step.state = s;
+      step.history = h;
+      step.history_length = hl;
+      step.action = a;
+      step.next_state = next;
+      step.reward = r;
+      step.terminal = terminal;
+      step.stats = stats_ ? stats : nullptr;
+      return explorer_.planning_reward(step).of(r);
+    }
+    if (bonus_) return r + explorer_.planning_bonus(stats ? *stats : ModelStats{});
+    return r;
+  }
+
+ private:
+  ExplorerRef explorer_;
+  bool ext_ = false, bonus_ = false, stats_ = false;
 };
 
 class PlannerRef {

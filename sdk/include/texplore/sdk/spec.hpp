@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "texplore/abi.h"
@@ -70,6 +71,37 @@ struct ModelStats {
   uint32_t members = 1;
   double variance = 0, disagreement = 0, novelty = 0, visits = 0;
 };
+
+// One simulated step a planner asks an explorer to reward (tx_planning_step).
+struct PlanningStep {
+  const double* state = nullptr;
+  const uint32_t* history = nullptr;  // most recent first
+  uint32_t history_length = 0;
+  uint32_t action = 0;
+  const double* next_state = nullptr;
+  double reward = 0;  // the model's (task) reward
+  bool terminal = false;
+  const ModelStats* stats = nullptr;  // null unless the explorer asked for statistics
+};
+
+// The reward a planner plans on for a step: task_weight * reward + intrinsic.
+struct PlanningReward {
+  double task_weight = 1;
+  double intrinsic = 0;
+  double of(double task_reward) const { return task_weight * task_reward + intrinsic; }
+};
+
+// "variance, disagreement" for TX_STATS_* bits, in messages.
+inline std::string stats_names(uint32_t bits) {
+  std::string out;
+  const std::pair<uint32_t, const char*> names[] = {{TX_STATS_VARIANCE, "variance"},
+                                                    {TX_STATS_DISAGREEMENT, "disagreement"},
+                                                    {TX_STATS_NOVELTY, "novelty"},
+                                                    {TX_STATS_VISITS, "visits"}};
+  for (const auto& [bit, name] : names)
+    if (bits & bit) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
 
 // "env", "learner", ...: a kind as users read it ("unknown" for a kind from
 // a newer ABI).

@@ -152,7 +152,7 @@ inline std::string feature_kind(const std::string& id) {
 inline bool feature_defined(const std::string& id) {
   for (const char* known : {TX_FEATURE_ENV_REALTIME, TX_FEATURE_LEARNER_ENSEMBLE, TX_FEATURE_LEARNER_FEATURE_DROP,
                             TX_FEATURE_MODEL_DISTRIBUTION, TX_FEATURE_EXPLORER_PLANNING_BONUS,
-                            TX_FEATURE_EXPLORER_EPISODE_END})
+                            TX_FEATURE_EXPLORER_EPISODE_END, TX_FEATURE_PLANNER_PLANNING_REWARD})
     if (id == known) return true;
   return false;
 }

@@ -31,7 +31,8 @@
 //            ConcurrentQueries, ConcurrentPlanning, ModelChangedKeepsWorking,
 //            BadInputRefused
 //  explorer  ChoosesValidActions, PrefersBetterActions, PlanningBonusWellFormed,
-//            SameSeedSameChoices, CopyIsIndependent, ConcurrentQueries
+//            ExplorationExtensionsWellFormed, SameSeedSameChoices,
+//            CopyIsIndependent, ConcurrentQueries
 // docs/plugin-guide.md describes each.
 #pragma once
 
@@ -118,6 +119,8 @@
   X(ChoosesValidActions, ::texplore::conformance::explorer::chooses_valid_actions, __VA_ARGS__)            \
   X(PrefersBetterActions, ::texplore::conformance::explorer::prefers_better_actions, __VA_ARGS__)          \
   X(PlanningBonusWellFormed, ::texplore::conformance::explorer::planning_bonus_well_formed, __VA_ARGS__)   \
+  X(ExplorationExtensionsWellFormed, ::texplore::conformance::explorer::exploration_extensions_well_formed,   \
+    __VA_ARGS__)                                                                                           \
   X(SameSeedSameChoices, ::texplore::conformance::explorer::same_seed_same_choices, __VA_ARGS__)           \
   X(CopyIsIndependent, ::texplore::conformance::explorer::copy_is_independent, __VA_ARGS__)                \
   X(ConcurrentQueries, ::texplore::conformance::explorer::concurrent_queries, __VA_ARGS__)                 \

@@ -116,6 +116,71 @@ inline void planning_bonus_well_formed(Report& report, const Subject& s) {
   }
 }
 
+// The targeted-exploration extensions (abi.h), those offered: planning
+// rewards finite and functions of the step; a fixed objective count, every
+// objective's reward finite and a function of the step, act() choosing valid
+// actions from random values; observe() taking real steps; a known model
+// view kind and view members within the member count.
+inline void exploration_extensions_well_formed(Report& report, const Subject& s) {
+  const World w = world(report, s);
+  const uint32_t na = w.env.spec.num_actions();
+  tx::Object o = make(report, s, w);
+  tx::ExplorerRef e(o);
+  const bool reward = e.planning_reward_ext() != nullptr, objectives = e.objectives_ext() != nullptr;
+  const bool observer = e.observer_ext() != nullptr, view = e.model_view_ext() != nullptr;
+  if (!reward && !objectives && !observer && !view)
+    TEXPLORE_SKIP(report) << s.name << " offers none of the targeted-exploration extensions (optional)";
+  std::vector<tx::PlanningStep> steps;
+  const auto stats = stats_samples();
+  for (const auto& st : stats) {
+    tx::PlanningStep step;
+    step.state = w.state.data();
+    step.next_state = w.state.data();
+    step.action = na - 1;
+    step.reward = -1;
+    step.stats = &st;
+    steps.push_back(step);
+  }
+  auto same = [](const tx::PlanningReward& a, const tx::PlanningReward& b) {
+    return a.task_weight == b.task_weight && a.intrinsic == b.intrinsic;
+  };
+  if (reward) {
+    for (const auto& step : steps) {
+      TEXPLORE_EXPECT(report, same(e.planning_reward(step), e.planning_reward(step)))
+          << "the planning reward is not a function of its step";
+    }
+  }
+  if (objectives) {
+    const uint32_t k = e.num_objectives();
+    TEXPLORE_REQUIRE_CMP(report, k, >=, 1u) << "no objectives";
+    TEXPLORE_EXPECT_CMP(report, e.num_objectives(), ==, k) << "the objective count changed";
+    for (uint32_t j = 0; j < k; ++j) {
+      for (const auto& step : steps) {
+        TEXPLORE_EXPECT(report, same(e.objective_reward(j, step), e.objective_reward(j, step)))
+            << "objective " << j << "'s reward is not a function of its step";
+      }
+    }
+    tx::Rng rng(13), values_rng(14);
+    for (int i = 0; i < 50; ++i) {
+      const auto values = random_values(k * na, values_rng);
+      const uint32_t a = e.act(w.state.data(), values.data(), k, na, rng);
+      TEXPLORE_REQUIRE_CMP(report, a, <, na) << "act chose an action out of range";
+    }
+  }
+  if (observer) {
+    for (uint32_t i = 0; i < 3; ++i) e.observe(tx::Experience{w.state, {}, i % na, w.state, -1.0, false});
+  }
+  if (view) {
+    const uint32_t kind = e.view_kind();
+    TEXPLORE_EXPECT(report, kind == TX_MODEL_VIEW_AGGREGATE || kind == TX_MODEL_VIEW_MEMBER ||
+                                kind == TX_MODEL_VIEW_OPTIMISTIC)
+        << "unknown model view kind " << kind;
+    for (uint32_t m : {1u, 2u, 5u}) {
+      TEXPLORE_EXPECT_CMP(report, e.view_member(m), <, m) << "view member of " << m;
+    }
+  }
+}
+
 inline void same_seed_same_choices(Report& report, const Subject& s) {
   const World w = world(report, s);
   tx::Object a = make(report, s, w, 7), b = make(report, s, w, 7);

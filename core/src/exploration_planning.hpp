@@ -1,0 +1,68 @@
+// Internal: what the architectures plan and act through, so that an
+// explorer's targeted-exploration extensions (abi.h) work the same in the
+// sequential architecture and in RTMBA. For a plain explorer it is one
+// planner planning on the model and the explorer's choose. Beyond that:
+//  * objectives (TX_EXPLORER_EXT_OBJECTIVES): one planner per objective,
+//    each given a host-made explorer view whose planning reward is that
+//    objective's; the explorer's act() chooses from every objective's values;
+//  * a model view (TX_EXPLORER_EXT_MODEL_VIEW): every plan() call gets a
+//    host-made model that answers from one member of the model, or from
+//    every member as its own copy of the actions (the planners were created
+//    for members x actions, and their values are merged by max over members,
+//    book Eqs. 10-12);
+//  * the observer (TX_EXPLORER_EXT_OBSERVER): every real experience.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "texplore/abi.h"
+#include "texplore/core/runner.hpp"
+#include "texplore/sdk/handles.hpp"
+#include "texplore/sdk/rng.hpp"
+#include "texplore/sdk/spec.hpp"
+
+namespace texplore::detail {
+
+class ExplorationPlanning {
+ public:
+  // `agent` must outlive this; compose() has checked what the explorer needs.
+  explicit ExplorationPlanning(const Agent& agent);
+  ~ExplorationPlanning();
+  ExplorationPlanning(const ExplorationPlanning&) = delete;
+  ExplorationPlanning& operator=(const ExplorationPlanning&) = delete;
+
+  uint32_t objectives() const { return static_cast<uint32_t>(planners_.size()); }
+
+  // [any] Plans every objective on `model` (or the explorer's view of it):
+  // each gets max_rollouts (0 = none), and the time until `deadline_ns`
+  // (0 = none) is shared out evenly. Returns the rollouts done.
+  uint64_t plan(const tx_object* model, const std::vector<double>& s, const std::vector<uint32_t>& h,
+                uint64_t max_rollouts, uint64_t deadline_ns, uint64_t now_ns, tx::Rng& rng,
+                uint8_t (*should_stop)(void*) = nullptr, void* stop_data = nullptr) const;
+  // [any] UCT-RESET for every planner.
+  void model_changed() const;
+  // [act] The explorer's action from the planners' values at (s, h).
+  uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, tx::Rng& rng);
+  // [act] A real experience, for an explorer that observes them.
+  void observe(const tx::Experience& e) const;
+  // [single] The explorer's episode_end; a member view may have changed.
+  void episode_end(double episode_return) const;
+
+  struct ObjectiveView;
+  struct ModelView;
+
+ private:
+  const Agent& agent_;
+  tx::ExplorerRef explorer_;
+  std::vector<tx::PlannerRef> planners_;
+  // Host-made explorers, one per objective (empty without objectives).
+  std::vector<std::unique_ptr<ObjectiveView>> objective_views_;
+  uint32_t view_kind_ = TX_MODEL_VIEW_AGGREGATE;
+  uint32_t num_actions_ = 0, planning_actions_ = 0, members_ = 1;
+  bool acts_ = false;  // chooses with the objectives' act()
+  std::vector<double> raw_, values_;
+};
+
+}  // namespace texplore::detail
