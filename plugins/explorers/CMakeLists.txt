@@ -2,3 +2,4 @@
 add_subdirectory(greedy)
 add_subdirectory(epsilon_greedy)
 add_subdirectory(boltzmann)
+add_subdirectory(variance_bonus)
