@@ -126,6 +126,28 @@ TEST(ValueIteration, GreedyExplorerLeavesValuesExact) {
   expect_chain_values(a, 0.9, "with the greedy explorer");
 }
 
+// An explorer's planning reward replaces every outcome's reward: vanir's
+// UNVISITED reward alone (task reward replaced) pays u = 5 for a
+// state-action the table never saw, whose optimistic outcome is terminal,
+// and 0 for a seen one: Q(seen) = g * 5, Q(unseen) = 5.
+TEST(ValueIteration, PlanningRewardReplacesTheOutcomeRewards) {
+  const double g = 0.9;
+  Agent a(chain_spec(3, g, 2.0), kExact, "{}");
+  tx::ModelRef(a.model).update({experience(0, R, 1, 0.5), experience(1, R, 2, 0.5)});
+  tx::Object unvisited = a.create(TX_KIND_EXPLORER, "vanir", "{v: 0, n: 0, u: 5, task_reward: replace}", 0);
+  a.plan(kSweeps, unvisited.c());
+  const auto q0 = a.q(0), q1 = a.q(1);
+  EXPECT_NEAR(q0[L], 5, kTolerance);
+  EXPECT_NEAR(q0[R], g * 5, kTolerance) << "seen: 0 plus the value of state 1";
+  EXPECT_NEAR(q1[R], g * 5, kTolerance);
+  // Kept task reward: the optimistic value rmax / (1 - g) plus u.
+  Agent b(chain_spec(3, g, 2.0), kExact, "{}");
+  tx::ModelRef(b.model).update({experience(0, R, 1, 0.5), experience(1, R, 2, 0.5)});
+  tx::Object added = b.create(TX_KIND_EXPLORER, "vanir", "{v: 0, n: 0, u: 5}", 0);
+  b.plan(kSweeps, added.c());
+  EXPECT_NEAR(b.q(0)[L], 2 / (1 - g) + 5, kTolerance);
+}
+
 // In 0, L ends the episode with reward 1 or stays with reward 0 (one each);
 // R stays with reward 0.05. State 1 pays 1 forever, but a terminal outcome
 // has no future, so reaching it is worth nothing beyond its reward:
