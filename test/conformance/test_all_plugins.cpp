@@ -24,6 +24,8 @@ const std::map<std::string, std::string>& required_params() {
   static const std::map<std::string, std::string> table{
       // A wrapper: `env` (the wrapped environment) has no default.
       {"discretized_env", "{env: mountain_car, nbins: [20]}"},
+      // V_min, the threshold of Alg. 6.1, depends on the task.
+      {"texplore_ee", "{v_min: -10}"},
   };
   return table;
 }
