@@ -5,6 +5,7 @@
 // plugin-choice reader, ids and features.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <mutex>
@@ -182,6 +183,62 @@ TEST(SdkContracts, OptionalFunctionsAreNullUnlessTheClassOffersThem) {
   EXPECT_EQ(features("random_forest"),
             (std::vector<std::string>{TX_FEATURE_LEARNER_ENSEMBLE, TX_FEATURE_LEARNER_FEATURE_DROP}));
   EXPECT_EQ(features("tabular_model"), std::vector<std::string>{TX_FEATURE_MODEL_DISTRIBUTION});
+}
+
+// The targeted-exploration extensions (abi.h) are offered only by a class
+// that overrides what they stand for, like the optional functions.
+TEST(SdkContracts, ExplorationExtensionsOnlyWhenOverridden) {
+  Runtime& rt = shared_runtime();
+  tx::Object env = make(rt, TX_KIND_ENV, "two_rooms");
+  const tx::EnvSpecMirror spec(tx::EnvRef(env).spec());
+  auto explorer = [&](const char* name, const char* params = "{}") {
+    CreateRequest req;
+    req.params_yaml = params;
+    req.env = spec.c();
+    return rt.create(TX_KIND_EXPLORER, name, req);
+  };
+  struct Offers {
+    bool reward, objectives, observer, view;
+  };
+  auto offers = [](const tx::Object& o) {
+    const tx::ExplorerRef e(o);
+    return Offers{e.planning_reward_ext() != nullptr, e.objectives_ext() != nullptr, e.observer_ext() != nullptr,
+                  e.model_view_ext() != nullptr};
+  };
+  auto expect = [&](const char* name, const char* params, Offers want) {
+    const Offers got = offers(explorer(name, params));
+    EXPECT_EQ(got.reward, want.reward) << name << ": planning reward";
+    EXPECT_EQ(got.objectives, want.objectives) << name << ": objectives";
+    EXPECT_EQ(got.observer, want.observer) << name << ": observer";
+    EXPECT_EQ(got.view, want.view) << name << ": model view";
+  };
+  expect("greedy", "{}", {false, false, false, false});
+  expect("epsilon_greedy", "{}", {false, false, false, false});
+  expect("boltzmann", "{}", {false, false, false, false});
+  expect("variance_bonus", "{}", {true, false, false, false});
+  expect("vanir", "{}", {true, false, false, false});
+  expect("texplore_ee", "{v_min: 0}", {false, true, false, false});
+  expect("bayesian_dp_like", "{}", {false, false, false, true});
+  expect("boss_like", "{}", {false, false, false, true});
+  expect("leo", "{}", {false, true, true, false});
+  EXPECT_NE(explorer("leo").extension(TX_EXPLORER_EXT_STRATEGIES), nullptr);
+  EXPECT_EQ(explorer("vanir").extension(TX_EXPLORER_EXT_STRATEGIES), nullptr);
+
+  // Models: members and the statistics they report.
+  tx::Object tabular = make(rt, TX_KIND_MODEL, "tabular_model", "{}", spec.c());
+  uint32_t bits = 0;
+  EXPECT_EQ(tx::ModelRef(tabular).members(), nullptr);
+  EXPECT_TRUE(tx::ModelRef(tabular).stats_provided(bits));
+  EXPECT_EQ(bits, TX_STATS_VISITS);
+  tx::Object forest = make(rt, TX_KIND_MODEL, "texplore_model", "{}", spec.c());
+  EXPECT_NE(tx::ModelRef(forest).members(), nullptr);
+  EXPECT_EQ(tx::ModelRef(forest).num_members(), 5u);
+
+  // Planners that apply planning rewards say so.
+  for (const char* planner : {"uct_planner", "value_iteration"}) {
+    const auto& f = rt.find(planner)->features;
+    EXPECT_NE(std::find(f.begin(), f.end(), TX_FEATURE_PLANNER_PLANNING_REWARD), f.end()) << planner;
+  }
 }
 
 TEST(SdkContracts, InTreePluginsHaveStableIds) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -84,6 +85,29 @@ TEST_F(Cli, CheckAcceptsAValidFile) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find(": ok:"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out")) << "check runs nothing";
+}
+
+// An explorer the composed agent cannot serve is bad input for `check`, and
+// so are the explorers' own semantic refusals: one line naming the file and
+// the place, exit 1.
+TEST_F(Cli, CheckRefusesExplorersTheAgentCannotServe) {
+  const std::string agent = "agent:\n  model: tabular_model\n  planner: uct_planner\n  explorer: ";
+  const std::pair<std::string, std::string> cases[] = {
+      {"{name: variance_bonus, params: {v: 10}}", "agent.explorer: explorer 'variance_bonus' plans with the model's"},
+      {"boss_like", "agent.explorer: explorer 'boss_like' plans on every member"},
+      {"{name: vanir, params: {v: 0, n: 0, task_reward: replace}}", "agent.explorer.params.task_reward"},
+      {"{name: texplore_ee, params: {}}", "v_min"},
+      {"{name: leo, params: {strategies: [greedy, vanir_medium_vn], feature_strategies: false}}",
+       "agent.explorer.params.strategies[1]: unknown strategy"},
+  };
+  for (const auto& [explorer, expected] : cases) {
+    const std::string file = write("exp.yaml", "env: two_rooms\n" + agent + explorer + "\n");
+    const CliRun r = texplore("check " + file);
+    EXPECT_EQ(r.status, 1) << explorer << ": " << r.output;
+    EXPECT_TRUE(one_line(r.output)) << explorer << ": " << r.output;
+    EXPECT_NE(r.output.find(file + ":"), std::string::npos) << explorer << ": " << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << explorer << ": " << r.output;
+  }
 }
 
 TEST_F(Cli, RunWritesCsvSummaryAndResolvedConfig) {

@@ -8,9 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "texplore/conformance.hpp"
-#include "texplore/core/runtime.hpp"
-#include "texplore/sdk.hpp"
+#include "../common/explorer_testing.hpp"
 
 namespace {
 
@@ -19,27 +17,11 @@ const double kValues[kActions] = {0.0, 0.1, 0.25, -0.3};
 const double kState[1] = {0};
 constexpr int kDraws = 20000;
 
-tx::EnvSpec four_action_spec() {
-  tx::EnvSpec s;
-  s.name = "four_actions";
-  s.features = {{"x", 0, 3, true}};
-  for (uint32_t a = 0; a < kActions; ++a) s.actions.push_back("a" + std::to_string(a));
-  s.reward_min = -1;
-  s.reward_max = 1;
-  return s;
-}
-
 struct Explorer {
-  tx::EnvSpecMirror spec{four_action_spec()};
+  txexplorer_test::Crafted crafted{
+      txexplorer_test::grid_spec({"a0", "a1", "a2", "a3"}, -1, 1, {{"x", 0, 3, true}})};
   tx::Object object;
-  explicit Explorer(const std::string& yaml) {
-    texplore::CreateRequest req;
-    req.params_yaml = yaml;
-    req.seed = 1;
-    req.env = spec.c();
-    req.instance_name = "agent.explorer";
-    object = texplore::conformance::runtime().create(TX_KIND_EXPLORER, "boltzmann", req);
-  }
+  explicit Explorer(const std::string& yaml) : object(crafted.explorer("boltzmann", yaml)) {}
   std::vector<int> counts(uint64_t seed, const double* values = kValues) const {
     tx::Rng rng(seed);
     std::vector<int> c(kActions, 0);
