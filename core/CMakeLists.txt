@@ -48,6 +48,7 @@ add_library(texplore_run STATIC
   src/call_board.cpp
   src/config.cpp
   src/compose.cpp
+  src/exploration_planning.cpp
   src/runner.cpp
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp

@@ -90,7 +90,10 @@ Part part_of(PluginCall call) {
     case PluginCall::planner_action_values:
     case PluginCall::planner_model_changed: return Part::planner;
     case PluginCall::explorer_choose:
-    case PluginCall::explorer_episode_end: return Part::explorer;
+    case PluginCall::explorer_episode_end:
+    case PluginCall::explorer_observe:
+    case PluginCall::explorer_act:
+    case PluginCall::explorer_view_member: return Part::explorer;
     default: return Part::none;
   }
 }
@@ -111,6 +114,9 @@ const char* function_of(PluginCall call) {
     case PluginCall::planner_model_changed: return "model_changed()";
     case PluginCall::explorer_choose: return "choose()";
     case PluginCall::explorer_episode_end: return "episode_end()";
+    case PluginCall::explorer_observe: return "observe()";
+    case PluginCall::explorer_act: return "act()";
+    case PluginCall::explorer_view_member: return "the model view's member";
     case PluginCall::load_plugins: return "loading the plugins";
     case PluginCall::create_agent: return "creating the agent (env, model, planner, explorer)";
     case PluginCall::destroy_agent: return "destroying the agent";

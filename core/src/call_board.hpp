@@ -35,6 +35,9 @@ enum class PluginCall : uint32_t {
   planner_model_changed,
   explorer_choose,
   explorer_episode_end,
+  explorer_observe,
+  explorer_act,
+  explorer_view_member,
 };
 
 // One slot per thread of a trial that calls plugins, so that RTMBA's

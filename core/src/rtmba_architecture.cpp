@@ -129,7 +129,6 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   const auto& arch = ctx.config.architecture;
   const uint32_t n = ctx.agent.spec.num_features();
   const uint64_t period_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
-  const tx_object* explorer_obj = ctx.agent.explorer.c();
   Background bg(std::move(ctx.agent.model));
 
   // Alg. A.1 lines 15-19, one batch of experiences, on the thread of `slot`.
@@ -148,7 +147,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   const auto seeds = ctx.seed_experiences();
   if (!seeds.empty()) learn(seeds, kActSlot);
 
-  std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
+  std::vector<double> s(n), s_next(n);
   std::vector<uint32_t> h;
   std::vector<double> latencies;
   VisitCounter visits(ctx.config.experiment.record_visits);
@@ -173,18 +172,16 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
         ctx.at(ep, step);
         auto m = bg.model.get();
-        {
-          const CallScope w = ctx.watch(kActSlot, PluginCall::planner_plan);
-          bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, s.data(), h.data(),
-                                          static_cast<uint32_t>(h.size()), arch.rollouts_per_step, 0, ctx.rng);
-        }
+        bg.rollouts += ctx.planning.plan(m->c(), s, h, arch.rollouts_per_step, 0, 0, ctx.rng, kActSlot, 0);
         const auto a0 = std::chrono::steady_clock::now();
-        const uint32_t a = ctx.choose(s, h, q);
+        const uint32_t a = ctx.choose(s, h);
         latencies.push_back(seconds_since(a0) * 1e6);
         const tx::StepResult r = ctx.step_env(a, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
-        learn({tx::Experience{s, h, a, s_next, r.reward, r.terminated}}, kActSlot);
+        tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
+        ctx.planning.observe(e);
+        learn({std::move(e)}, kActSlot);
         ctx.push_history(h, a);
         s.swap(s_next);
         visits.add(s);
@@ -268,11 +265,10 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         return b->stop.load(std::memory_order_relaxed) || b->planning.closing() ? 1 : 0;
       };
       // Each chain has its own slot: its slices run one after the other.
-      const CallScope w = ctx.watch(kFirstPlanningSlot + static_cast<uint32_t>(stream % 1000003),
-                                    PluginCall::planner_plan, slice_ns);
-      bg.rollouts += ctx.planner.plan(m->c(), explorer_obj, ps.data(), ph.data(),
-                                      static_cast<uint32_t>(ph.size()), 0,
-                                      ctx.session.now_ns() + slice_ns, rng, should_stop, &bg);
+      const uint32_t slot = kFirstPlanningSlot + static_cast<uint32_t>(stream % 1000003);
+      const uint64_t now = ctx.session.now_ns();
+      bg.rollouts +=
+          ctx.planning.plan(m->c(), ps, ph, 0, now + slice_ns, now, rng, slot, slice_ns, should_stop, &bg);
     } catch (const std::exception& e) {
       failure = std::string("planning: ") + e.what();
     }
@@ -318,7 +314,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
         ctx.at(ep, step);
         const auto a0 = std::chrono::steady_clock::now();
-        const uint32_t a = ctx.choose(s, h, q);  // line 29-30
+        const uint32_t a = ctx.choose(s, h);  // line 29-30
         const double latency_us = seconds_since(a0) * 1e6;
         latencies.push_back(latency_us);
         if (latency_us * 1e3 > static_cast<double>(period_ns)) ++rec.deadline_misses;
@@ -350,7 +346,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         if (realtime_env) ctx.check_step(r, s_next.data(), ep, step);
         rec.episode_return += r.reward;
         ++rec.steps;
-        bg.updates.push(tx::Experience{s, h, taken, s_next, r.reward, r.terminated});  // line 33
+        tx::Experience e{s, h, taken, s_next, r.reward, r.terminated};
+        ctx.planning.observe(e);
+        bg.updates.push(std::move(e));                                                    // line 33
         ctx.push_history(h, taken);                                                       // lines 34-37
         s.swap(s_next);                                                                   // line 38
         visits.add(s);

@@ -13,17 +13,16 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   const uint32_t n = ctx.agent.spec.num_features();
   tx::ModelRef model(ctx.agent.model);
   const tx_object* model_obj = ctx.agent.model.c();
-  const tx_object* explorer_obj = ctx.agent.explorer.c();
   const uint64_t step_ns = static_cast<uint64_t>(1e9 / ctx.action_rate_hz);
 
   const uint64_t planning_ns = static_cast<uint64_t>(arch.planning_time * 1e9);
   auto plan_from = [&](const std::vector<double>& s, const std::vector<uint32_t>& h) -> uint64_t {
     uint64_t max_rollouts = 0, deadline = 0;
+    const uint64_t now = ctx.session.now_ns();
     if (arch.deterministic) max_rollouts = arch.rollouts_per_step;
-    else deadline = ctx.session.now_ns() + planning_ns;
-    const CallScope w = ctx.watch(kActSlot, PluginCall::planner_plan, arch.deterministic ? 0 : planning_ns);
-    return ctx.planner.plan(model_obj, explorer_obj, s.data(), h.data(), static_cast<uint32_t>(h.size()),
-                            max_rollouts, deadline, ctx.rng);
+    else deadline = now + planning_ns;
+    return ctx.planning.plan(model_obj, s, h, max_rollouts, deadline, now, ctx.rng, kActSlot,
+                             arch.deterministic ? 0 : planning_ns);
   };
 
   uint64_t updates = 0;
@@ -34,7 +33,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     ++updates;
   }
 
-  std::vector<double> s(n), s_next(n), q(ctx.agent.spec.num_actions());
+  std::vector<double> s(n), s_next(n);
   std::vector<uint32_t> h;
   std::vector<double> latencies;
   VisitCounter visits(ctx.config.experiment.record_visits);
@@ -61,12 +60,13 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       }
       ctx.at(ep, step);
       const auto a0 = std::chrono::steady_clock::now();
-      const uint32_t a = ctx.choose(s, h, q);  // Alg. 3.1 line 6
+      const uint32_t a = ctx.choose(s, h);  // Alg. 3.1 line 6
       latencies.push_back(seconds_since(a0) * 1e6);
       const tx::StepResult r = ctx.step_env(a, s_next.data(), ep, step);  // line 7
       rec.episode_return += r.reward;
       ++rec.steps;
       tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
+      ctx.planning.observe(e);
       ctx.update_model(model, {e}, kActSlot);  // line 8
       ctx.model_changed(kActSlot);
       ++rec.model_updates;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "call_board.hpp"
+#include "exploration_planning.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/sdk/rng.hpp"
 
@@ -45,8 +46,8 @@ struct TrialContext {
   uint64_t seed;
   Agent agent;
   tx::EnvRef env;
-  tx::ExplorerRef explorer;
-  tx::PlannerRef planner;
+  // The planners and the explorer, as the explorer's extensions ask.
+  ExplorationPlanning planning;
   tx::Rng rng;  // the agent's own stream: action choice and planning
   uint32_t max_steps;
   double action_rate_hz;
@@ -57,7 +58,7 @@ struct TrialContext {
   TrialContext(Session& s, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
                const std::atomic<bool>* stop_flag, CallBoard* call_board)
       : session(s), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(s, cfg, seed)),
-        env(agent.env), explorer(agent.explorer), planner(agent.planner), rng(seed, 5),
+        env(agent.env), planning(agent, call_board), rng(seed, 5),
         on_episode(cb), stop(stop_flag), board(call_board) {
     max_steps = cfg.experiment.max_steps ? cfg.experiment.max_steps
                                          : (agent.spec.max_steps ? agent.spec.max_steps : 1000);
@@ -121,31 +122,17 @@ struct TrialContext {
   }
 
   // UCT-RESET, from the thread of `slot`.
-  void model_changed(uint32_t slot) {
-    const CallScope w = watch(slot, PluginCall::planner_model_changed);
-    planner.model_changed();
-  }
+  void model_changed(uint32_t slot) const { planning.model_changed(slot); }
   void update_model(tx::ModelRef model, const std::vector<tx::Experience>& batch, uint32_t slot) const {
     const CallScope w = watch(slot, PluginCall::model_update);
     model.update(batch);
   }
-  void episode_end(double episode_return) {
-    const CallScope w = watch(kActSlot, PluginCall::explorer_episode_end);
-    explorer.episode_end(episode_return);
-  }
+  void episode_end(double episode_return) const { planning.episode_end(episode_return); }
 
   // Explorer's choice from the planner's values, range-checked: a bad index is
   // the explorer's bug and must not reach the environment.
-  uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, std::vector<double>& q) {
-    {
-      const CallScope w = watch(kActSlot, PluginCall::planner_action_values);
-      planner.action_values(s.data(), h.data(), static_cast<uint32_t>(h.size()), q.data());
-    }
-    uint32_t a = 0;
-    {
-      const CallScope w = watch(kActSlot, PluginCall::explorer_choose);
-      a = explorer.choose(s.data(), q.data(), agent.spec.num_actions(), rng);
-    }
+  uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h) {
+    const uint32_t a = planning.choose(s, h, rng);
     if (a >= agent.spec.num_actions())
       throw tx::Error(TX_ERR_INVALID_ARGUMENT,
                       config.explorer.location + ": " + config.explorer.path + ": explorer '" +
