@@ -4,11 +4,14 @@
 # time; TEXPLORE learns fastest, accrues the most cumulative reward and is
 # significantly better than all others on episodes 20-32, 36-45, 68-91 and
 # 96-110 (p < 0.05); epsilon-greedy (0.1) on TEXPLORE's model is one of them.
-# Here: 3 trials x 60 episodes in deterministic mode (fixed planning budget),
-# TEXPLORE and TEXPLORE + epsilon-greedy (BOSS, Bayesian DP, VARIANCE-BONUS
-# are not plugins yet).
+# Here: the methods of Sec. 5.1.2 that are explorers on TEXPLORE's model
+# (TEXPLORE, epsilon-greedy 0.1, Boltzmann 0.2, VARIANCE-BONUS v = 10,
+# Bayesian-DP-like, BOSS-like), in deterministic mode (a fixed budget of 100
+# UCT rollouts per step instead of 10 Hz real time), at the trial count of
+# `experiment` (see docs/results.md for its cost). Full BOSS and Bayesian DP
+# join with the baselines.
 name: fig5_4_fuel_world
-description: "Fig. 5.4: Low Variation Fuel World, TEXPLORE and epsilon-greedy exploration"
+description: "Fig. 5.4: Low Variation Fuel World, the exploration methods on TEXPLORE's model"
 env: {name: fuel_world, params: {variation: low, stochastic: true, seeds: book}}
 agent:
   model:
@@ -29,3 +32,11 @@ sweep:
     - name: texplore
     - name: epsilon-greedy
       set: {agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}}
+    - name: boltzmann
+      set: {agent.explorer: {name: boltzmann, params: {tau: 0.2}}}
+    - name: variance-bonus-v10
+      set: {agent.explorer: {name: variance_bonus, params: {v: 10}}}
+    - name: bayesian-dp-like
+      set: {agent.explorer: bayesian_dp_like}
+    - name: boss-like
+      set: {agent.explorer: boss_like}

@@ -2,12 +2,14 @@
 # domain without seed experiences.
 # The book: 30 trials, 200 episodes; TEXPLORE-EE and TEXPLORE-LEO best,
 # TEXPLORE next, ahead of NO-EXPLORATION, VANIR, Q-learning and R-MAX (m = 10).
-# Here: 4 trials x 100 episodes (a few minutes on 2 cores), and the methods the
-# plugins implement: TEXPLORE, NO-EXPLORATION (one C4.5 tree per feature,
-# greedy) and R-MAX (tabular model, m = 10, value iteration).
+# Here: 10 trials x 100 episodes (see docs/results.md for the cost), and the
+# methods the plugins implement: TEXPLORE, NO-EXPLORATION (one C4.5 tree per
+# feature, greedy), TEXPLORE-EE (a single C4.5 tree per feature; the book gives
+# no V_min for Two Room, so Taxi's -10 is used), TEXPLORE-VANIR (v = 5, n = 5),
+# TEXPLORE-LEO (its defaults) and R-MAX (tabular model, m = 10, value iteration).
 # Run: texplore reproduce 6.18   (or texplore sweep this file && texplore plot results/fig6_18_two_rooms)
 name: fig6_18_two_rooms
-description: "Fig. 6.18: cumulative reward on Two Room (TEXPLORE, no exploration, R-MAX)"
+description: "Fig. 6.18: cumulative reward on Two Room, the Sec. 6.4 comparison"
 env:
   name: two_rooms
   params: {stochastic: true, seeds: book}
@@ -19,7 +21,7 @@ agent:
   planner: {name: uct_planner, params: {lambda: 0.05}}
   explorer: greedy
 architecture: {type: sequential, deterministic: true, rollouts_per_step: 100}
-experiment: {trials: 4, episodes: 100, seed: 618, output: results/fig6_18_two_rooms}
+experiment: {trials: 10, episodes: 100, seed: 618, output: results/fig6_18_two_rooms}
 plot:
   window: 1
   title: "Two Room (book Fig. 6.18)"
@@ -30,6 +32,14 @@ sweep:
     - name: texplore
     - name: no-exploration
       set: {agent.model.params.learner: c45_tree}
+    - name: texplore-ee
+      set:
+        agent.model.params.learner: c45_tree
+        agent.explorer: {name: texplore_ee, params: {v_min: -10}}
+    - name: vanir
+      set: {agent.explorer: {name: vanir, params: {v: 5, n: 5, task_reward: add}}}
+    - name: leo
+      set: {agent.explorer: leo}
     - name: rmax
       set:
         agent.model: {name: tabular_model, params: {known_count: 10, optimistic: true}}

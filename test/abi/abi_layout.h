@@ -113,7 +113,7 @@ size_t tx_abi10_enum_size(void);
   X(tx_planning_step, next_state) X(tx_planning_step, reward) X(tx_planning_step, terminal) \
   X(tx_planning_step, stats)                                                                \
   X(tx_planning_reward, struct_size) X(tx_planning_reward, task_weight)                     \
-  X(tx_planning_reward, intrinsic)                                                          \
+  X(tx_planning_reward, intrinsic) X(tx_planning_reward, ends)                              \
   X(tx_explorer_planning_reward_ext, struct_size)                                           \
   X(tx_explorer_planning_reward_ext, stats_needed) X(tx_explorer_planning_reward_ext, reward) \
   X(tx_explorer_objectives_ext, struct_size) X(tx_explorer_objectives_ext, num_objectives)  \

@@ -217,7 +217,7 @@ TEST(SdkContracts, ExplorationExtensionsOnlyWhenOverridden) {
   expect("boltzmann", "{}", {false, false, false, false});
   expect("variance_bonus", "{}", {true, false, false, false});
   expect("vanir", "{}", {true, false, false, false});
-  expect("texplore_ee", "{v_min: 0}", {false, true, false, false});
+  expect("texplore_ee", "{v_min: 0}", {false, true, true, false});
   expect("bayesian_dp_like", "{}", {false, false, false, true});
   expect("boss_like", "{}", {false, false, false, true});
   expect("leo", "{}", {false, true, true, false});

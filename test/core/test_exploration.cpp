@@ -288,6 +288,32 @@ TEST(ExplorationViews, ExploreObjectivePlansTheIntrinsicReward) {
   }
 }
 
+// A least-visited state-action is worth explore_reward once: the explore
+// objective's step there ends the simulated trajectory (abi.h
+// tx_planning_reward.ends). The model here has seen one self-loop, so it
+// predicts a self-loop for every action; without the end, an unvisited
+// action would be paid on every step of the loop, up to 1 / (1 - gamma).
+TEST(ExplorationViews, ExploreRewardOfALeastVisitedStateActionIsPaidOnce) {
+  Runtime rt;
+  const Config cfg = parse_config(agent_config("{name: texplore_ee, params: {v_min: 1000}}", kSeq,
+                                               "{name: texplore_model, params: {learner: c45_tree}}"),
+                                  "e.yaml");
+  Agent agent = compose(rt, cfg, 2);
+  tx::ModelRef(agent.model).update({tx::Experience{{1, 1}, {}, 0, {1, 1}, -1.0, false}});
+  detail::ExplorationPlanning planning(agent, nullptr);
+  const std::vector<double> s = {1, 1};
+  const std::vector<uint32_t> h;
+  tx::Rng rng(4);
+  planning.plan(agent.model.c(), s, h, 400, 0, 0, rng, detail::kActSlot, 0);
+  std::vector<double> explore(4);
+  tx::PlannerRef(agent.objective_planners[0]).action_values(s.data(), h.data(), 0, explore.data());
+  EXPECT_LE(explore[0], 1.0) << "the visited action: at most the discounted reward of the next step";
+  for (uint32_t a = 1; a < 4; ++a) {
+    EXPECT_GT(explore[a], 0.5) << a;
+    EXPECT_LE(explore[a], 1.0 + 1e-12) << a << ": paid once, not once per step of the predicted loop";
+  }
+}
+
 // --- presets ------------------------------------------------------------------
 
 std::vector<fs::path> preset_files() {

@@ -1,7 +1,7 @@
 // The texplore_ee explorer through the real ABI: two objectives (exploit on
 // the task reward, explore on 1.0 for the least-visited state-actions), the
 // switch to exploring exactly below V_min (Alg. 6.1 line 6), the visit level
-// rising only when nothing at it is reachable, and V_min required.
+// as the minimum over the state-actions the agent knows, and V_min required.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,10 +27,13 @@ struct Ee {
     return ref().act(s, v.data(), 2, 3, rng);
   }
   tx::PlanningReward reward(uint32_t objective, double visits, double task = -1) const {
+    return reward_of(object, objective, visits, task);
+  }
+  static tx::PlanningReward reward_of(const tx::Object& o, uint32_t objective, double visits, double task = -1) {
     tx::ModelStats st;
     st.visits = visits;
     const double s[2] = {1, 1}, next[2] = {2, 1};
-    return ref().objective_reward(objective, txexplorer_test::step_of(s, next, task, &st));
+    return tx::ExplorerRef(o).objective_reward(objective, txexplorer_test::step_of(s, next, task, &st));
   }
 };
 
@@ -46,6 +49,11 @@ TEST(TexploreEe, TwoObjectivesExploitOnTheTaskExploreOnTheLeastVisited) {
   EXPECT_DOUBLE_EQ(e.reward(1, 0, -7).of(-7), 1.0);
   EXPECT_DOUBLE_EQ(e.reward(1, 1, -7).of(-7), 0.0);
   EXPECT_DOUBLE_EQ(e.reward(1, 12, 20).of(20), 0.0);
+  // Reaching a least-visited state-action ends the simulated trajectory;
+  // nothing else does.
+  EXPECT_TRUE(e.reward(1, 0).ends);
+  EXPECT_FALSE(e.reward(1, 1).ends);
+  EXPECT_FALSE(e.reward(0, 0).ends);
 }
 
 TEST(TexploreEe, SwitchesToExploringExactlyBelowVmin) {
@@ -67,25 +75,48 @@ TEST(TexploreEe, SwitchesToExploringExactlyBelowVmin) {
   EXPECT_EQ(e.ref().choose(s, q, 3, rng), 1u);
 }
 
-TEST(TexploreEe, VisitLevelRisesOnlyWhenNothingAtItIsReachable) {
+TEST(TexploreEe, VisitLevelIsTheMinimumOverTheKnownStateActions) {
   Ee e("{v_min: 100}");  // always explores
-  EXPECT_DOUBLE_EQ(e.reward(1, 1).intrinsic, 0.0);
-  e.act({0, 0, 0}, {0.2, 0.0, 0.0});  // something unvisited reachable: the level stays
-  EXPECT_DOUBLE_EQ(e.reward(1, 1).intrinsic, 0.0);
-  e.act({0, 0, 0}, {0.0, 0.0, 0.0});  // nothing at level 0 reachable: once-visited next
-  EXPECT_DOUBLE_EQ(e.reward(1, 1).intrinsic, 1.0);
-  EXPECT_DOUBLE_EQ(e.reward(1, 0).intrinsic, 1.0);
-  EXPECT_DOUBLE_EQ(e.reward(1, 2).intrinsic, 0.0);
-  // A copy keeps the level; raising it in the copy leaves the original.
+  auto observe = [&](std::vector<double> s, uint32_t a, std::vector<double> next, bool terminal = false) {
+    tx::Experience x;
+    x.state = std::move(s);
+    x.action = a;
+    x.next_state = std::move(next);
+    x.terminal = terminal;
+    e.ref().observe(x);
+  };
+  auto level_is = [&](double level) {
+    // 1.0 for visits <= L, 0 above.
+    EXPECT_DOUBLE_EQ(e.reward(1, level).intrinsic, 1.0) << "L = " << level;
+    EXPECT_DOUBLE_EQ(e.reward(1, level + 1).intrinsic, 0.0) << "L = " << level;
+  };
+  level_is(0);
+  // Nothing reachable at level 0 does not raise it: only visits do.
+  e.act({0, 0, 0}, {0.0, 0.0, 0.0});
+  level_is(0);
+  // Every action of state A once, and of B (reached) once: L = 1.
+  const std::vector<double> a = {1, 1}, b = {2, 1}, c = {3, 1};
+  for (uint32_t act = 0; act < 3; ++act) observe(a, act, b);
+  level_is(0);  // B's actions are known and unvisited
+  for (uint32_t act = 0; act < 2; ++act) observe(b, act, a);
+  level_is(0);
+  observe(b, 2, c, /*terminal=*/true);  // a terminal next state is not a state to act from
+  level_is(1);
+  // A second visit to everything but one state-action keeps L at 1.
+  for (uint32_t act = 0; act < 3; ++act) observe(a, act, b);
+  for (uint32_t act = 0; act < 2; ++act) observe(b, act, a);
+  level_is(1);
+  observe(b, 2, a);
+  level_is(2);
+  // A new state brings L back to 0; a copy keeps its counts and the original's stay.
   tx::Object copy = e.object;
-  Ee& orig = e;
-  tx::Rng rng(2);
-  std::vector<double> zeros(6, 0.0);
-  const double s[2] = {0, 0};
-  tx::ExplorerRef(copy).act(s, zeros.data(), 2, 3, rng);
-  EXPECT_DOUBLE_EQ(orig.reward(1, 2).intrinsic, 0.0);
+  observe(c, 0, a);
+  level_is(0);
+  EXPECT_DOUBLE_EQ(Ee::reward_of(copy, 1, 2).intrinsic, 1.0);
+  EXPECT_DOUBLE_EQ(Ee::reward_of(copy, 1, 3).intrinsic, 0.0);
+  // Exploiting or exploring, act() never moves the level.
   Ee exploit_mode("{v_min: -100}");
-  exploit_mode.act({0, 0, 0}, {0, 0, 0});  // exploiting: the level never moves
+  exploit_mode.act({0, 0, 0}, {0, 0, 0});
   EXPECT_DOUBLE_EQ(exploit_mode.reward(1, 1).intrinsic, 0.0);
 }
 

@@ -317,7 +317,9 @@ class UctPlanner final : public tx::Planner {
         const uint32_t hl = static_cast<uint32_t>(ro.h.size());
         tx::ModelStats st;
         if (shaping->needs_stats()) st = model.stats(ro.s.data(), ro.h.data(), hl, a);
-        r = shaping->reward(&st, ro.s.data(), ro.h.data(), hl, a, ro.next.data(), r, terminal);
+        bool ends = false;
+        r = shaping->reward(&st, ro.s.data(), ro.h.data(), hl, a, ro.next.data(), r, terminal, &ends);
+        terminal = terminal || ends;
       }
       const bool first = !first_visit_only_ || ro.seen.insert(e).second;
       ro.steps.push_back({e, sh, a, r, first});

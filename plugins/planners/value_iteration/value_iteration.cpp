@@ -169,8 +169,13 @@ class ValueIteration final : public tx::Planner {
     }
     tx::ModelStats stats;
     if (shaping.needs_stats()) stats = model.stats(s, h, hl, a);
-    auto reward = [&](const double* s2, double r, bool terminal) {
-      return shaping.active() ? shaping.reward(&stats, s, h, hl, a, s2, r, terminal) : r;
+    // The planning reward, and whether the explorer ends the trajectory there.
+    auto reward = [&](const double* s2, double r, bool& terminal) {
+      if (!shaping.active()) return r;
+      bool ends = false;
+      const double shaped = shaping.reward(&stats, s, h, hl, a, s2, r, terminal, &ends);
+      terminal = terminal || ends;
+      return shaped;
     };
     uint32_t count = 0;
     if (model.distribution(s, h, hl, a, n, dist, count)) {
@@ -178,9 +183,10 @@ class ValueIteration final : public tx::Planner {
       double v = 0;
       for (uint32_t o = 0; o < count; ++o) {
         const double* out = &dist[static_cast<size_t>(o) * (n + 3)];
-        const bool terminal = out[2] > 0.5;
+        bool terminal = out[2] > 0.5;
+        const double r = reward(out + 3, out[1], terminal);
         const double future = terminal ? 0.0 : state_value(q, out + 3, h2, hl2);
-        v += out[0] * (reward(out + 3, out[1], terminal) + gamma_ * future);
+        v += out[0] * (r + gamma_ * future);
       }
       return v;
     }
@@ -190,7 +196,8 @@ class ValueIteration final : public tx::Planner {
       double r = 0;
       bool terminal = false;
       if (!model.sample(s, h, hl, a, rng, next.data(), r, terminal)) continue;
-      total += reward(next.data(), r, terminal) + (terminal ? 0.0 : gamma_ * state_value(q, next.data(), h2, hl2));
+      const double shaped = reward(next.data(), r, terminal);
+      total += shaped + (terminal ? 0.0 : gamma_ * state_value(q, next.data(), h2, hl2));
       ++known;
     }
     return known ? total / known : 0.0;

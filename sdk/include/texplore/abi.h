@@ -616,11 +616,18 @@ typedef struct tx_planning_step {
 } tx_planning_step;
 
 /* The reward the planner uses for a step: task_weight * step->reward +
- * intrinsic. Filled by the explorer; struct_size is set by the planner. */
+ * intrinsic. Filled by the explorer; struct_size is set by the planner.
+ * ends (0 unless set): the planner treats the step as the last one of the
+ * simulated trajectory, as if the model had predicted a terminal state: its
+ * reward counts, nothing after it does. An explorer sets it where its
+ * intrinsic reward is paid once, R-MAX's absorbing "unknown" state-action
+ * (a model that predicts a self-loop there would otherwise pay it on every
+ * step of the loop, since no count grows while planning). */
 typedef struct tx_planning_reward {
   uint32_t struct_size;
   double task_weight; /* 1: keep the task reward, 0: replace it */
   double intrinsic;
+  uint8_t ends;
 } tx_planning_reward;
 
 /* Explorer extension TX_EXPLORER_EXT_PLANNING_REWARD: the reward of every

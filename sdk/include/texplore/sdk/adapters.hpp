@@ -628,6 +628,7 @@ inline void write_planning_reward(tx_planning_reward* out, const PlanningReward&
   if (!out) throw InvalidArgument("planning reward: no output given");
   if (TX_HAS_FIELD(out, tx_planning_reward, task_weight)) out->task_weight = r.task_weight;
   if (TX_HAS_FIELD(out, tx_planning_reward, intrinsic)) out->intrinsic = r.intrinsic;
+  if (TX_HAS_FIELD(out, tx_planning_reward, ends)) out->ends = r.ends ? 1 : 0;
 }
 
 template <class T>

@@ -543,7 +543,7 @@ class ExplorerRef {
     out.task_weight = 1;
     tx_error err;
     check(call(&c, &out, &err), err, "explorer planning reward");
-    PlanningReward r{out.task_weight, out.intrinsic};
+    PlanningReward r{out.task_weight, out.intrinsic, out.ends != 0};
     if (!std::isfinite(r.task_weight) || !std::isfinite(r.intrinsic))
       throw Error(TX_ERR_INTERNAL, "explorer planning reward: not finite (task weight " + std::to_string(r.task_weight) +
                                        ", intrinsic " + std::to_string(r.intrinsic) + ")");
@@ -575,9 +575,11 @@ class RewardShaping {
   bool active() const { return ext_ || bonus_; }
   // True when reward() reads the model's statistics of (s, h, a).
   bool needs_stats() const { return stats_; }
-  // `stats` may be null unless needs_stats().
+  // `stats` may be null unless needs_stats(). `ends` (may be null) is set
+  // when the explorer ends the simulated trajectory after this step.
   double reward(const ModelStats* stats, const double* s, const uint32_t* h, uint32_t hl, uint32_t a,
-                const double* next, double r, bool terminal) const {
+                const double* next, double r, bool terminal, bool* ends = nullptr) const {
+    if (ends) *ends = false;
     if (ext_) {
       PlanningStep step;
       step.state = s;
@@ -588,7 +590,9 @@ class RewardShaping {
       step.reward = r;
       step.terminal = terminal;
       step.stats = stats_ ? stats : nullptr;
-      return explorer_.planning_reward(step).of(r);
+      const PlanningReward pr = explorer_.planning_reward(step);
+      if (ends) *ends = pr.ends;
+      return pr.of(r);
     }
     if (bonus_) return r + explorer_.planning_bonus(stats ? *stats : ModelStats{});
     return r;

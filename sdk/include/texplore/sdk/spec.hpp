@@ -88,6 +88,7 @@ struct PlanningStep {
 struct PlanningReward {
   double task_weight = 1;
   double intrinsic = 0;
+  bool ends = false;  // the simulated trajectory ends after this step (abi.h)
   double of(double task_reward) const { return task_weight * task_reward + intrinsic; }
 };
 
