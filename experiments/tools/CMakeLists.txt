@@ -4,3 +4,5 @@ target_link_libraries(mountain_car_optimum PRIVATE texplore_sdk texplore_warning
 add_executable(vehicle_velocity_optimum vehicle_velocity_optimum.cpp)
 target_link_libraries(vehicle_velocity_optimum PRIVATE texplore_host texplore_warnings)
 add_dependencies(vehicle_velocity_optimum texplore_all_plugins)  # it loads the env plugin at run time
+add_executable(penalty_kick_scoring penalty_kick_scoring.cpp)
+target_link_libraries(penalty_kick_scoring PRIVATE texplore_warnings)
