@@ -9,7 +9,10 @@
 # score from the hard offsets of 74-84 mm, where Q-learning fails.
 # Fig. 6.5 comes from the recorded visits: an episode's X (the ball's image column) is
 # constant, and it scored when its return is positive (docs/results.md has the command).
-# Here: 10 trials x 300 episodes, deterministic mode (100 UCT rollouts per step).
+# Here: 10 trials x 300 episodes, deterministic mode (100 UCT rollouts per step): 5 s for
+# the whole sweep. Not the book's 1500 episodes: after about episode 500 TEXPLORE-EE's
+# explore mode runs some episodes into the 1000-step cap (an open problem recorded in
+# docs/results.md), and one trial of 1500 episodes took over 8 minutes.
 # Run: texplore reproduce 6.4 --jobs 2
 name: fig6_4_penalty_kick
 description: "Figs. 6.4/6.5: Penalty Kick surrogate, TEXPLORE-EE vs R-MAX vs TEXPLORE"
