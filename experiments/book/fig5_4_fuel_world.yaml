@@ -5,11 +5,12 @@
 # significantly better than all others on episodes 20-32, 36-45, 68-91 and
 # 96-110 (p < 0.05); epsilon-greedy (0.1) on TEXPLORE's model is one of them.
 # Here: the methods of Sec. 5.1.2 that are explorers on TEXPLORE's model
-# (TEXPLORE, epsilon-greedy 0.1, Boltzmann 0.2, VARIANCE-BONUS v = 10,
-# Bayesian-DP-like, BOSS-like), in deterministic mode (a fixed budget of 100
-# UCT rollouts per step instead of 10 Hz real time), at the trial count of
-# `experiment` (see docs/results.md for its cost). Full BOSS and Bayesian DP
-# join with the baselines.
+# (TEXPLORE, epsilon-greedy 0.1, Boltzmann 0.2, Bayesian-DP-like, BOSS-like),
+# in deterministic mode (a fixed budget of 100 UCT rollouts per step instead of
+# 10 Hz real time), 10 trials x 60 episodes: 6 minutes with --jobs 1.
+# VARIANCE-BONUS (v = 10) costs about 20 times as much per step and has a file
+# of its own, fig5_4b_fuel_world_variance_bonus.yaml, with the same seeds.
+# Full BOSS and Bayesian DP join with the baselines.
 name: fig5_4_fuel_world
 description: "Fig. 5.4: Low Variation Fuel World, the exploration methods on TEXPLORE's model"
 env: {name: fuel_world, params: {variation: low, stochastic: true, seeds: book}}
@@ -21,7 +22,7 @@ agent:
   planner: uct_planner
   explorer: greedy
 architecture: {type: sequential, deterministic: true, rollouts_per_step: 100}
-experiment: {trials: 3, episodes: 60, seed: 54, output: results/fig5_4_fuel_world}
+experiment: {trials: 10, episodes: 60, seed: 54, output: results/fig5_4_fuel_world}
 plot:
   window: 5
   title: "Low Variation Fuel World (book Fig. 5.4)"
@@ -34,8 +35,6 @@ sweep:
       set: {agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}}
     - name: boltzmann
       set: {agent.explorer: {name: boltzmann, params: {tau: 0.2}}}
-    - name: variance-bonus-v10
-      set: {agent.explorer: {name: variance_bonus, params: {v: 10}}}
     - name: bayesian-dp-like
       set: {agent.explorer: bayesian_dp_like}
     - name: boss-like
