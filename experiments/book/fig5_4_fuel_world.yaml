@@ -7,7 +7,8 @@
 # Here: the methods of Sec. 5.1.2 that are explorers on TEXPLORE's model
 # (TEXPLORE, epsilon-greedy 0.1, Boltzmann 0.2, Bayesian-DP-like, BOSS-like),
 # in deterministic mode (a fixed budget of 100 UCT rollouts per step instead of
-# 10 Hz real time), 10 trials x 60 episodes: 6 minutes with --jobs 1.
+# 10 Hz real time), 10 trials x the book's 300 episodes: 31 minutes with --jobs 2
+# (about 19 trials would fit in an hour; the book's 50 would take 2.5 hours).
 # VARIANCE-BONUS (v = 10) costs about 20 times as much per step and has a file
 # of its own, fig5_4b_fuel_world_variance_bonus.yaml, with the same seeds.
 # Full BOSS and Bayesian DP join with the baselines.
@@ -22,7 +23,7 @@ agent:
   planner: uct_planner
   explorer: greedy
 architecture: {type: sequential, deterministic: true, rollouts_per_step: 100}
-experiment: {trials: 10, episodes: 60, seed: 54, output: results/fig5_4_fuel_world}
+experiment: {trials: 10, episodes: 300, seed: 54, output: results/fig5_4_fuel_world}
 plot:
   window: 5
   title: "Low Variation Fuel World (book Fig. 5.4)"

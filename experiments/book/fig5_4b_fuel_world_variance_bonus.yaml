@@ -18,7 +18,7 @@ agent:
   planner: uct_planner
   explorer: {name: variance_bonus, params: {v: 10}}
 architecture: {type: sequential, deterministic: true, rollouts_per_step: 100}
-experiment: {trials: 10, episodes: 60, seed: 54, output: results/fig5_4b_fuel_world_variance_bonus}
+experiment: {trials: 10, episodes: 300, seed: 54, output: results/fig5_4b_fuel_world_variance_bonus}
 plot:
   window: 5
   title: "Low Variation Fuel World (book Fig. 5.4)"
