@@ -104,7 +104,10 @@ size_t tx_abi10_enum_size(void);
   X(tx_model_vtable, get_extension) X(tx_plan_budget, should_stop)                          \
   X(tx_plan_budget, stop_data) X(tx_planner_vtable, get_extension)                          \
   X(tx_explorer_vtable, get_extension) X(tx_factory, id) X(tx_factory, num_features)        \
-  X(tx_factory, features)                                                                   \
+  X(tx_factory, features)
+
+/* The structs ABI 1.2 added (targeted exploration). */
+#define TX_ABI12_ADDED_FIELDS(X)                                                            \
   X(tx_model_stats_ext, struct_size) X(tx_model_stats_ext, provided)                        \
   X(tx_model_members_ext, struct_size) X(tx_model_members_ext, num_members)                 \
   X(tx_model_members_ext, sample_member)                                                    \
@@ -126,6 +129,6 @@ size_t tx_abi10_enum_size(void);
   X(tx_explorer_strategies_ext, strategy_name) X(tx_explorer_strategies_ext, weight)        \
   X(tx_explorer_strategies_ext, current)
 
-#define TX_ABI_LAYOUT_FIELDS(X) TX_ABI10_LAYOUT_FIELDS(X) TX_ABI11_ADDED_FIELDS(X)
+#define TX_ABI_LAYOUT_FIELDS(X) TX_ABI10_LAYOUT_FIELDS(X) TX_ABI11_ADDED_FIELDS(X) TX_ABI12_ADDED_FIELDS(X)
 
 #endif

@@ -34,11 +34,12 @@
  * prefix every vtable shares; every vtable and tx_host gained get_extension;
  * factories gained a stable reverse-DNS `id` and a `features` list; enum
  * typed struct fields became uint32_t (same size and alignment);
- * tx_plan_budget gained a stop condition; host extensions TX_HOST_EXT_*;
- * the targeted-exploration extensions at the end of this header (model
- * statistics and members, explorer planning rewards, objectives, observer,
- * model views and strategies; the [act] tag) and
- * TX_FEATURE_PLANNER_PLANNING_REWARD.
+ * tx_plan_budget gained a stop condition; host extensions TX_HOST_EXT_*.
+ * 1.2 (additive): the targeted-exploration extensions at the end of this
+ * header (model statistics and members, explorer planning rewards with their
+ * `ends` flag, objectives, observer, model views and strategies; the [act]
+ * tag) and TX_FEATURE_PLANNER_PLANNING_REWARD. A 1.1 host never asks for
+ * them and a 1.1 plugin never offers them, so either loads with the other.
  * test/abi keeps a frozen copy of the 1.0 header and loads binaries built
  * from it.
  *
@@ -55,7 +56,7 @@ extern "C" {
 #endif
 
 #define TX_ABI_MAJOR 1
-#define TX_ABI_MINOR 1
+#define TX_ABI_MINOR 2
 #define TX_ENTRY_SYMBOL "texplore_plugin_entry"
 #define TX_ERROR_CAPACITY 1024
 
@@ -552,7 +553,7 @@ typedef struct tx_explorer_vtable {
 } tx_explorer_vtable;
 
 /* ------------------------------------------------------------------ */
-/* Extensions for targeted exploration (1.1)                           */
+/* Extensions for targeted exploration (1.2)                           */
 /* ------------------------------------------------------------------ */
 
 /* A thread-safety tag of its own for the explorer functions the host calls
