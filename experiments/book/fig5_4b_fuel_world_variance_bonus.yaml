@@ -1,6 +1,6 @@
 # Book Fig. 5.4 (Section 5.1.2), the VARIANCE-BONUS curve (Eq. 17, v = 10 times the
 # forest's disagreement D(s, a), planned into every simulated step) on Low Variation
-# Fuel World, in a file of its own because it costs about 20 times the other methods
+# Fuel World, in a file of its own because it costs about ten times the other methods
 # per step (D(s, a) is a KL divergence between every pair of trees for each feature,
 # at every simulated step). Same env, agent, seed and counts as fig5_4_fuel_world.yaml,
 # so its trials pair with that file's.
