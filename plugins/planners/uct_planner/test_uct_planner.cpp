@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -484,6 +485,36 @@ TEST_F(UctTest, ExplorerWithoutBonusChangesNothing) {
   tx::PlannerRef(a).action_values(s, nullptr, 0, qa);
   tx::PlannerRef(b).action_values(s, nullptr, 0, qb);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(qa[i], qb[i]);
+}
+
+// The stats of a repeated (s, h, a) are reused within one plan() call; the
+// values must be those of asking the model at every simulated step.
+TEST_F(UctTest, CachedStatsPlanExactlyAsAskingEveryStep) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("texplore_model");
+  REQUIRE_PLUGIN("random_forest");
+  REQUIRE_PLUGIN("vanir");
+  tx::EnvSpec spec;
+  auto data = two_rooms_transitions(spec);
+  data.resize(data.size() / 3);  // a partial model: the members disagree
+  tx::Object m = make(TX_KIND_MODEL, "texplore_model", spec,
+                      "{learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6}}}");
+  tx::ModelRef(m).update(data);
+  tx::Object ex = make(TX_KIND_EXPLORER, "vanir", spec, "{v: 5, n: 5, u: 1}");
+  tx::Object cached = planner(spec, "{max_depth: 40}");
+  tx::Object asking = planner(spec, "{max_depth: 40, stats_cache: false}");
+  const std::array<std::array<double, 2>, 2> starts{{{2, 6}, {4, 9}}};
+  for (const auto& start : starts) {
+    const double* s = start.data();
+    tx::Rng r1(11), r2(11);
+    tx::PlannerRef(cached).plan(m.c(), ex.c(), s, nullptr, 0, 400, 0, r1);
+    tx::PlannerRef(asking).plan(m.c(), ex.c(), s, nullptr, 0, 400, 0, r2);
+    double qc[4], qa[4];
+    tx::PlannerRef(cached).action_values(s, nullptr, 0, qc);
+    tx::PlannerRef(asking).action_values(s, nullptr, 0, qa);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(qc[i], qa[i]) << "action " << i;
+    EXPECT_NE(*std::max_element(qc, qc + 4), 0.0);  // the intrinsic reward reached the values
+  }
 }
 
 TEST_F(UctTest, RejectsBadParameters) {
