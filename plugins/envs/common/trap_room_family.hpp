@@ -32,8 +32,8 @@ constexpr double kGoalReward = 0.0;
 constexpr int kDRow[4] = {-1, 0, 1, 0};
 constexpr int kDCol[4] = {0, 1, 0, -1};
 
-inline std::vector<tx::ParamDef> family_params() {
-  return {
+inline std::vector<tx::ParamDef> family_params(Variant variant) {
+  std::vector<tx::ParamDef> params = {
       tx::param::boolean("stochastic", "true",
                          "Movement noise of the book: the intended move with probability 0.8, "
                          "otherwise a perpendicular (Trap/No Trap Room) or diagonal (Independent "
@@ -45,6 +45,16 @@ inline std::vector<tx::ParamDef> family_params() {
                       "Episode cap in steps (the code's MAXSTEPS); reaching it truncates the "
                       "episode. 0 = no cap."),
   };
+  if (variant != Variant::no_trap)
+    params.push_back(tx::param::string("trap_penalty", "entering",
+                                       "When a trap's -250 is paid (the book: 'when the agent passes "
+                                       "through them'): entering = on the step into the trap cell "
+                                       "(instead of -1); leaving = on every step taken from a trap "
+                                       "cell, whatever it enters (the goal included), the step into "
+                                       "it paying -1. For the study of what makes a factored model's "
+                                       "policy differ (docs/results.md).")
+                         .one_of("entering|leaving"));
+  return params;
 }
 
 class Family : public tx::Env {
@@ -54,6 +64,7 @@ class Family : public tx::Env {
         stochastic_(ctx.params().get_bool("stochastic")),
         give_seeds_(ctx.params().get_bool("seeds")),
         clock_(tx::read_max_steps(ctx.params())) {
+    if (variant_ != Variant::no_trap) penalty_on_leaving_ = ctx.params().get_string("trap_penalty") == "leaving";
     double obs[2];
     reset(ctx.seed(), obs);
   }
@@ -78,6 +89,7 @@ class Family : public tx::Env {
 
   tx::StepResult step(uint32_t action, double* observation) override {
     clock_.check_can_step(name_.c_str());
+    const bool leaving_trap = penalty_on_leaving_ && is_trap(row_, col_);
     int dr = kDRow[action], dc = kDCol[action];
     if (stochastic_ && rng_.bernoulli(0.2)) {
       const int side = rng_.bernoulli(0.5) ? 1 : -1;
@@ -101,11 +113,12 @@ class Family : public tx::Env {
     if (row_ == kGoalRow && col_ == kGoalCol) {
       r.reward = kGoalReward;
       r.terminated = true;
-    } else if (is_trap(row_, col_)) {
+    } else if (!penalty_on_leaving_ && is_trap(row_, col_)) {
       r.reward = kTrapReward;  // entering a trap; traps do not end the episode
     } else {
       r.reward = kStepReward;
     }
+    if (leaving_trap) r.reward = kTrapReward;
     clock_.count(r);
     write(observation);
     return r;
@@ -138,7 +151,7 @@ class Family : public tx::Env {
 
   Variant variant_;
   std::string name_;
-  bool stochastic_, give_seeds_;
+  bool stochastic_, give_seeds_, penalty_on_leaving_ = false;
   tx::EpisodeClock clock_;
   tx::Rng rng_;
   int row_ = kStartRow, col_ = kStartCol;

@@ -20,7 +20,7 @@ class IndependentFeatureTrapRoom : public txenv::trap_room::Family {
             "seed, cap 1000. Layout, action order (N, E, S, W), boundary clipping and the "
             "intended-outcome seed are [CHOICE]s; computed optimum "
             "-8.71.",
-            txenv::trap_room::family_params()};
+            txenv::trap_room::family_params(txenv::trap_room::Variant::independent_feature)};
   }
 };
 

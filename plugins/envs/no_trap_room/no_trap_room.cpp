@@ -15,7 +15,7 @@ class NoTrapRoom : public txenv::trap_room::Family {
             "Discount 0.998, one goal seed, cap 1000. Layout, action order (N, E, S, W) and the "
             "intended-outcome seed are [CHOICE]s shared with trap_room (the book's figure "
             "is not available); computed optimum -7.73.",
-            txenv::trap_room::family_params()};
+            txenv::trap_room::family_params(txenv::trap_room::Variant::no_trap)};
   }
 };
 

@@ -94,6 +94,23 @@ TEST(TrapRoom, TrapAboveGoalThenGoal) {
   EXPECT_THROW(e.step(S), tx::Error);               // must reset first
 }
 
+TEST(TrapRoom, PenaltyOnLeavingIsPaidByTheStepFromTheTrap) {
+  Env e("trap_room", "{stochastic: false, trap_penalty: leaving}");
+  e.reset(1);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(e.step(E).reward, -1);
+  EXPECT_EQ(e.step(S).reward, -1);  // (1,4)
+  EXPECT_EQ(e.step(S).reward, -1);  // into T1 (2,4): no penalty yet
+  tx::StepResult r = e.step(S);     // from T1 into the goal
+  EXPECT_EQ(r.reward, -250);
+  EXPECT_TRUE(r.terminated);
+  e.reset(1);
+  for (int i = 0; i < 4; ++i) e.step(E);
+  e.step(S);
+  e.step(S);
+  EXPECT_EQ(e.step(N).reward, -250);  // from T1 back to (1,4)
+  EXPECT_EQ(e.step(E).reward, -1);
+}
+
 TEST(TrapRoom, BoundaryBlocksAndCostsAStep) {
   Env e("trap_room", "{stochastic: false}");
   e.reset(1);
@@ -158,6 +175,8 @@ TEST(TrapRoom, RefusesBadParameters) {
   txenv_test::expect_refused("trap_room", "{max_steps: -1}", "max_steps");
   txenv_test::expect_refused("trap_room", "{stochastic: sometimes}", "stochastic");
   txenv_test::expect_refused("trap_room", "{traps: 3}", "traps");
+  txenv_test::expect_refused("trap_room", "{trap_penalty: always}", "trap_penalty");
+  txenv_test::expect_refused("no_trap_room", "{trap_penalty: leaving}", "trap_penalty");
   Env e("trap_room");
   EXPECT_THROW(e.step(4), tx::Error);  // action out of range
 }

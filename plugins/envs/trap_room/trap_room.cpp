@@ -20,7 +20,7 @@ class TrapRoom : public txenv::trap_room::Family {
             "the goal, the optimal route entering the goal horizontally; exact optimum -8.78 vs "
             "the book's -9.0). Action order NORTH, EAST, SOUTH, WEST as the book lists them "
             "[CHOICE]; the seed uses the intended outcome [CHOICE].",
-            txenv::trap_room::family_params()};
+            txenv::trap_room::family_params(txenv::trap_room::Variant::trap)};
   }
 };
 

@@ -303,6 +303,46 @@ TEST_F(ModelTest, DistributionIsTheAggregateProduct) {
   EXPECT_NEAR(p[4], 0.25, 1e-9);
 }
 
+// A trap's penalty belongs to the cell entered: with reward_inputs:
+// transition the sampled reward follows the sampled move (and the
+// distribution's expected reward is per outcome); with state_action it is
+// drawn apart from the move, so a move into the trap can come with -1.
+TEST_F(ModelTest, TransitionRewardFollowsThePredictedMove) {
+  REQUIRE_LEARNER("c45_tree");
+  const auto spec = make_spec({{"x", 0, 10, true}}, 1, -250, 0);
+  std::vector<tx::Experience> data;
+  for (int i = 0; i < 6; ++i) {
+    data.push_back(exp1({5}, {}, 0, {6}, -250));  // into the trap at 6
+    data.push_back(exp1({5}, {}, 0, {4}, -1));
+  }
+  const double s[1] = {5};
+  auto mismatched_draws = [&](const std::string& inputs) {
+    tx::Object m = make_model(spec, "{learner: c45_tree, reward_inputs: " + inputs + "}");
+    tx::ModelRef M(m);
+    M.update(data);
+    tx::Rng rng(8);
+    int mismatched = 0;
+    for (int i = 0; i < 400; ++i) {
+      double next[1] = {}, r = 0;
+      bool t = false;
+      EXPECT_TRUE(M.sample(s, nullptr, 0, 0, rng, next, r, t));
+      EXPECT_TRUE(r == -250 || r == -1) << r;
+      mismatched += (next[0] == 6) != (r == -250);
+    }
+    std::vector<double> buf;
+    uint32_t count = 0;
+    EXPECT_TRUE(M.distribution(s, nullptr, 0, 0, 1, buf, count));
+    EXPECT_EQ(count, 2u);
+    for (uint32_t o = 0; o < count; ++o) {
+      const double expected = inputs == "transition" ? (buf[o * 4 + 3] == 6 ? -250.0 : -1.0) : -125.5;
+      EXPECT_NEAR(buf[o * 4 + 1], expected, 1e-9) << inputs << " outcome x' = " << buf[o * 4 + 3];
+    }
+    return mismatched;
+  };
+  EXPECT_EQ(mismatched_draws("transition"), 0);
+  EXPECT_GT(mismatched_draws("state_action"), 100);  // about half of 400
+}
+
 TEST_F(ModelTest, ClipToBounds) {
   REQUIRE_LEARNER("c45_tree");
   const auto spec = make_spec({{"x", 0, 10, false}}, 1);
@@ -574,6 +614,7 @@ TEST_F(ModelTest, RejectsBadParameters) {
   EXPECT_THROW(make_model(spec, "{max_outcomes: 0}"), tx::Error);
   EXPECT_THROW(make_model(spec, "{learner: no_such_learner}"), tx::Error);
   EXPECT_THROW(make_model(spec, "{learnr: c45_tree}"), tx::Error);
+  EXPECT_THROW(make_model(spec, "{reward_inputs: next}"), tx::Error);
 }
 
 }  // namespace
@@ -581,3 +622,5 @@ TEST_F(ModelTest, RejectsBadParameters) {
 TEXPLORE_MODEL_CONFORMANCE(TexploreModelConformance, "texplore_model", "{}", "two_rooms", "{}", 0);
 TEXPLORE_MODEL_CONFORMANCE(TexploreModelArcsHistoryConformance, "texplore_model",
                            "{learner: c45_tree, synchronic_arcs: true}", "two_rooms", "{}", 2);
+TEXPLORE_MODEL_CONFORMANCE(TexploreModelTransitionRewardConformance, "texplore_model",
+                           "{reward_inputs: transition}", "trap_room", "{}", 0);

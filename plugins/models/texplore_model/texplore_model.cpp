@@ -135,6 +135,13 @@ class TexploreModel final : public tx::Model {
         tx::param::boolean("synchronic_arcs", "false",
                            "Give the learner of feature i the changes of features 0..i-1 as "
                            "extra inputs (book Section 4.1.3, Eqs. 6-8)."),
+        tx::param::string("reward_inputs", "state_action",
+                          "What the reward learner sees: state_action = <s, h, a> (book Alg. A.3 "
+                          "line 14); transition = <s, h, a> and the next state s' (the sampled one "
+                          "when planning), so that a reward that belongs to the cell entered follows "
+                          "the predicted move, as a product model over <s, a, s'> would. The "
+                          "terminal learner always sees <s, h, a>.")
+            .one_of("state_action|transition"),
         tx::param::boolean("relative", "true",
                            "Predict the relative change s'_i - s_i (book Section 4.1); false "
                            "predicts s'_i itself."),
@@ -163,6 +170,7 @@ class TexploreModel final : public tx::Model {
     const tx::Params& p = ctx.params();
     synchronic_ = p.get_bool("synchronic_arcs");
     relative_ = p.get_bool("relative");
+    reward_of_transition_ = p.get_string("reward_inputs") == "transition";
     clip_ = p.get_bool("clip_to_bounds");
     threshold_terminal_ = p.get_string("terminal_mode") == "threshold";
     max_outcomes_ = p.get<uint32_t>("max_outcomes");
@@ -188,7 +196,10 @@ class TexploreModel final : public tx::Model {
       features_.push_back(ctx.create_learner("learner", in, tx::derive_seed(ctx.seed(), i)));
       feature_names_.push_back(ctx.params().path_of("learner") + " (feature " + env_.features[i].name + ")");
     }
-    reward_ = make_learner(ctx, "reward_learner", base, tx::derive_seed(ctx.seed(), n_));
+    std::vector<tx::Feature> reward_in = base;
+    if (reward_of_transition_)
+      for (const tx::Feature& f : env_.features) reward_in.push_back({"next_" + f.name, f.min, f.max, f.is_integer});
+    reward_ = make_learner(ctx, "reward_learner", reward_in, tx::derive_seed(ctx.seed(), n_));
     terminal_ = make_learner(ctx, "terminal_learner", base, tx::derive_seed(ctx.seed(), n_ + 1));
     reward_name_ = learner_path(ctx, "reward_learner") + " (reward)";
     terminal_name_ = learner_path(ctx, "terminal_learner") + " (terminal)";
@@ -238,7 +249,18 @@ class TexploreModel final : public tx::Model {
       }
       feature_learner(i).update(in.data(), out.data(), count);
     }
-    reward_learner().update(base.data(), rewards.data(), count);
+    if (reward_of_transition_) {
+      const uint32_t w = width_ + n_;
+      in.resize(static_cast<size_t>(count) * w);
+      for (uint32_t e = 0; e < count; ++e) {
+        double* dst = &in[static_cast<size_t>(e) * w];
+        std::copy_n(&base[static_cast<size_t>(e) * width_], width_, dst);
+        std::copy_n(exps[e].next_state.data(), n_, dst + width_);
+      }
+      reward_learner().update(in.data(), rewards.data(), count);
+    } else {
+      reward_learner().update(base.data(), rewards.data(), count);
+    }
     terminal_learner().update(base.data(), terms.data(), count);
   }
 
@@ -289,7 +311,16 @@ class TexploreModel final : public tx::Model {
       in[width_ + i] = relative_ ? next - state[i] : next;
     }
     double r = 0;
-    if (!draw(reward_learner(), r)) return false;
+    if (reward_of_transition_) {
+      thread_local std::vector<double> reward_in;
+      reward_in.assign(in.begin(), in.begin() + width_);
+      reward_in.insert(reward_in.end(), next_buf.begin(), next_buf.end());
+      if (!(member ? draw_member(reward_learner(), *member, reward_in.data(), rng, r)
+                   : reward_learner().sample(reward_in.data(), rng, r)))
+        return false;
+    } else if (!draw(reward_learner(), r)) {
+      return false;
+    }
     bool term = false;
     if (threshold_terminal_) {
       thread_local std::vector<tx_outcome> d;
@@ -417,12 +448,25 @@ class TexploreModel final : public tx::Model {
       }
       branches.swap(grown);
     }
-    reward_learner().predict(in.data(), d);
-    if (d.empty()) {
-      out.clear();
-      return true;
+    // The expected reward of each branch (one value for all with state_action inputs).
+    std::vector<double> branch_reward(branches.size());
+    std::vector<double> reward_in(in.begin(), in.begin() + width_);
+    for (size_t b = 0; b < branches.size(); ++b) {
+      if (b > 0 && !reward_of_transition_) {
+        branch_reward[b] = branch_reward[0];
+        continue;
+      }
+      if (reward_of_transition_) {
+        reward_in.resize(width_);
+        reward_in.insert(reward_in.end(), branches[b].next.begin(), branches[b].next.end());
+      }
+      reward_learner().predict(reward_in.data(), d);
+      if (d.empty()) {
+        out.clear();
+        return true;
+      }
+      branch_reward[b] = mean_of(d);
     }
-    const double r = mean_of(d);
     terminal_learner().predict(in.data(), d);
     if (d.empty()) {
       out.clear();
@@ -437,7 +481,7 @@ class TexploreModel final : public tx::Model {
     out.reserve(branches.size() * (split ? 2 : 1) * stride);
     auto emit = [&](const Branch& b, double p, bool term) {
       out.push_back(p);
-      out.push_back(r);
+      out.push_back(branch_reward[static_cast<size_t>(&b - branches.data())]);
       out.push_back(term ? 1.0 : 0.0);
       out.insert(out.end(), b.next.begin(), b.next.end());
     };
@@ -519,7 +563,7 @@ class TexploreModel final : public tx::Model {
 
   tx::EnvSpec env_;
   uint32_t n_, A_, k_, width_;
-  bool synchronic_ = false, relative_ = true, clip_ = true, threshold_terminal_ = false;
+  bool synchronic_ = false, reward_of_transition_ = false, relative_ = true, clip_ = true, threshold_terminal_ = false;
   uint32_t max_outcomes_ = 4096;
   std::vector<tx::Object> features_;
   tx::Object reward_, terminal_;
