@@ -183,14 +183,20 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
 
   ArchitectureConfig& a = cfg.architecture;
   if (const ParamNode* arch = child(r, "architecture")) {
-    allow_keys(*arch, {"type", "deterministic", "rollouts_per_step", "planning_time", "action_rate_hz",
-                       "planning_threads", "planning_slice"});
+    allow_keys(*arch, {"type", "deterministic", "rollouts_per_step", "objective_rollouts", "planning_time",
+                       "action_rate_hz", "planning_threads", "planning_slice"});
     const std::string type = get_string(*arch, "type", "sequential");
     if (type == "sequential") a.type = ArchitectureType::sequential;
     else if (type == "rtmba") a.type = ArchitectureType::rtmba;
     else fail(*child(*arch, "type"), "expected sequential or rtmba, got '" + type + "'");
     a.deterministic = get_bool(*arch, "deterministic", a.deterministic);
     a.rollouts_per_step = get_uint<uint64_t>(*arch, "rollouts_per_step", a.rollouts_per_step, 1, 100000000);
+    if (const ParamNode* o = child(*arch, "objective_rollouts")) {
+      const std::string v = get_string(*arch, "objective_rollouts", "each");
+      if (v == "each") a.share_objective_rollouts = false;
+      else if (v == "shared") a.share_objective_rollouts = true;
+      else fail(*o, "expected each or shared, got '" + v + "'");
+    }
     a.planning_time = get_real(*arch, "planning_time", a.planning_time, 1e-6, 3600);
     a.action_rate_hz = get_real(*arch, "action_rate_hz", a.action_rate_hz, 0, 10000);
     a.planning_threads = get_uint<uint32_t>(*arch, "planning_threads", a.planning_threads, 1, 256);
@@ -481,7 +487,8 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
   const auto& a = c.architecture;
   os << "architecture:\n  type: " << (a.type == ArchitectureType::rtmba ? "rtmba" : "sequential")
      << "\n  deterministic: " << (a.deterministic ? "true" : "false")
-     << "\n  rollouts_per_step: " << a.rollouts_per_step << "\n  planning_time: " << exact_real(a.planning_time)
+     << "\n  rollouts_per_step: " << a.rollouts_per_step
+     << "\n  objective_rollouts: " << (a.share_objective_rollouts ? "shared" : "each") << "\n  planning_time: " << exact_real(a.planning_time)
      << "\n  action_rate_hz: " << exact_real(a.action_rate_hz) << "\n  planning_threads: " << a.planning_threads
      << "\n  planning_slice: " << exact_real(a.planning_slice) << "\n";
   const auto& x = c.experiment;

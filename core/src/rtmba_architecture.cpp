@@ -172,7 +172,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
         ctx.at(ep, step);
         auto m = bg.model.get();
-        bg.rollouts += ctx.planning.plan(m->c(), s, h, arch.rollouts_per_step, 0, 0, ctx.rng, kActSlot, 0);
+        bg.rollouts += ctx.planning.plan(m->c(), s, h, arch.rollouts_per_objective(ctx.planning.objectives()), 0, 0, ctx.rng, kActSlot, 0);
         const auto a0 = std::chrono::steady_clock::now();
         const uint32_t a = ctx.choose(s, h);
         latencies.push_back(seconds_since(a0) * 1e6);

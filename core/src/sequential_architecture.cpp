@@ -19,7 +19,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   auto plan_from = [&](const std::vector<double>& s, const std::vector<uint32_t>& h) -> uint64_t {
     uint64_t max_rollouts = 0, deadline = 0;
     const uint64_t now = ctx.session.now_ns();
-    if (arch.deterministic) max_rollouts = arch.rollouts_per_step;
+    if (arch.deterministic) max_rollouts = arch.rollouts_per_objective(ctx.planning.objectives());
     else deadline = now + planning_ns;
     return ctx.planning.plan(model_obj, s, h, max_rollouts, deadline, now, ctx.rng, kActSlot,
                              arch.deterministic ? 0 : planning_ns);

@@ -40,4 +40,4 @@ sweep:
     - name: high-v-n
       set: {agent.explorer: {name: vanir, params: {v: 80, n: 80, u: 0, task_reward: add}}}
     - name: leo
-      set: {agent.explorer: leo}
+      set: {agent.explorer: leo, architecture.objective_rollouts: shared}

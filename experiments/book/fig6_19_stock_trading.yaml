@@ -38,7 +38,7 @@ sweep:
     - name: vanir
       set: {agent.explorer: {name: vanir, params: {v: 5, n: 5, task_reward: add}}}
     - name: leo
-      set: {agent.explorer: leo}
+      set: {agent.explorer: leo, architecture.objective_rollouts: shared}
     - name: rmax
       set:
         agent.model: {name: tabular_model, params: {known_count: 10, optimistic: true}}

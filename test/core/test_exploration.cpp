@@ -264,6 +264,40 @@ TEST(ExplorationViews, EveryObjectiveGetsAPlannerOfItsOwn) {
   EXPECT_TRUE(plain.objective_planners.empty());
 }
 
+// Deterministic, objectives plan rollouts_per_step each, or share it with
+// objective_rollouts: shared (rounded up), as a timed run shares its time.
+TEST(ExplorationViews, ObjectivesShareTheRolloutBudgetWhenAsked) {
+  const std::string leo = "{name: leo, params: {strategies: [greedy, vanir_novelty_only], feature_strategies: false}}";
+  // The planning calls of the first episode (one per step, and one more in
+  // the sequential architecture) and the rollouts per call.
+  auto per_call = [&](const std::string& arch) {
+    Runtime rt;
+    const TrialResult r = run_trial(rt, parse_config(agent_config(leo, arch), "exp.yaml"), 0, nullptr, nullptr);
+    EXPECT_FALSE(r.failed) << r.error;
+    const auto& e = r.episodes.at(0);
+    for (uint64_t calls : {uint64_t{e.steps}, uint64_t{e.steps} + 1})
+      if (calls > 0 && e.rollouts % calls == 0) return e.rollouts / calls;
+    ADD_FAILURE() << arch << ": " << e.rollouts << " rollouts in " << e.steps << " steps";
+    return uint64_t{0};
+  };
+  // pi_x and 2 strategies: 3 objectives, 10 rollouts each or ceil(10 / 3) = 4.
+  for (const std::string type : {"sequential", "rtmba"}) {
+    const std::string arch = "{type: " + type + ", deterministic: true, rollouts_per_step: 10";
+    EXPECT_EQ(per_call(arch + "}"), 30u) << type;
+    EXPECT_EQ(per_call(arch + ", objective_rollouts: shared}"), 12u) << type;
+  }
+  const Config plain = parse_config(agent_config("greedy", "{objective_rollouts: shared, rollouts_per_step: 10}"), "e");
+  EXPECT_EQ(plain.architecture.rollouts_per_objective(1), 10u);
+  try {
+    parse_config(agent_config("greedy", "{objective_rollouts: half}"), "exp.yaml");
+    FAIL() << "objective_rollouts: half accepted";
+  } catch (const tx::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("exp.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("expected each or shared, got 'half'"), std::string::npos) << what;
+  }
+}
+
 // Explore mode plans on 1.0 for unvisited state-actions: in a model that
 // knows nothing yet every state-action is unvisited, so with V_min above
 // any return the explore values are positive and the exploit values are not.

@@ -29,6 +29,15 @@ struct ArchitectureConfig {
   // run repeats bit for bit for its seed. Otherwise planning is timed.
   bool deterministic = true;
   uint64_t rollouts_per_step = 1000;  // planning budget per step (deterministic)
+  // Deterministic, an explorer with several objectives (LEO): each objective
+  // gets rollouts_per_step (false), or they share it (true), as they share
+  // the planning time when timed.
+  bool share_objective_rollouts = false;
+  // The rollouts each of `objectives` objectives plans per step (deterministic).
+  uint64_t rollouts_per_objective(uint32_t objectives) const {
+    if (!share_objective_rollouts || objectives <= 1) return rollouts_per_step;
+    return (rollouts_per_step + objectives - 1) / objectives;
+  }
   double planning_time = 0.1;         // seconds per step (sequential, timed)
   double action_rate_hz = 0;          // rtmba; 0 = the env's natural rate (or 10)
   uint32_t planning_threads = 1;      // rtmba: threads on the planning arena
