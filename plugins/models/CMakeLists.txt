@@ -2,5 +2,6 @@
 add_subdirectory(tabular_model)
 add_subdirectory(texplore_model)
 add_subdirectory(c45_tree)
+add_subdirectory(tabular)
 add_subdirectory(m5_tree)
 add_subdirectory(random_forest)
