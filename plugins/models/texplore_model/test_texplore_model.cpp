@@ -615,6 +615,7 @@ TEST_F(ModelTest, RejectsBadParameters) {
   EXPECT_THROW(make_model(spec, "{learner: no_such_learner}"), tx::Error);
   EXPECT_THROW(make_model(spec, "{learnr: c45_tree}"), tx::Error);
   EXPECT_THROW(make_model(spec, "{reward_inputs: next}"), tx::Error);
+  EXPECT_THROW(make_model(spec, "{unknown: maybe}"), tx::Error);
 }
 
 }  // namespace

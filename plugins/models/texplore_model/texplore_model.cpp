@@ -142,6 +142,13 @@ class TexploreModel final : public tx::Model {
                           "the predicted move, as a product model over <s, a, s'> would. The "
                           "terminal learner always sees <s, h, a>.")
             .one_of("state_action|transition"),
+        tx::param::string("unknown", "end",
+                          "What the model answers for a state-action a learner cannot predict yet "
+                          "(an untrained learner, or kwik_lr's 'I don't know'): end = unknown (the "
+                          "planner ends its rollout there, worth 0); optimistic = R-MAX's optimistic "
+                          "outcome, a terminal step paying reward_max / (1 - discount) (reward_max "
+                          "if the discount is 1), so that the planner seeks it out.")
+            .one_of("end|optimistic"),
         tx::param::boolean("relative", "true",
                            "Predict the relative change s'_i - s_i (book Section 4.1); false "
                            "predicts s'_i itself."),
@@ -171,6 +178,8 @@ class TexploreModel final : public tx::Model {
     synchronic_ = p.get_bool("synchronic_arcs");
     relative_ = p.get_bool("relative");
     reward_of_transition_ = p.get_string("reward_inputs") == "transition";
+    optimistic_unknown_ = p.get_string("unknown") == "optimistic";
+    optimistic_value_ = env_.discount < 1 ? env_.reward_max / (1 - env_.discount) : env_.reward_max;
     clip_ = p.get_bool("clip_to_bounds");
     threshold_terminal_ = p.get_string("terminal_mode") == "threshold";
     max_outcomes_ = p.get<uint32_t>("max_outcomes");
@@ -294,6 +303,16 @@ class TexploreModel final : public tx::Model {
   // from one member of each (Alg. 5.1's tree_curr).
   bool sample_from(const uint32_t* member, const double* state, const uint32_t* history, uint32_t history_length,
                    uint32_t action, tx::Rng& rng, double* next_state, double& reward, bool& terminal) const {
+    if (sample_known(member, state, history, history_length, action, rng, next_state, reward, terminal)) return true;
+    if (!optimistic_unknown_) return false;
+    // R-MAX's optimistic outcome for what the learners do not know yet.
+    std::copy_n(state, n_, next_state);
+    reward = optimistic_value_;
+    terminal = true;
+    return true;
+  }
+  bool sample_known(const uint32_t* member, const double* state, const uint32_t* history, uint32_t history_length,
+                    uint32_t action, tx::Rng& rng, double* next_state, double& reward, bool& terminal) const {
     thread_local std::vector<double> in, next_buf;
     in.resize(width_ + n_);
     next_buf.resize(n_);
@@ -408,6 +427,19 @@ class TexploreModel final : public tx::Model {
   // Eq. 16's aggregate model as an explicit outcome list.
   bool distribution(const double* state, const uint32_t* history, uint32_t history_length,
                     uint32_t action, std::vector<double>& out) const override {
+    if (!known_distribution(state, history, history_length, action, out)) return false;
+    if (out.empty() && optimistic_unknown_) {
+      out = {1.0, optimistic_value_, 1.0};
+      out.insert(out.end(), state, state + n_);
+    }
+    return true;
+  }
+
+ private:
+  // The aggregate distribution; empty (and true) when a learner cannot
+  // predict; false when it has more than max_outcomes outcomes.
+  bool known_distribution(const double* state, const uint32_t* history, uint32_t history_length,
+                          uint32_t action, std::vector<double>& out) const {
     std::vector<double> in(width_ + n_);
     fill_base(state, history, history_length, action, in.data());
     struct Branch {
@@ -563,6 +595,8 @@ class TexploreModel final : public tx::Model {
 
   tx::EnvSpec env_;
   uint32_t n_, A_, k_, width_;
+  bool optimistic_unknown_ = false;
+  double optimistic_value_ = 0;
   bool synchronic_ = false, reward_of_transition_ = false, relative_ = true, clip_ = true, threshold_terminal_ = false;
   uint32_t max_outcomes_ = 4096;
   std::vector<tx::Object> features_;
