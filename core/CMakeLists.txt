@@ -69,6 +69,7 @@ add_library(texplore_lab STATIC
   src/result_folder.cpp
   src/plot.cpp
   src/summarize.cpp
+  src/model_study.cpp
   src/book.cpp
   src/mpi.cpp
   src/trial_process.cpp

@@ -27,6 +27,7 @@
 #include "texplore/core/config.hpp"
 #include "texplore/core/experiment.hpp"
 #include "texplore/core/mpi.hpp"
+#include "texplore/core/model_study.hpp"
 #include "texplore/core/plot.hpp"
 #include "texplore/core/results.hpp"
 #include "texplore/core/ros_interface.hpp"
@@ -55,6 +56,7 @@ const char* kMainHelp =
     "  plot DIR             draw learning curves, cumulative reward and heat maps + report.html\n"
     "  summarize DIR        mean return per run over a range of episodes, with 95% CIs\n"
     "  reproduce FIGURE     run one of the book's figures (experiments/book) and plot it\n"
+    "  model-study FILE.yaml  score models trained on growing prefixes of fixed data sets\n"
     "  check FILE.yaml      validate the file, load and create every plugin, run nothing\n"
     "  plugins              list every plugin found (kind, name, version, file)\n"
     "  describe NAME        show a plugin's description and parameters\n"
@@ -151,6 +153,24 @@ const char* kSummarizeHelp =
     "that stop before the range ends are left out and counted.\n"
     "  --episodes RANGE   A-B (episodes A to B, from 1), A- (A to the end), A (one\n"
     "                     episode) or last:N (the last N); default 1- (all)\n";
+
+const char* kModelStudyHelp =
+    "usage: texplore model-study FILE.yaml [--output DIR] [--jobs N] [--plugin-path DIR]\n"
+    "\n"
+    "The book's model comparison (Section 5.2.1, Figs. 5.7-5.8): the file's runs\n"
+    "(one, or its sweep's) are the models; its model_study: block says how many\n"
+    "data sets (data_sets), the training sizes (train_sizes, ascending), the held-out\n"
+    "experiences per set (test_size), the longest episode (episode_steps) and the seed.\n"
+    "Each data set is drawn from the env with the uniform random policy; every model\n"
+    "learns the first n training experiences of it for each n and is scored on its\n"
+    "test set: the mean Euclidean distance between the predicted next state (the most\n"
+    "likely value of an integer feature, the expected value of a continuous one) and\n"
+    "the observed one, and the mean |expected - observed reward|. Writes, under the\n"
+    "output folder: model_study.csv (every model, data set and size), summary.csv\n"
+    "(mean and 95% CI over the data sets), and model_study_{state,reward}.{png,svg}\n"
+    "(needs gnuplot); prints the summary.\n"
+    "  --output DIR       override experiment.output\n"
+    "  --jobs N           (model, data set) pairs at once (default: the cores)\n";
 
 const char* kReproduceHelp =
     "usage: texplore reproduce FIGURE [options]\n"
@@ -303,6 +323,10 @@ class CommandLine {
     valued(plot, "--format", "FORMATS");
     valued(plot, "--gnuplot", "PROGRAM");
     valued(command("summarize", kSummarizeHelp), "--episodes", "RANGE");
+    CLI::App* study = command("model-study", kModelStudyHelp);
+    valued(study, "--output", "DIR");
+    valued(study, "--jobs", "N");
+    plugin_path(study);
     plugin_path(command("check", kCheckHelp));
     CLI::App* plugins = command("plugins", kPluginsHelp);
     plugin_path(plugins);
@@ -680,6 +704,18 @@ int cmd_summarize(const Args& a) {
   return 0;
 }
 
+int cmd_model_study(const Args& a) {
+  if (a.positional.size() != 1) throw UsageError("expected one experiment file with a model_study: block");
+  require_folder(a, "--output");
+  ModelStudyOptions o;
+  o.plugin_paths = a.plugin_paths;
+  if (a.options.count("--output")) o.output = a.options.at("--output");
+  o.jobs = static_cast<unsigned>(option_in_range(a, "--jobs", 1, 1024));
+  if (!a.options.count("--jobs")) o.jobs = 0;
+  run_model_study(a.positional[0], o);
+  return 0;
+}
+
 int cmd_reproduce(const Args& a) {
   if (a.list) {
     const auto figs = book_figures();
@@ -692,6 +728,17 @@ int cmd_reproduce(const Args& a) {
   ExperimentOptions o = experiment_options(a);
   o.keep_folder_lock = true;  // no other process writes the folder while it is plotted
   const BookFigure fig = find_book_figure(a.positional[0]);
+  if (load_sweep(fig.file).runs.front().config.model_study.present) {  // Figs. 5.7-5.8
+    for (const char* k : {"--trials", "--episodes", "--seed"})
+      if (a.options.count(k)) throw UsageError(std::string(k) + " does not apply to a model study (" + fig.file + ")");
+    std::cout << "texplore: reproducing " << fig.id << " from " << fig.file << " (texplore model-study)\n";
+    ModelStudyOptions mo;
+    mo.plugin_paths = a.plugin_paths;
+    if (a.options.count("--output")) mo.output = a.options.at("--output");
+    mo.jobs = o.jobs;
+    run_model_study(fig.file, mo);
+    return 0;
+  }
   const SweepPlan plan = plan_with_overrides(a, fig.file);
   std::cout << "texplore: reproducing " << fig.id << " from " << fig.file << "\n";
   install_signal_handlers(plan.output);
@@ -915,6 +962,7 @@ int run_command(const std::string& cmd, const Args& a) {
   if (cmd == "reproduce") return cmd_reproduce(a);
   if (cmd == "plot") return cmd_plot(a);
   if (cmd == "summarize") return cmd_summarize(a);
+  if (cmd == "model-study") return cmd_model_study(a);
   if (cmd == "check") return cmd_check(a);
   if (cmd == "plugins") return cmd_plugins(a);
   if (cmd == "conform") return conform::run(a);

@@ -150,7 +150,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   // shapes what `texplore plot` draws.
   // `provenance` is written into config.resolved.yaml for the record only.
   allow_keys(r, {"name", "description", "plugins", "env", "agent", "architecture", "experiment", "sweep", "plot",
-                 "provenance", "ros"});
+                 "provenance", "ros", "model_study"});
   cfg.name = get_string(r, "name", fs::path(file).stem().string());
   cfg.description = get_string(r, "description", "");
 
@@ -172,7 +172,17 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   allow_keys(agent, {"history", "model", "planner", "explorer"});
   cfg.history = get_uint<uint32_t>(agent, "history", 0, 0, 16);
   cfg.model = plugin_choice(require(agent, "model"), file);
-  cfg.planner = plugin_choice(require(agent, "planner"), file);
+  // A model study (texplore model-study) plans nothing: its files may leave
+  // the planner out, and get uct_planner's defaults.
+  const ParamNode* study = child(r, "model_study");
+  if (const ParamNode* pl = child(agent, "planner"); pl || !study || study->type == TX_NODE_NULL) {
+    cfg.planner = plugin_choice(require(agent, "planner"), file);
+  } else {
+    cfg.planner.name = "uct_planner";
+    cfg.planner.params = empty_params(agent, "agent.planner.params");
+    cfg.planner.location = agent.location;
+    cfg.planner.path = "agent.planner";
+  }
   if (const ParamNode* e = child(agent, "explorer")) cfg.explorer = plugin_choice(*e, file);
   else {
     cfg.explorer.name = "greedy";
@@ -201,6 +211,28 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
     a.action_rate_hz = get_real(*arch, "action_rate_hz", a.action_rate_hz, 0, 10000);
     a.planning_threads = get_uint<uint32_t>(*arch, "planning_threads", a.planning_threads, 1, 256);
     a.planning_slice = get_real(*arch, "planning_slice", a.planning_slice, 1e-5, 1.0);
+  }
+
+  if (const ParamNode* ms = child(r, "model_study"); ms && ms->type != TX_NODE_NULL) {
+    ModelStudyConfig& m = cfg.model_study;
+    allow_keys(*ms, {"data_sets", "train_sizes", "test_size", "episode_steps", "seed"});
+    m.present = true;
+    m.data_sets = get_uint<uint32_t>(*ms, "data_sets", m.data_sets, 2, 10000);
+    m.test_size = get_uint<uint32_t>(*ms, "test_size", m.test_size, 1, 10000000);
+    m.episode_steps = get_uint<uint32_t>(*ms, "episode_steps", m.episode_steps, 1, 100000000);
+    m.seed = get_uint<uint64_t>(*ms, "seed", m.seed, 0, static_cast<long long>(ExperimentLimits::max_seed));
+    const ParamNode& sizes = require(*ms, "train_sizes");
+    if (sizes.type != TX_NODE_LIST || sizes.items.empty())
+      fail(sizes, "expected a non-empty list of training sizes, e.g. [100, 1000]");
+    for (const auto& item : sizes.items) {
+      long long v = 0;
+      if (!tx::parse::integer(scalar(*item, "an integer"), v) || v < 1 || v > 10000000)
+        fail(*item, "expected a training size in [1, 10000000], got '" + item->scalar + "'");
+      if (!m.train_sizes.empty() && static_cast<uint32_t>(v) <= m.train_sizes.back())
+        fail(*item, "training sizes must ascend, got " + std::to_string(v) + " after " +
+                        std::to_string(m.train_sizes.back()));
+      m.train_sizes.push_back(static_cast<uint32_t>(v));
+    }
   }
 
   ExperimentConfig& x = cfg.experiment;

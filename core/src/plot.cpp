@@ -23,6 +23,8 @@
 
 namespace fs = std::filesystem;
 
+#include "gnuplot.hpp"
+
 namespace texplore {
 namespace {
 
@@ -128,41 +130,6 @@ bool heat_axes(const ResultRun& run, int& xi, int& yi) {
   return xi >= 0 && yi >= 0 && xi != yi;
 }
 
-// Runs gnuplot on `script` in `dir`; its output goes to gnuplot.log there.
-void run_gnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script) {
-  const std::string log = dir + "/gnuplot.log";
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw tx::Error(TX_ERR_STATE, std::string("cannot start gnuplot: ") + std::strerror(errno));
-  if (pid == 0) {
-    if (chdir(dir.c_str()) != 0) _exit(126);
-    FILE* f = std::freopen("gnuplot.log", "w", stdout);
-    if (f) dup2(fileno(stdout), fileno(stderr));
-    execlp(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    throw tx::Error(TX_ERR_NOT_FOUND, "gnuplot not found ('" + gnuplot +
-                                          "'): install it (apt-get install gnuplot-nox, as tools/install-deps.sh "
-                                          "does); the data and scripts are in " + dir);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    // The program, how it ended and the last thing it said: a reason even
-    // when it printed nothing (e.g. --gnuplot /bin/false).
-    std::string last;
-    std::ifstream in(log);
-    for (std::string l; std::getline(in, l);)
-      if (l.find_first_not_of(" \t^") != std::string::npos) last = l;
-    const std::string how = WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
-                            : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
-                                                        strsignal(WTERMSIG(status)) + ")"
-                                                  : "ended abnormally";
-    throw tx::Error(TX_ERR_STATE, "gnuplot failed on " + dir + "/" + script + ": '" + gnuplot + "' " + how +
-                                      (last.empty() ? " and printed nothing" : ": " + last) + " (see " + log + ")");
-  }
-}
 
 }  // namespace
 
@@ -435,6 +402,42 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   write_file_atomic(out.report, h.str());
   out.files.push_back(out.report);
   return out;
+}
+
+// Runs gnuplot (gnuplot.hpp) on `script` in `dir`; its output goes to gnuplot.log there.
+void run_gnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script) {
+  const std::string log = dir + "/gnuplot.log";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw tx::Error(TX_ERR_STATE, std::string("cannot start gnuplot: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    FILE* f = std::freopen("gnuplot.log", "w", stdout);
+    if (f) dup2(fileno(stdout), fileno(stderr));
+    execlp(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw tx::Error(TX_ERR_NOT_FOUND, "gnuplot not found ('" + gnuplot +
+                                          "'): install it (apt-get install gnuplot-nox, as tools/install-deps.sh "
+                                          "does); the data and scripts are in " + dir);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    // The program, how it ended and the last thing it said: a reason even
+    // when it printed nothing (e.g. --gnuplot /bin/false).
+    std::string last;
+    std::ifstream in(log);
+    for (std::string l; std::getline(in, l);)
+      if (l.find_first_not_of(" \t^") != std::string::npos) last = l;
+    const std::string how = WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                            : WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+                                                        strsignal(WTERMSIG(status)) + ")"
+                                                  : "ended abnormally";
+    throw tx::Error(TX_ERR_STATE, "gnuplot failed on " + dir + "/" + script + ": '" + gnuplot + "' " + how +
+                                      (last.empty() ? " and printed nothing" : ": " + last) + " (see " + log + ")");
+  }
 }
 
 }  // namespace texplore

@@ -26,6 +26,9 @@ const std::map<std::string, std::string>& required_params() {
       {"discretized_env", "{env: mountain_car, nbins: [20]}"},
       // V_min, the threshold of Alg. 6.1, depends on the task.
       {"texplore_ee", "{v_min: -10}"},
+      // The suite asks about its 60 training inputs over 3 inputs, which the
+      // default (strict) KWIK thresholds still answer "unknown" for.
+      {"kwik_lr", "{accuracy: 1, coverage: 1}"},
   };
   return table;
 }

@@ -93,6 +93,17 @@ struct PlotConfig {
   std::string book_result;          // what the book reports, shown beside ours
 };
 
+// The `model_study:` block of `texplore model-study` (docs/experiments.md):
+// how the data sets are drawn and which training sizes are scored.
+struct ModelStudyConfig {
+  bool present = false;
+  uint32_t data_sets = 10;             // independent data sets (the CI is over them)
+  std::vector<uint32_t> train_sizes;   // ascending prefixes of each training set
+  uint32_t test_size = 10000;          // held-out experiences per data set
+  uint32_t episode_steps = 1000;       // longest episode of the random policy
+  uint64_t seed = 1;
+};
+
 struct Config {
   std::string file;
   std::string name;
@@ -107,6 +118,7 @@ struct Config {
   // The `ros:` block: parameters of the ros_env that `texplore ros-agent`
   // runs the agent on (docs/ros.md); null when the file has none.
   std::shared_ptr<const ParamNode> ros;
+  ModelStudyConfig model_study;
   std::shared_ptr<const ParamNode> root;
 };
 
