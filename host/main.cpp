@@ -510,16 +510,26 @@ int cmd_plugins(const Args& a) {
   if (!a.positional.empty()) throw UsageError("plugins takes no arguments");
   Runtime rt(runtime_options(a));
   const auto plugins = rt.plugins();
-  size_t wname = 4, wver = 7;
+  size_t wname = 4, wver = 7, wpkg = 7;
   for (const auto& p : plugins) {
     wname = std::max(wname, p.name.size());
     wver = std::max(wver, p.version.size());
+    wpkg = std::max(wpkg, p.package.empty() ? 1 : p.package.size());
   }
   std::cout << std::left << std::setw(9) << "KIND" << std::setw(static_cast<int>(wname) + 2) << "NAME"
-            << std::setw(static_cast<int>(wver) + 2) << "VERSION" << "FILE\n";
+            << std::setw(static_cast<int>(wver) + 2) << "VERSION" << std::setw(static_cast<int>(wpkg) + 2)
+            << "PACKAGE" << "FILE\n";
   for (const auto& p : plugins)
     std::cout << std::left << std::setw(9) << kind_name(p.kind) << std::setw(static_cast<int>(wname) + 2) << p.name
-              << std::setw(static_cast<int>(wver) + 2) << p.version << p.file << "\n";
+              << std::setw(static_cast<int>(wver) + 2) << p.version << std::setw(static_cast<int>(wpkg) + 2)
+              << (p.package.empty() ? "-" : p.package) << p.file << "\n";
+  const auto packages = rt.packages();
+  if (!packages.empty()) {
+    std::cout << "\npackages:\n";
+    for (const auto& k : packages)
+      std::cout << "  " << k.name << " " << k.version << "  " << k.root
+                << (k.description.empty() ? "" : "\n    " + k.description) << "\n";
+  }
   if (plugins.empty()) {
     std::cout << "(no plugins found; searched:";
     for (const auto& s : rt.search_paths()) std::cout << " " << s;
@@ -717,8 +727,10 @@ int cmd_model_study(const Args& a) {
 }
 
 int cmd_reproduce(const Args& a) {
+  Runtime packages_rt(runtime_options(a));  // the packages' experiments join the book's
+  const auto packages = packages_rt.packages();
   if (a.list) {
-    const auto figs = book_figures();
+    const auto figs = book_figures(packages);
     if (figs.empty()) throw tx::Error(TX_ERR_NOT_FOUND, "no book experiments found (experiments/book)");
     for (const auto& f : figs) std::cout << std::left << std::setw(34) << f.id << " " << f.title << "\n";
     return 0;
@@ -727,7 +739,7 @@ int cmd_reproduce(const Args& a) {
   if (a.options.count("--resume")) throw UsageError("use 'texplore run --resume DIR', then 'texplore plot DIR'");
   ExperimentOptions o = experiment_options(a);
   o.keep_folder_lock = true;  // no other process writes the folder while it is plotted
-  const BookFigure fig = find_book_figure(a.positional[0]);
+  const BookFigure fig = find_book_figure(a.positional[0], packages);
   if (load_sweep(fig.file).runs.front().config.model_study.present) {  // Figs. 5.7-5.8
     for (const char* k : {"--trials", "--episodes", "--seed"})
       if (a.options.count(k)) throw UsageError(std::string(k) + " does not apply to a model study (" + fig.file + ")");

@@ -65,13 +65,66 @@ std::vector<BookFigure> book_figures() {
   return out;
 }
 
-BookFigure find_book_figure(const std::string& name) {
+std::vector<BookFigure> book_figures(const std::vector<PackageInfo>& packages) {
+  std::vector<BookFigure> out = book_figures();
   std::error_code ec;
-  if (fs::is_regular_file(name, ec)) return {fs::path(name).stem().string(), name, ""};
-  const auto all = book_figures();
+  for (const auto& pkg : packages) {
+    if (pkg.experiments.empty()) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(pkg.experiments, ec))
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      BookFigure b;
+      b.id = pkg.name + "/" + f.stem().string();
+      b.file = f.string();
+      b.package = pkg.name;
+      try {
+        YAML::Node n = YAML::LoadFile(b.file);
+        b.title = n["description"].as<std::string>("");
+      } catch (const std::exception&) {
+      }
+      out.push_back(b);
+    }
+  }
+  return out;
+}
+
+BookFigure find_book_figure(const std::string& name) { return find_book_figure(name, {}); }
+
+BookFigure find_book_figure(const std::string& name, const std::vector<PackageInfo>& packages) {
+  std::error_code ec;
+  if (fs::is_regular_file(name, ec)) return {fs::path(name).stem().string(), name, "", ""};
+  const auto all = book_figures(packages);
+  if (const auto slash = name.find('/'); slash != std::string::npos) {  // PACKAGE/EXPERIMENT
+    auto plain = [](std::string t) {
+      for (auto& c : t) c = c == '-' || c == '.' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (t.size() > 5 && t.compare(t.size() - 5, 5, ".yaml") == 0) t.resize(t.size() - 5);
+      return t;
+    };
+    const std::string pkg = name.substr(0, slash), want = plain(name.substr(slash + 1));
+    std::vector<BookFigure> hits;
+    std::string known;
+    for (const auto& b : all) {
+      if (b.package != pkg) continue;
+      known += (known.empty() ? "" : ", ") + b.id;
+      const std::string id = plain(b.id.substr(b.id.find('/') + 1));
+      if (id == want) return b;
+      if (id.rfind(want, 0) == 0 && id.size() > want.size() && id[want.size()] == '_') hits.push_back(b);
+    }
+    if (hits.size() == 1) return hits[0];
+    if (hits.size() > 1)
+      throw tx::Error(TX_ERR_INVALID_ARGUMENT, "experiment '" + name + "' is ambiguous (matches several of: " + known + ")");
+    bool have = false;
+    for (const auto& p : packages) have = have || p.name == pkg;
+    if (!have) throw tx::Error(TX_ERR_NOT_FOUND, "no package '" + pkg + "' found (see 'texplore plugins')");
+    throw tx::Error(TX_ERR_NOT_FOUND, "unknown experiment '" + name + "' (package " + pkg + " has: " +
+                                          (known.empty() ? "none" : known) + ")");
+  }
   const std::string want = normalize(name);
   std::vector<BookFigure> hits;
   for (const auto& b : all) {
+    if (!b.package.empty()) continue;
     const std::string id = normalize(b.id);
     if (id == want) return b;
     // "fig6_18" matches "fig6_18_two_rooms", not "fig6_180".

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <boost/dll/shared_library.hpp>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,8 @@
 #include "texplore/sdk/rng.hpp"
 #include "texplore/sdk/spec.hpp"
 #include "plugin_file_check.hpp"
+
+#include <yaml-cpp/yaml.h>
 
 namespace fs = std::filesystem;
 
@@ -165,6 +168,9 @@ struct Registry {
   std::map<std::string, std::shared_ptr<Library>> by_file;  // canonical path
   std::vector<std::string> problems;
   std::vector<std::string> search_paths;
+  std::vector<PackageInfo> packages;
+  std::string builtin_dir;      // plugins from here are "built-in"
+  std::string loading_package;  // the package whose plugins are being loaded
 
   void emit(LogLevel level, const std::string& source, const std::string& message) const {
     if (level < log_level || !log) return;
@@ -189,6 +195,24 @@ struct Registry {
     search_paths.push_back(dir);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return;  // absent folders are fine on a search path
+    if (fs::exists(fs::path(dir) / kPackageManifest, ec)) {  // the folder is a package
+      load_package_locked(dir, host);
+      return;
+    }
+    load_folder_locked(dir, host);
+    std::vector<fs::path> subfolders;  // a folder of packages
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.is_directory() && fs::exists(e.path() / kPackageManifest)) subfolders.push_back(e.path());
+    std::sort(subfolders.begin(), subfolders.end());
+    for (const auto& p : subfolders) load_package_locked(p.string(), host);
+  }
+
+  static constexpr const char* kPackageManifest = "texplore-package.yaml";
+
+ private:
+  // Every .so directly in `dir`; a file that does not load is a problem.
+  void load_folder_locked(const std::string& dir, const tx_host* host) {
+    std::error_code ec;
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir, ec))
       if (e.is_regular_file() && e.path().extension() == ".so") files.push_back(e.path());
@@ -202,6 +226,71 @@ struct Registry {
       }
     }
   }
+
+  // A package: its manifest, then its plugins/ folder, tagged with its name.
+  // A broken manifest or a second package of the same name is a problem
+  // (reported as a skipped file is), not an error.
+  void load_package_locked(const std::string& root, const tx_host* host) {
+    const fs::path manifest = fs::path(root) / kPackageManifest;
+    PackageInfo info;
+    try {
+      info = read_manifest(manifest.string());
+    } catch (const std::exception& e) {
+      skip(e.what());
+      return;
+    }
+    for (const auto& p : packages)
+      if (p.name == info.name) {
+        if (fs::equivalent(p.root, root)) return;  // the same folder, found twice
+        skip(manifest.string() + ": package '" + info.name + "' is already provided by " + p.root + "; skipped");
+        return;
+      }
+    std::error_code ec;
+    info.root = fs::canonical(root, ec).string();
+    if (info.root.empty()) info.root = root;
+    if (fs::is_directory(fs::path(root) / "experiments", ec)) info.experiments = (fs::path(info.root) / "experiments").string();
+    if (fs::is_directory(fs::path(root) / "docs", ec)) info.docs = (fs::path(info.root) / "docs").string();
+    packages.push_back(info);
+    loading_package = info.name;
+    if (fs::is_directory(fs::path(root) / "plugins", ec)) load_folder_locked((fs::path(root) / "plugins").string(), host);
+    loading_package.clear();
+  }
+
+  static PackageInfo read_manifest(const std::string& file) {
+    YAML::Node doc;
+    try {
+      doc = YAML::LoadFile(file);
+    } catch (const YAML::Exception& e) {
+      throw tx::Error(TX_ERR_PARAMETER, file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                            std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
+    }
+    auto where = [&](const YAML::Node& n) {
+      const YAML::Mark m = n.Mark();
+      return file + (m.line >= 0 ? ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) : "");
+    };
+    if (!doc.IsMap())
+      throw tx::Error(TX_ERR_PARAMETER, where(doc) + ": a package manifest is a map (name, version, description)");
+    PackageInfo info;
+    for (const auto& kv : doc) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "name" && key != "version" && key != "description")
+        throw tx::Error(TX_ERR_PARAMETER, where(kv.first) + ": unknown key '" + key +
+                                              "' (expected one of: name, version, description)");
+      if (!kv.second.IsScalar())
+        throw tx::Error(TX_ERR_PARAMETER, where(kv.second) + ": " + key + ": expected a string");
+      (key == "name" ? info.name : key == "version" ? info.version : info.description) = kv.second.as<std::string>();
+    }
+    const bool good_name = !info.name.empty() && std::all_of(info.name.begin(), info.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+    if (!good_name)
+      throw tx::Error(TX_ERR_PARAMETER, file + ": name: expected a package name of letters, digits, '_', '-' and '.', got '" +
+                                            info.name + "'");
+    if (info.version.empty()) throw tx::Error(TX_ERR_PARAMETER, file + ": missing required key 'version'");
+    return info;
+  }
+
+ public:
 
  private:
   void skip(const std::string& why) {
@@ -280,6 +369,10 @@ struct Registry {
       info.params = schema_from(f);
       info.abi_major = desc->abi_major;
       info.abi_minor = desc->abi_minor;
+      info.package = !loading_package.empty() ? loading_package
+                     : (!builtin_dir.empty() && fs::path(canonical).parent_path() == fs::path(builtin_dir))
+                         ? "built-in"
+                         : "";
       if (TX_HAS_FIELD(f, tx_factory, id) && f->id) info.id = f->id;
       if (TX_HAS_FIELD(f, tx_factory, features) && f->features) {
         for (uint32_t k = 0; k < f->num_features; ++k) {
@@ -562,7 +655,11 @@ Runtime::Runtime(Options options) : impl_(std::make_unique<Impl>()) {
   impl_->session.reset(new Session(make_state(impl_->registry)));
 
   if (options.use_default_paths) {
+    std::error_code ec;
+    r.builtin_dir = fs::weakly_canonical(builtin_plugin_dir(), ec).string();
     add_search_path(builtin_plugin_dir());
+    // Packages installed next to the host (texplore_add_package's default).
+    add_search_path((fs::path(builtin_plugin_dir()).parent_path() / "packages").string());
     if (const char* env = std::getenv("TEXPLORE_PLUGIN_PATH")) {
       std::stringstream ss(env);
       std::string dir;
@@ -608,6 +705,13 @@ std::vector<std::string> Runtime::problems() const {
   std::lock_guard<std::mutex> lock(impl_->registry->load_mutex);
   return impl_->registry->problems;
 }
+std::vector<PackageInfo> Runtime::packages() const {
+  std::lock_guard<std::mutex> lock(impl_->registry->load_mutex);
+  std::vector<PackageInfo> out = impl_->registry->packages;
+  std::sort(out.begin(), out.end(), [](const PackageInfo& a, const PackageInfo& b) { return a.name < b.name; });
+  return out;
+}
+
 std::vector<std::string> Runtime::search_paths() const {
   std::lock_guard<std::mutex> lock(impl_->registry->load_mutex);
   return impl_->registry->search_paths;

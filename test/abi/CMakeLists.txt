@@ -47,3 +47,20 @@ add_test(NAME abi.out_of_tree_example
     --flags "${_tx_oot_flags}")
 set_tests_properties(abi.out_of_tree_example PROPERTIES TIMEOUT 900 LABELS "out_of_tree;slow"
   ENVIRONMENT "TEXPLORE_PLUGIN_PATH=")
+
+# (d) Drop-in packages: the SDK's package template (sdk/examples/package)
+# built out of tree, installed into a prefix of its own and found by the
+# installed host with no rebuild (texplore plugins, reproduce --list, a run).
+# Labelled slow like (b).
+add_test(NAME abi.drop_in_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package.sh
+    --build-tree ${CMAKE_BINARY_DIR}
+    --package ${PROJECT_SOURCE_DIR}/sdk/examples/package
+    --work ${CMAKE_CURRENT_BINARY_DIR}/drop_in_package
+    --cmake ${CMAKE_COMMAND}
+    --ctest ${CMAKE_CTEST_COMMAND}
+    --generator ${CMAKE_GENERATOR}
+    --cxx ${CMAKE_CXX_COMPILER}
+    --flags "${_tx_oot_flags}")
+set_tests_properties(abi.drop_in_package PROPERTIES TIMEOUT 900 LABELS "out_of_tree;slow"
+  ENVIRONMENT "TEXPLORE_PLUGIN_PATH=")

@@ -31,6 +31,20 @@ struct PluginInfo {
   std::string id;                     // stable reverse-DNS id ("" from a 1.0 plugin)
   std::vector<std::string> features;  // feature ids it declares (1.1)
   uint16_t abi_major = 0, abi_minor = 0;  // the ABI its library was built for
+  std::string package;  // the package it came from ("" = none, "built-in" = the built-in folder)
+};
+
+// A drop-in package (docs/plugin-guide.md): a folder holding
+// texplore-package.yaml (name, version, description), its plugins under
+// plugins/, its experiment files under experiments/ and its docs under docs/.
+// The host finds one on any plugin search folder that is a package, or holds
+// packages as subfolders (<prefix>/lib/texplore/packages, where
+// texplore_add_package installs them, is searched by default).
+struct PackageInfo {
+  std::string name, version, description;
+  std::string root;         // the folder of texplore-package.yaml
+  std::string experiments;  // root/experiments, "" when it has none
+  std::string docs;         // root/docs, "" when it has none
 };
 
 const char* kind_name(tx_kind kind);  // "env", "learner", ...
@@ -120,6 +134,8 @@ class Runtime {
   // "file: reason" for every library skipped during scans.
   std::vector<std::string> problems() const;
   std::vector<std::string> search_paths() const;
+  // The packages found on the search folders, by name.
+  std::vector<PackageInfo> packages() const;
 
   // Creates an object of `kind` named `name`. Throws tx::Error with a
   // one-line message: unknown plugin (with the known names of that kind),
