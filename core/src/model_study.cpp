@@ -303,7 +303,9 @@ ModelStudyOutcome run_model_study(const std::string& file, const ModelStudyOptio
       for (int which = 0; which < 2; ++which) {
         const std::string what = which == 0 ? "state" : "reward";
         gp << "set terminal " << term << "\nset output 'model_study_" << what << "." << ext << "'\n"
-           << "set logscale x\nset key outside right\nset xlabel 'training experiences'\n"
+           << "set termoption noenhanced\nset logscale xy\nset key outside right\n"
+           << "set xrange [" << study.train_sizes.front() * 0.8 << ":" << study.train_sizes.back() * 1.25 << "]\n"
+           << "set xlabel 'training experiences'\n"
            << "set ylabel 'mean " << (which == 0 ? "next-state error (Euclidean)" : "|expected - observed reward|")
            << ", 95% CI over " << sets << " data sets'\nset title '" << plan.name << ": " << what << " error'\nplot ";
         for (size_t r = 0; r < R; ++r)

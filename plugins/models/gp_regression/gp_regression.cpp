@@ -34,8 +34,8 @@ class GpRegression final : public tx::Learner {
         "O(budget^3)): keep: recent keeps the latest, keep: reservoir a uniform random subset "
         "of every example seen (reservoir sampling, drawn from the learner's seed). fit: true "
         "sets the length scales, signal and noise variance by maximising the log marginal "
-        "likelihood (gradient ascent on their logarithms, fit_iterations steps) whenever the "
-        "kept points have doubled since the last fit; the given values are the starting point, and "
+        "likelihood of the kept points (gradient ascent on their logarithms, fit_iterations "
+        "steps) whenever the examples seen have doubled since the last fit; the given values are the starting point, and "
         "the fit finds a local maximum (from a length scale far longer than the function's "
         "wiggles it may settle on explaining them as noise). "
         "An untrained GP has no prediction.";
@@ -103,9 +103,12 @@ class GpRegression final : public tx::Learner {
       keep(std::move(x), outputs[e]);
     }
     if (count == 0) return;
-    if (fit_ && x_.size() >= 2 && x_.size() >= 2 * fitted_at_) {
+    // Refit whenever the examples seen have doubled: with a full budget the
+    // kept points keep changing, and hyperparameters fitted to an early few
+    // can make the kernel matrix of later ones ill-conditioned.
+    if (fit_ && x_.size() >= 2 && seen_ >= 2 * fitted_at_) {
       fit();
-      fitted_at_ = x_.size();
+      fitted_at_ = seen_;
     }
     refactor();
   }
@@ -268,7 +271,8 @@ class GpRegression final : public tx::Learner {
   bool reservoir_ = false, fit_ = false, three_point_ = true;
   tx::Rng rng_;
   uint64_t seen_ = 0;
-  size_t oldest_ = 0, fitted_at_ = 0;
+  size_t oldest_ = 0;
+  uint64_t fitted_at_ = 0;  // examples seen at the last fit
   std::vector<std::vector<double>> x_;  // kept inputs, scaled
   std::vector<double> y_;
   double mean_y_ = 0;
