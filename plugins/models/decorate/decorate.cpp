@@ -40,8 +40,10 @@ class Decorate final : public tx::Learner {
         "new examples go to every member at once, and the committee is rebuilt from all of R "
         "whenever R has grown by the factor rebuild_growth since the last build, so the cost of "
         "building stays a constant factor of one member learning R. predict() averages the "
-        "members' distributions (Eq. 16, as random_forest); num_members() and predict_member() "
-        "expose the members for the variance and disagreement of the book's Section 6.2. "
+        "members' distributions (Eq. 16, as random_forest); num_members() is `members` and "
+        "predict_member() answers from the committee's members, repeating them cyclically while "
+        "the committee is smaller (a build keeps only the candidates that do not raise its "
+        "error), for the variance and disagreement of the book's Section 6.2 [CHOICE]. "
         "Every member is a copy of one member created with the seed's first stream; the "
         "artificial examples come from the learner's own stream, copied with it.";
     i.params = {
@@ -130,17 +132,18 @@ class Decorate final : public tx::Learner {
     }
   }
 
-  uint32_t num_members() const override { return std::max<uint32_t>(1, static_cast<uint32_t>(committee_.size())); }
+  // Fixed for the learner's life (models and explorers size their views by
+  // it before any data): `members`, the committee's members repeating
+  // cyclically while it has fewer.
+  uint32_t num_members() const override { return size_; }
 
   void predict_member(uint32_t member, const double* input, std::vector<tx_outcome>& out) const override {
-    if (committee_.empty() && member == 0) {
-      out.clear();
-      return;
-    }
-    if (member >= committee_.size())
+    if (member >= size_)
       throw tx::InvalidArgument("member index " + std::to_string(member) + " is out of range: the committee has " +
-                                std::to_string(committee_.size()) + " members");
-    tx::LearnerRef(committee_[member]).predict(input, out);
+                                std::to_string(size_) + " members");
+    out.clear();
+    if (committee_.empty()) return;
+    tx::LearnerRef(committee_[member % committee_.size()]).predict(input, out);
   }
 
  private:

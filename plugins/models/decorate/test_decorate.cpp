@@ -58,8 +58,7 @@ TEST(Decorate, GrowsADiverseCommitteeThatStillFitsTheData) {
     }
   tx::LearnerRef(o).update(x.data(), y.data(), static_cast<uint32_t>(y.size()));
   const uint32_t m = tx::LearnerRef(o).members();
-  EXPECT_GE(m, 2u);
-  EXPECT_LE(m, 5u);
+  EXPECT_EQ(m, 5u);  // fixed: `members`, whatever the committee kept
   for (size_t e = 0; e < y.size(); ++e) EXPECT_EQ(most_likely(predict(o, x[2 * e], x[2 * e + 1])), y[e]) << e;
   // Somewhere in the input space the members disagree.
   bool disagree = false;
@@ -117,7 +116,7 @@ TEST(Decorate, IncrementalUpdatesReachEveryMemberAndRebuildsHappen) {
   const double nx[2] = {8, 2}, ny = 7;
   for (int i = 0; i < 3; ++i) tx::LearnerRef(o).update(nx, &ny, 1);
   for (uint32_t j = 0; j < tx::LearnerRef(o).members(); ++j) EXPECT_EQ(most_likely(member(o, j, 8, 2)), 7) << j;
-  EXPECT_THROW(member(o, 99, 1, 1), tx::Error);
+  EXPECT_THROW(member(o, 3, 1, 1), tx::Error);  // members: 3
   tx::Object c = o;  // a deep copy, independent
   const double zx[2] = {8, 2}, zy = 9;
   for (int i = 0; i < 50; ++i) tx::LearnerRef(c).update(zx, &zy, 1);
