@@ -88,7 +88,9 @@ Part part_of(PluginCall call) {
     case PluginCall::model_update: return Part::model;
     case PluginCall::planner_plan:
     case PluginCall::planner_action_values:
-    case PluginCall::planner_model_changed: return Part::planner;
+    case PluginCall::planner_model_changed:
+    case PluginCall::planner_observe:
+    case PluginCall::planner_episode_end: return Part::planner;
     case PluginCall::explorer_choose:
     case PluginCall::explorer_episode_end:
     case PluginCall::explorer_observe:
@@ -112,6 +114,8 @@ const char* function_of(PluginCall call) {
     case PluginCall::planner_plan: return "plan()";
     case PluginCall::planner_action_values: return "action_values()";
     case PluginCall::planner_model_changed: return "model_changed()";
+    case PluginCall::planner_observe: return "observe()";
+    case PluginCall::planner_episode_end: return "episode_end()";
     case PluginCall::explorer_choose: return "choose()";
     case PluginCall::explorer_episode_end: return "episode_end()";
     case PluginCall::explorer_observe: return "observe()";

@@ -33,6 +33,8 @@ enum class PluginCall : uint32_t {
   planner_plan,
   planner_action_values,
   planner_model_changed,
+  planner_observe,
+  planner_episode_end,
   explorer_choose,
   explorer_episode_end,
   explorer_observe,

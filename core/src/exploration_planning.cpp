@@ -230,14 +230,41 @@ uint32_t ExplorationPlanning::choose(const std::vector<double>& s, const std::ve
 }
 
 void ExplorationPlanning::observe(const tx::Experience& e) const {
-  const CallScope w(board_, kActSlot, PluginCall::explorer_observe);
-  explorer_.observe(e);
+  {
+    const CallScope w(board_, kActSlot, PluginCall::explorer_observe);
+    explorer_.observe(e);
+  }
+  // A model-free planner's own update (TX_PLANNER_EXT_OBSERVER).
+  for (const auto& p : planners_) {
+    if (!p.observer_ext()) continue;
+    const CallScope w(board_, kActSlot, PluginCall::planner_observe);
+    p.observe(e);
+  }
+}
+
+void ExplorationPlanning::learn_seeds(const std::vector<tx::Experience>& seeds) const {
+  for (const auto& p : planners_) {
+    if (!p.observer_ext()) continue;
+    for (const auto& e : seeds) {
+      {
+        const CallScope w(board_, kActSlot, PluginCall::planner_observe);
+        p.observe(e);
+      }
+      const CallScope w(board_, kActSlot, PluginCall::planner_episode_end);
+      p.episode_end();
+    }
+  }
 }
 
 void ExplorationPlanning::episode_end(double episode_return) const {
   {
     const CallScope w(board_, kActSlot, PluginCall::explorer_episode_end);
     explorer_.episode_end(episode_return);
+  }
+  for (const auto& p : planners_) {
+    if (!p.observer_ext()) continue;
+    const CallScope w(board_, kActSlot, PluginCall::planner_episode_end);
+    p.episode_end();
   }
   // The next episode may plan on another member: the values are about the
   // old one, which UCT-RESET makes the planner revisit.

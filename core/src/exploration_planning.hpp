@@ -49,8 +49,14 @@ class ExplorationPlanning {
   void model_changed(uint32_t slot) const;
   // [act] The explorer's action from the planners' values at (s, h).
   uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, tx::Rng& rng);
-  // [act] A real experience, for an explorer that observes them.
+  // [act] A real experience, for an explorer that observes them and a
+  // planner that learns from them (TX_PLANNER_EXT_OBSERVER).
   void observe(const tx::Experience& e) const;
+  // [act] The env's seed experiences, before the first episode, for a
+  // planner that learns from experiences (the book: Q-learning does a
+  // Q-update on them), each as an episode of its own step; not to the
+  // explorer, for which they are not experience.
+  void learn_seeds(const std::vector<tx::Experience>& seeds) const;
   // [single] The explorer's episode_end; a member view may have changed.
   void episode_end(double episode_return) const;
 

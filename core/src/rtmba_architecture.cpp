@@ -145,7 +145,10 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   };
 
   const auto seeds = ctx.seed_experiences();
-  if (!seeds.empty()) learn(seeds, kActSlot);
+  if (!seeds.empty()) {
+    learn(seeds, kActSlot);
+    ctx.planning.learn_seeds(seeds);
+  }
 
   std::vector<double> s(n), s_next(n);
   std::vector<uint32_t> h;

@@ -29,6 +29,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
   const auto seeds = ctx.seed_experiences();
   if (!seeds.empty()) {
     ctx.update_model(model, seeds, kActSlot);  // Sec. 4.2: seed transitions initialise the model
+    ctx.planning.learn_seeds(seeds);
     ctx.model_changed(kActSlot);
     ++updates;
   }

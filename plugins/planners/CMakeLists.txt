@@ -1,3 +1,4 @@
 # One line per plugin folder.
 add_subdirectory(value_iteration)
 add_subdirectory(uct_planner)
+add_subdirectory(q_learning)

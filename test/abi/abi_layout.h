@@ -129,6 +129,12 @@ size_t tx_abi10_enum_size(void);
   X(tx_explorer_strategies_ext, strategy_name) X(tx_explorer_strategies_ext, weight)        \
   X(tx_explorer_strategies_ext, current)
 
-#define TX_ABI_LAYOUT_FIELDS(X) TX_ABI10_LAYOUT_FIELDS(X) TX_ABI11_ADDED_FIELDS(X) TX_ABI12_ADDED_FIELDS(X)
+// 1.3: the planner observer extension.
+#define TX_ABI13_ADDED_FIELDS(X)                                                            \
+  X(tx_planner_observer_ext, struct_size) X(tx_planner_observer_ext, observe)               \
+  X(tx_planner_observer_ext, episode_end)
+
+#define TX_ABI_LAYOUT_FIELDS(X) \
+  TX_ABI10_LAYOUT_FIELDS(X) TX_ABI11_ADDED_FIELDS(X) TX_ABI12_ADDED_FIELDS(X) TX_ABI13_ADDED_FIELDS(X)
 
 #endif

@@ -139,7 +139,7 @@ TEST(Abi, FrozenLayoutsKeepTheirSize) {
   static_assert(offsetof(tx_host, abi_major) == 4 && offsetof(tx_host, abi_minor) == 6);
   EXPECT_STREQ(TX_ENTRY_SYMBOL, "texplore_plugin_entry");
   EXPECT_EQ(TX_ABI_MAJOR, 1);
-  EXPECT_EQ(TX_ABI_MINOR, 2);
+  EXPECT_EQ(TX_ABI_MINOR, 3);
 }
 
 TEST(Abi, EnumValuesAreStable) {

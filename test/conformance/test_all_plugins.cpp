@@ -41,6 +41,10 @@ const std::map<std::string, std::string>& remote_plugins() {
       // node, cannot be copied and starts where the remote side says;
       // test/ros runs it against `texplore ros-serve`.
       {"ros_env", "a remote environment over ROS"},
+      // The model of model-free agents predicts nothing by design, which the
+      // model suite's SensiblePredictions refuses; ModelFree.* (test/core)
+      // run it with q_learning.
+      {"null_model", "a model that predicts nothing, for model-free agents"},
   };
   return table;
 }

@@ -436,3 +436,72 @@ TEST(Presets, LeoResolvedConfigurationReadsBack) {
 }
 
 }  // namespace
+
+// --- model-free agents: a planner that observes the real experience --------
+
+namespace {
+
+std::string model_free_config(const std::string& planner, const std::string& model, const std::string& arch) {
+  return "env: {name: two_rooms, params: {stochastic: true}}\n"
+         "agent:\n"
+         "  model: " + model + "\n"
+         "  planner: " + planner + "\n"
+         "  explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}\n"
+         "architecture: " + arch + "\n"
+         "experiment: {episodes: 3, max_steps: 60, seed: 21}\n";
+}
+
+}  // namespace
+
+// Q-learning, SARSA(lambda) and Dyna-Q learn through the host's observe
+// calls in the sequential architecture and in RTMBA, deterministic runs
+// repeating bit for bit, and the real-time loop runs.
+TEST(ModelFree, QLearningSarsaAndDynaRunInEveryArchitecture) {
+  const std::vector<std::pair<std::string, std::string>> agents = {
+      {"{name: q_learning, params: {nbins: [0]}}", "null_model"},
+      {"{name: q_learning, params: {algorithm: sarsa, lambda: 0.9, nbins: [0]}}", "null_model"},
+      {"{name: q_learning, params: {nbins: [0], dyna_updates: 20}}", "{name: tabular_model, params: {optimistic: false}}"},
+  };
+  for (const auto& [planner, model] : agents) {
+    for (const char* arch : {"{type: sequential, deterministic: true, rollouts_per_step: 20}",
+                             "{type: rtmba, deterministic: true, rollouts_per_step: 20}"}) {
+      const Config cfg = parse_config(model_free_config(planner, model, arch), "exp.yaml");
+      Runtime rt1, rt2;
+      const TrialResult a = run_trial(rt1, cfg, 0, nullptr, nullptr);
+      const TrialResult b = run_trial(rt2, cfg, 0, nullptr, nullptr);
+      ASSERT_FALSE(a.failed) << planner << " " << arch << ": " << a.error;
+      ASSERT_EQ(a.episodes.size(), 3u);
+      EXPECT_TRUE(summary(a) == summary(b)) << planner << " " << arch;
+    }
+    const Config rt_cfg = parse_config(
+        model_free_config(planner, model, "{type: rtmba, deterministic: false, action_rate_hz: 200}"), "exp.yaml");
+    Runtime rt;
+    const TrialResult r = run_trial(rt, rt_cfg, 0, nullptr, nullptr);
+    ASSERT_FALSE(r.failed) << planner << ": " << r.error;
+    for (const auto& e : r.episodes) EXPECT_GT(e.steps, 0u);
+  }
+}
+
+// The values the explorer acts on come from the observed experience alone:
+// with null_model nothing is ever planned, yet Q-learning's returns improve
+// over a run of Two Room episodes.
+TEST(ModelFree, QLearningImprovesWithoutAModel) {
+  const Config cfg = parse_config(
+      "env: {name: two_rooms, params: {stochastic: false}}\n"
+      "agent:\n"
+      "  model: null_model\n"
+      "  planner: {name: q_learning, params: {alpha: 0.5, nbins: [0]}}\n"
+      "  explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}\n"
+      "architecture: {type: sequential, deterministic: true, rollouts_per_step: 1}\n"
+      "experiment: {episodes: 150, seed: 4}\n",
+      "exp.yaml");
+  Runtime rt;
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  double first = 0, last = 0;
+  for (int e = 0; e < 10; ++e) first += r.episodes[e].episode_return / 10;
+  for (int e = 140; e < 150; ++e) last += r.episodes[e].episode_return / 10;
+  EXPECT_GT(last, first + 50) << first << " -> " << last;
+  EXPECT_GT(last, -40);
+  EXPECT_EQ(r.episodes.back().rollouts, 0u);  // nothing planned
+}

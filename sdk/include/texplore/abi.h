@@ -40,6 +40,10 @@
  * `ends` flag, objectives, observer, model views and strategies; the [act]
  * tag) and TX_FEATURE_PLANNER_PLANNING_REWARD. A 1.1 host never asks for
  * them and a 1.1 plugin never offers them, so either loads with the other.
+ * 1.3 (additive): the planner extension TX_PLANNER_EXT_OBSERVER, through
+ * which a model-free learner (Q-learning, SARSA, Dyna's direct update) sees
+ * the real experience; a 1.2 host never offers it experiences, and a 1.2
+ * planner never offers the extension.
  * test/abi keeps a frozen copy of the 1.0 header and loads binaries built
  * from it.
  *
@@ -56,7 +60,7 @@ extern "C" {
 #endif
 
 #define TX_ABI_MAJOR 1
-#define TX_ABI_MINOR 2
+#define TX_ABI_MINOR 3
 #define TX_ENTRY_SYMBOL "texplore_plugin_entry"
 #define TX_ERROR_CAPACITY 1024
 
@@ -723,6 +727,22 @@ typedef struct tx_explorer_strategies_ext {
   double (*weight)(const void* self, uint32_t strategy);
   uint32_t (*current)(const void* self);
 } tx_explorer_strategies_ext;
+
+/* Planner extension TX_PLANNER_EXT_OBSERVER (1.3): a planner that also
+ * learns from the real experience itself, not only from the model: a
+ * model-free learner (Q-learning, SARSA(lambda); its plan() may then do
+ * nothing) or Dyna (direct updates here, simulated ones in plan()). */
+#define TX_PLANNER_EXT_OBSERVER "org.texplore.planner.observer"
+typedef struct tx_planner_observer_ext {
+  uint32_t struct_size;
+  /* [any] Every real experience, in the order they happened, right after
+   * the step; it may run while plan() runs on other threads. */
+  tx_status (*observe)(void* self, const tx_experience* experience,
+                       tx_error* err);
+  /* [any] Optional (NULL): the episode ended, after its last observe (also
+   * when it was cut by a step limit, which no experience marks). */
+  void (*episode_end)(void* self);
+} tx_planner_observer_ext;
 
 /* ------------------------------------------------------------------ */
 /* Library descriptor and entry point                                  */

@@ -531,8 +531,36 @@ const tx_model_vtable* model_vtable() {
 
 struct PlannerHolder : HolderBase {
   PluginPtr<Planner> impl;
-  uint32_t num_actions = 0, history_length = 0;
+  uint32_t num_actions = 0, history_length = 0, num_features = 0;
 };
+
+// The SDK's planner extension (abi.h), then the class's.
+template <class T>
+const void* planner_extension(const void* self, const char* id) noexcept {
+  if (!self || !id) return nullptr;
+  if constexpr (TX_OVERRIDES(T, Planner, observe)) {
+    if (std::strcmp(id, TX_PLANNER_EXT_OBSERVER) == 0) {
+      static const tx_planner_observer_ext ext = [] {
+        tx_planner_observer_ext e{};
+        e.struct_size = sizeof(e);
+        e.observe = [](void* instance, const tx_experience* x, tx_error* err) {
+          return guarded(err, [&] {
+            auto* h = static_cast<PlannerHolder*>(instance);
+            if (!x) throw InvalidArgument("observe: no experience given");
+            h->impl->observe(experience_from_c(*x, h->num_features));
+          });
+        };
+        e.episode_end = [](void* instance) {
+          auto* h = static_cast<PlannerHolder*>(instance);
+          guarded_void(h, "episode_end", [&] { h->impl->episode_end(); });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  return holder_extension<PlannerHolder>(self, id);
+}
 
 inline Budget budget_from_c(const tx_plan_budget* b) {
   Budget out;
@@ -581,7 +609,7 @@ const tx_planner_vtable* planner_vtable() {
       auto* h = static_cast<PlannerHolder*>(self);
       guarded_void(h, "model_changed", [&] { h->impl->model_changed(); });
     };
-    v.get_extension = holder_extension<PlannerHolder>;
+    v.get_extension = planner_extension<T>;
     return v;
   }();
   return &vt;
@@ -883,6 +911,7 @@ tx_status create(const tx_create_args* args, void** out, tx_error* err) {
       fill(*h);
       h->impl = std::move(impl);
       h->num_actions = ctx.env().num_actions();
+      h->num_features = ctx.env().num_features();
       h->history_length = ctx.history_length();
       *out = h.release();
     } else {

@@ -137,6 +137,11 @@ class Planner {
   virtual void action_values(const double* state, const uint32_t* history,
                              uint32_t history_length, double* values) const = 0;
   virtual void model_changed() {}
+  // Optional (abi.h TX_PLANNER_EXT_OBSERVER, offered only when overridden):
+  // every real experience, and the end of each episode, for a planner that
+  // learns from them directly (model-free). [any]: may run while plan() does.
+  virtual void observe(const Experience& /*experience*/) {}
+  virtual void episode_end() {}
   virtual const void* extension(const char* /*id*/) const { return nullptr; }
 };
 

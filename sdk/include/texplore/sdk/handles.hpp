@@ -607,8 +607,27 @@ class PlannerRef {
  public:
   PlannerRef() = default;
   explicit PlannerRef(const tx_object* o)
-      : vt_(static_cast<const tx_planner_vtable*>(o->vtable)), self_(o->instance) {}
+      : vt_(static_cast<const tx_planner_vtable*>(o->vtable)), self_(o->instance), obj_(o) {}
   explicit PlannerRef(const Object& o) : PlannerRef(o.c()) {}
+
+  // TX_PLANNER_EXT_OBSERVER, NULL when not offered (a 1.2 planner, or one
+  // that learns from the model alone).
+  const tx_planner_observer_ext* observer_ext() const {
+    const auto* e = static_cast<const tx_planner_observer_ext*>(object_extension(obj_, TX_PLANNER_EXT_OBSERVER));
+    return e && TX_VT_HAS(e, tx_planner_observer_ext, observe) ? e : nullptr;
+  }
+  // [any] Does nothing for a planner without the observer extension.
+  void observe(const Experience& x) const {
+    const auto* e = observer_ext();
+    if (!e) return;
+    const tx_experience c = experience_to_c(x);
+    tx_error err;
+    check(e->observe(self_, &c, &err), err, "planner observe");
+  }
+  void episode_end() const {
+    const auto* e = observer_ext();
+    if (e && TX_VT_HAS(e, tx_planner_observer_ext, episode_end) && e->episode_end) e->episode_end(self_);
+  }
 
   // `stop` (may be NULL) ends the call early once it reads true.
   uint64_t plan(const tx_object* model, const tx_object* explorer, const double* state,
@@ -653,6 +672,7 @@ class PlannerRef {
  private:
   const tx_planner_vtable* vt_ = nullptr;
   void* self_ = nullptr;
+  const tx_object* obj_ = nullptr;
 };
 
 class EnvRef {

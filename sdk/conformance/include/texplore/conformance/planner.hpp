@@ -112,7 +112,11 @@ inline void values_finite_and_bounded(Report& report, const Subject& s) {
   tx::PlannerRef p(o);
   expect_bounded(report, all_values(p, w), w, "before planning");
   const uint64_t done = plan(p, w, w.start, 1);
-  TEXPLORE_EXPECT_CMP(report, done, >, 0u) << "plan() with a budget of " << w.rollouts << " rollouts reported no work";
+  // A model-free planner (TX_PLANNER_EXT_OBSERVER) learns from observed
+  // experience and may have nothing to plan before it has seen any.
+  if (!p.observer_ext()) {
+    TEXPLORE_EXPECT_CMP(report, done, >, 0u) << "plan() with a budget of " << w.rollouts << " rollouts reported no work";
+  }
   plan_everywhere(p, w, 10);
   expect_bounded(report, all_values(p, w), w, "after planning");
 }
