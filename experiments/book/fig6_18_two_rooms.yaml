@@ -47,3 +47,8 @@ sweep:
       set:
         agent.model: {name: tabular_model, params: {known_count: 10, optimistic: true}}
         agent.planner: {name: value_iteration, params: {epsilon: 0.001}}
+    - name: q-learning
+      set:
+        agent.model: null_model
+        agent.planner: {name: q_learning, params: {alpha: 0.3, nbins: [0]}}
+        agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}

@@ -35,3 +35,8 @@ sweep:
       set:
         agent.model.params.learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2}}
         agent.explorer: greedy
+    - name: q-learning
+      set:
+        agent.model: null_model
+        agent.planner: {name: q_learning, params: {alpha: 0.3, nbins: [0]}}
+        agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}
