@@ -2,3 +2,4 @@
 add_subdirectory(value_iteration)
 add_subdirectory(uct_planner)
 add_subdirectory(q_learning)
+add_subdirectory(rtdp)
