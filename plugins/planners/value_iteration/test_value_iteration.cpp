@@ -108,6 +108,27 @@ TEST(ValueIteration, OptimalValuesOfADeterministicChain) {
   expect_chain_values(a, 0.9, "gamma = env discount 0.9");
 }
 
+// mode: parallel resumes its sweeps across plan() calls (a budget of
+// rollouts counting backed-up states) and keeps acting on the last published
+// values until a run converges; after model_changed() it starts a new run.
+TEST(ValueIteration, ParallelModePublishesOnlyFinishedRuns) {
+  Agent a(chain_spec(3, 0.9), "{epsilon: 1e-10, max_sweeps: 100000, mode: parallel}", "{optimistic: false}");
+  tx::ModelRef(a.model).update(chain_transitions());
+  EXPECT_EQ(a.plan(2), 2u);  // two of the three states backed up
+  EXPECT_EQ(a.q(2)[R], 0.0) << "published before the run converged";
+  uint64_t calls = 0;
+  while (a.plan(3) > 0 && calls < 100000) ++calls;  // until the run converges
+  EXPECT_GT(calls, 10u);
+  expect_chain_values(a, 0.9, "parallel, converged");
+  EXPECT_EQ(a.plan(3), 0u);  // converged: nothing to do until the model changes
+  // A new model: the run restarts from the working values, the published
+  // ones stay until it converges again.
+  tx::ModelRef(a.model).update({experience(2, R, 2, 0), experience(2, R, 2, 0)});
+  tx::PlannerRef(a.planner).model_changed();
+  EXPECT_EQ(a.plan(3), 3u);
+  expect_chain_values(a, 0.9, "parallel, before the new run converges");
+}
+
 TEST(ValueIteration, GammaParameterOverridesTheEnvDiscount) {
   Agent half(chain_spec(3, 0.9), "{gamma: 0.5, epsilon: 1e-10, max_sweeps: 100000}", "{optimistic: false}");
   tx::ModelRef(half.model).update(chain_transitions());
@@ -310,3 +331,5 @@ TEXPLORE_PLANNER_CONFORMANCE(ValueIterationTunedConformance, "value_iteration",
                              "{gamma: 0.95, epsilon: 1e-6, max_sweeps: 20, samples: 5, nbins: [0], "
                              "max_states: 1000}",
                              "tabular_model", "{known_count: 2, optimistic: false}", "two_rooms", "{}");
+TEXPLORE_PLANNER_CONFORMANCE(ValueIterationParallelConformance, "value_iteration", "{mode: parallel, nbins: [0]}",
+                             "tabular_model", "{nbins: [0]}", "two_rooms", "{}");

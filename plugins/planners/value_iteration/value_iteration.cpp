@@ -22,6 +22,7 @@ class ValueIteration final : public tx::Planner {
     epsilon_ = p.get_real("epsilon");
     max_sweeps_ = p.get<uint32_t>("max_sweeps");
     samples_ = p.get<uint32_t>("samples");
+    parallel_ = p.get_string("mode") == "parallel";
     try {
       disc_ = tx::Discretizer(spec_.features, p.get_int_list("nbins"));
     } catch (const tx::InvalidArgument& e) {
@@ -42,6 +43,7 @@ class ValueIteration final : public tx::Planner {
                                " states; lower nbins or raise max_states");
     states_ = cells * histories_;
     q_.assign(states_ * na, 0.0);
+    if (parallel_) work_ = q_;
   }
 
   static tx::Info info() {
@@ -54,7 +56,12 @@ class ValueIteration final : public tx::Planner {
             "state-action the model cannot predict keeps value 0. An explorer's planning reward "
             "(org.texplore.explorer.planning_reward) sets the reward of every outcome, given the "
             "outcome's next state and the model's stats of the state-action; a planning bonus "
-            "alone is added to every outcome's reward.",
+            "alone is added to every outcome's reward. mode: parallel is the book's parallel value "
+            "iteration (Sec. 5.4, Fig. 5.18): sweeps continue where the last plan() call stopped "
+            "(so RTMBA's planning thread runs value iteration in the background, a budget of "
+            "rollouts counting backed-up states), and the values the agent acts on are those of the "
+            "last run that converged (or reached max_sweeps), published then; model_changed() "
+            "starts a new run from the working values on the new model.",
             {tx::param::real("gamma", "0", "Discount; 0 = the environment's discount.").range(0, 1),
              tx::param::real("epsilon", "1e-4", "Stop sweeping when no value changes by more than this.")
                  .at_least(0),
@@ -66,6 +73,10 @@ class ValueIteration final : public tx::Planner {
                                  "Cells per feature (one value or one per feature); integer features "
                                  "with at most that many values keep one cell per value.")
                  .at_least(0),
+             tx::param::string("mode", "sequential",
+                               "sequential: each plan() call runs value iteration to convergence; "
+                               "parallel: resumable sweeps, values published when a run converges.")
+                 .one_of("sequential|parallel"),
              tx::param::uint64("max_states", "2000000",
                                 "Refuse discretizations with more state-histories than this.")
                  .at_least(1)})
@@ -77,8 +88,10 @@ class ValueIteration final : public tx::Planner {
     return std::unique_ptr<tx::Planner>(new ValueIteration(*this));
   }
 
-  uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double*, const uint32_t*,
-                uint32_t, const tx::Budget& budget, tx::Rng& rng) override {
+  uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* s0, const uint32_t* h0,
+                uint32_t hl0, const tx::Budget& budget, tx::Rng& rng) override {
+    if (parallel_) return plan_in_background(model, explorer, budget, rng);
+    (void)s0, (void)h0, (void)hl0;
     std::lock_guard<std::mutex> plan_lock(plan_mutex_);  // sweeps are not parallel
     const tx::RewardShaping shaping(explorer);
     const uint32_t n = spec_.num_features(), na = spec_.num_actions();
@@ -115,6 +128,15 @@ class ValueIteration final : public tx::Planner {
     return sweeps;
   }
 
+  void model_changed() override {
+    if (!parallel_) return;
+    std::lock_guard<std::mutex> plan_lock(plan_mutex_);
+    converged_ = false;
+    position_ = 0;
+    delta_ = 0;
+    sweeps_ = 0;
+  }
+
   void action_values(const double* state, const uint32_t* history, uint32_t history_length,
                      double* values) const override {
     const uint64_t idx = index(state, history, history_length);
@@ -126,8 +148,50 @@ class ValueIteration final : public tx::Planner {
  private:
   ValueIteration(const ValueIteration& o)
       : tx::Planner(o), spec_(o.spec_), host_(o.host_), k_(o.k_), gamma_(o.gamma_), epsilon_(o.epsilon_),
-        max_sweeps_(o.max_sweeps_), samples_(o.samples_), disc_(o.disc_), histories_(o.histories_),
-        states_(o.states_), q_(o.q_) {}
+        max_sweeps_(o.max_sweeps_), samples_(o.samples_), parallel_(o.parallel_), disc_(o.disc_),
+        histories_(o.histories_), states_(o.states_), q_(o.q_), work_(o.work_), position_(o.position_),
+        delta_(o.delta_), sweeps_(o.sweeps_), converged_(o.converged_) {}
+
+  // mode: parallel. Backs up states of the working table from where the last
+  // call stopped until the budget ends (a rollout = one state's backup); a
+  // finished sweep that changed no value by epsilon (or the max_sweeps-th)
+  // publishes the working values and ends the run until the model changes.
+  uint64_t plan_in_background(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const tx::Budget& budget,
+                              tx::Rng& rng) {
+    std::lock_guard<std::mutex> plan_lock(plan_mutex_);
+    if (converged_) return 0;
+    const tx::RewardShaping shaping(explorer);
+    const uint32_t n = spec_.num_features(), na = spec_.num_actions();
+    std::vector<double> s(n), dist, next(n);
+    std::vector<uint32_t> h(k_), next_history(k_);
+    uint64_t done = 0;
+    for (;;) {
+      if (budget.max_rollouts && done >= budget.max_rollouts) break;
+      if (budget.deadline_ns && (done & 63) == 0 && host_.now_ns() >= budget.deadline_ns) break;
+      if (budget.stop_requested()) break;
+      const uint32_t hl = decode(position_, s.data(), h.data());
+      for (uint32_t a = 0; a < na; ++a) {
+        const double v = backup(model, shaping, s.data(), h.data(), hl, a, work_, dist, next,
+                                next_history.data(), rng);
+        double& cell = work_[position_ * na + a];
+        delta_ = std::max(delta_, std::fabs(v - cell));
+        cell = v;
+      }
+      ++done;
+      if (++position_ < states_) continue;
+      position_ = 0;  // a sweep finished
+      ++sweeps_;
+      const bool finished = delta_ < epsilon_ || sweeps_ >= max_sweeps_;
+      delta_ = 0;
+      if (finished) {
+        std::lock_guard<std::mutex> lock(q_mutex_);
+        q_ = work_;
+        converged_ = true;
+        break;
+      }
+    }
+    return done;
+  }
 
   uint64_t index(const double* s, const uint32_t* h, uint32_t hl) const {
     uint64_t hi = 0;
@@ -208,11 +272,18 @@ class ValueIteration final : public tx::Planner {
   uint32_t k_;
   double gamma_ = 0.99, epsilon_ = 1e-4;
   uint32_t max_sweeps_ = 1000, samples_ = 20;
+  bool parallel_ = false;
   tx::Discretizer disc_;
   uint64_t histories_ = 1, states_ = 0;
   std::mutex plan_mutex_;
   mutable std::mutex q_mutex_;
   std::vector<double> q_;
+  // mode: parallel: the run in progress.
+  std::vector<double> work_;
+  uint64_t position_ = 0;
+  double delta_ = 0;
+  uint32_t sweeps_ = 0;
+  bool converged_ = false;
 };
 
 }  // namespace
