@@ -424,7 +424,8 @@ TEST_F(ModelTest, DisagreementAndVarianceAcrossMembers) {
   EXPECT_LT(max_v, 4.0);  // member means lie in [-1, 1]
 }
 
-// A single learner has one member and nothing to disagree with.
+// A single learner has one member and nothing to disagree with; its variance
+// is its own predictive distribution's (here a leaf's changes, +1 and -1).
 TEST_F(ModelTest, SingleLearnerStats) {
   REQUIRE_LEARNER("c45_tree");
   const auto spec = make_spec({{"x", 0, 10, true}}, 2);
@@ -435,12 +436,30 @@ TEST_F(ModelTest, SingleLearnerStats) {
   const tx::ModelStats st = tx::ModelRef(m).stats(s, nullptr, 0, 0);
   EXPECT_EQ(st.members, 1u);
   EXPECT_EQ(st.disagreement, 0.0);
-  EXPECT_EQ(st.variance, 0.0);
+  EXPECT_EQ(st.variance, 1.0);
   EXPECT_EQ(st.visits, 2.0);
 }
 
+// A Gaussian process's predictive variance reaches the explorers: larger
+// where it has seen nothing.
+TEST_F(ModelTest, GaussianProcessVarianceGrowsAwayFromTheData) {
+  REQUIRE_LEARNER("gp_regression");
+  const auto spec = make_spec({{"x", 0, 10, false}}, 1);
+  tx::Object m = make_model(spec, "{learner: {name: gp_regression, params: {length_scales: [0.1]}}}");
+  std::vector<tx::Experience> data;
+  for (int i = 0; i < 10; ++i) data.push_back(exp1({1.0 + 0.2 * i}, {}, 0, {1.5 + 0.2 * i}));
+  tx::ModelRef(m).update(data);
+  const double near[1] = {2.0}, far[1] = {9.0};
+  const double v_near = tx::ModelRef(m).stats(near, nullptr, 0, 0).variance;
+  const double v_far = tx::ModelRef(m).stats(far, nullptr, 0, 0).variance;
+  EXPECT_GT(v_far, 10 * v_near) << v_near << " near, " << v_far << " far";
+  uint32_t bits = 0;
+  ASSERT_TRUE(tx::ModelRef(m).stats_provided(bits));
+  EXPECT_TRUE(bits & TX_STATS_VARIANCE);
+}
+
 // org.texplore.model.stats: a forest reports every statistic, a single tree
-// per feature nothing that needs members.
+// per feature everything but the disagreement, which needs members.
 TEST_F(ModelTest, StatsProvidedDependOnMembers) {
   REQUIRE_LEARNER("random_forest");
   const auto spec = make_spec({{"x", 0, 10, true}}, 2);
@@ -451,7 +470,7 @@ TEST_F(ModelTest, StatsProvidedDependOnMembers) {
   EXPECT_EQ(tx::ModelRef(forest).num_members(), 4u);
   tx::Object tree = make_model(spec, "{learner: c45_tree}");
   ASSERT_TRUE(tx::ModelRef(tree).stats_provided(bits));
-  EXPECT_EQ(bits, TX_STATS_NOVELTY | TX_STATS_VISITS);
+  EXPECT_EQ(bits, TX_STATS_VARIANCE | TX_STATS_NOVELTY | TX_STATS_VISITS);
   EXPECT_EQ(tx::ModelRef(tree).num_members(), 1u);
 }
 

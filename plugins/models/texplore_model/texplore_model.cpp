@@ -102,7 +102,9 @@ class TexploreModel final : public tx::Model {
         "clipped to the env's reported [min, max] (the book does not say; predictions outside "
         "the reported bounds only mislead the planner's discretisation); (4) stats(): variance "
         "is the sum over state features (not the reward) of the variance across members of "
-        "each member's mean prediction (Eq. 17's bracket without the reward term); "
+        "each member's mean prediction (Eq. 17's bracket without the reward term), and with a "
+        "single learner (one member) the variance of its predictive distribution instead (a "
+        "gp_regression's predictive variance, a tree leaf's spread); "
         "disagreement is Eq. 19 as printed, the sum over features and over all ordered member "
         "pairs (j, k) of KL(P_j || P_k), on the union of the two supports with 1e-6 added to "
         "every probability before renormalising so that KL stays finite; with synchronic arcs "
@@ -120,7 +122,7 @@ class TexploreModel final : public tx::Model {
         "draws every learner's prediction from that learner's member j mod m (m its member count; "
         "a single learner is its own member 0), one uniform number per draw; there are as many "
         "members as the first feature learner has. (7) org.texplore.model.stats: novelty and "
-        "visits always, variance and disagreement only with more than one member.";
+        "visits and variance always, disagreement only with more than one member.";
     i.params = {
         tx::param::node("learner", "random_forest",
                         "Learner plugin for every state feature (and for reward and terminal unless "
@@ -291,10 +293,11 @@ class TexploreModel final : public tx::Model {
                      bool& terminal) const override {
     return sample_from(&member, state, history, history_length, action, rng, next_state, reward, terminal);
   }
-  // A single tree per feature has no variance or disagreement to report.
+  // A single learner per feature has no members to disagree; its variance
+  // is that of its own predictive distribution.
   uint32_t stats_provided() const override {
-    uint32_t bits = TX_STATS_NOVELTY | TX_STATS_VISITS;
-    if (num_members() > 1) bits |= TX_STATS_VARIANCE | TX_STATS_DISAGREEMENT;
+    uint32_t bits = TX_STATS_NOVELTY | TX_STATS_VISITS | TX_STATS_VARIANCE;
+    if (num_members() > 1) bits |= TX_STATS_DISAGREEMENT;
     return bits;
   }
 
@@ -401,7 +404,14 @@ class TexploreModel final : public tx::Model {
         else L.predict_member(j, in.data(), member[j]);
         if (!member[j].empty()) means.push_back(mean_of(member[j]));
       }
-      if (means.size() > 1) {
+      if (m == 1 && !member[0].empty()) {
+        // A single learner: the variance of its own predictive distribution
+        // (a GP's predictive variance, a tree leaf's spread).
+        const double mu = mean_of(member[0]);
+        double var = 0, w = 0;
+        for (const auto& o : member[0]) var += o.probability * (o.value - mu) * (o.value - mu), w += o.probability;
+        st.variance += w > 0 ? var / w : 0.0;
+      } else if (means.size() > 1) {
         double mu = 0;
         for (double x : means) mu += x;
         mu /= static_cast<double>(means.size());
