@@ -6,10 +6,12 @@
 # methods the plugins implement: TEXPLORE, NO-EXPLORATION (one C4.5 tree per
 # feature, greedy), TEXPLORE-EE (a single C4.5 tree per feature; the book gives
 # no V_min for Two Room, so Taxi's -10 is used), TEXPLORE-VANIR (v = 5, n = 5),
-# TEXPLORE-LEO (its defaults) and R-MAX (tabular model, m = 10, value iteration).
-# The four others take about 10 minutes together with --jobs 2; VANIR and LEO take
-# hours at these counts (their novelty statistic searches every training state at
-# every simulated step): docs/results.md has the measurements.
+# TEXPLORE-LEO (its defaults) and R-MAX (tabular model, m = 10, value iteration),
+# and tabular Q-learning (epsilon-greedy 0.1).
+# The four others take about 10 minutes together with --jobs 2, Q-learning a second;
+# VANIR takes 20 to 30 minutes per trial (its episodes run to the 1000-step cap),
+# LEO plans its objectives on the shared budget of 100 rollouts per step:
+# docs/results.md has the measurements.
 # Run: texplore reproduce 6.18   (or texplore sweep this file && texplore plot results/fig6_18_two_rooms)
 name: fig6_18_two_rooms
 description: "Fig. 6.18: cumulative reward on Two Room, the Sec. 6.4 comparison"
