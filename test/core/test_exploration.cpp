@@ -505,3 +505,24 @@ TEST(ModelFree, QLearningImprovesWithoutAModel) {
   EXPECT_GT(last, -40);
   EXPECT_EQ(r.episodes.back().rollouts, 0u);  // nothing planned
 }
+
+// Under TSan: a model-free planner's observe (act thread) runs while its
+// plan (two planning threads) does Dyna updates, and RTDP's and parallel
+// value iteration's tables are read and written from several threads.
+TEST(ModelFree, ConcurrentPlanningThreadsInRealTimeRtmba) {
+  const std::vector<std::pair<std::string, std::string>> agents = {
+      {"{name: q_learning, params: {nbins: [0], dyna_updates: 50}}", "{name: tabular_model, params: {optimistic: false}}"},
+      {"{name: rtdp, params: {nbins: [0], max_depth: 20}}", "{name: tabular_model, params: {known_count: 2}}"},
+      {"{name: value_iteration, params: {mode: parallel, nbins: [0]}}", "{name: tabular_model, params: {known_count: 2}}"},
+  };
+  for (const auto& [planner, model] : agents) {
+    const Config cfg = parse_config(
+        model_free_config(planner, model, "{type: rtmba, deterministic: false, action_rate_hz: 200, planning_threads: 2}"),
+        "exp.yaml");
+    Runtime rt;
+    const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+    ASSERT_FALSE(r.failed) << planner << ": " << r.error;
+    ASSERT_EQ(r.episodes.size(), 3u);
+    for (const auto& e : r.episodes) EXPECT_GT(e.steps, 0u);
+  }
+}
