@@ -1,5 +1,6 @@
 #include "texplore/core/param_tree.hpp"
 
+#include <algorithm>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -393,7 +394,16 @@ namespace {
 // scalar on its own ("a, b" would come back as two items).
 std::string flow_scalar(const std::string& text) {
   YAML::Emitter e;
-  e << YAML::Flow << YAML::BeginSeq << text << YAML::EndSeq;
+  // yaml-cpp 0.7 leaves a control character such as a trailing '\r' in a
+  // plain scalar, which then reads back without it: such text goes double
+  // quoted, where the emitter escapes it.
+  const bool control = std::any_of(text.begin(), text.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f;
+  });
+  e << YAML::Flow << YAML::BeginSeq;
+  if (control) e << YAML::DoubleQuoted;
+  e << text << YAML::EndSeq;
   const std::string list = e.c_str();
   return list.substr(1, list.size() - 2);
 }

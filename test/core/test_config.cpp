@@ -152,3 +152,21 @@ TEST(Config, PluginPathsResolveRelativeToTheFile) {
 }
 
 }  // namespace
+
+// A fuzz finding: a string with a control character (here a '\r' the file
+// had before a flow map's '}') must survive the resolved configuration,
+// which texplore run writes and --resume reads back; yaml-cpp left it plain.
+TEST(Config, ControlCharactersSurviveTheResolvedConfiguration) {
+  const std::string text =
+      "env: two_rooms\n"
+      "agent: {model: tabular_model, planner: value_iteration}\n"
+      "experiment: {output: results/tab\r, seed: 3}\n"
+      "plot: {title: \"a\\tb\\u0001c\"}\n";
+  const texplore::Config cfg = parse_config(text, "exp.yaml");
+  ASSERT_EQ(cfg.experiment.output, "results/tab\r");
+  const std::string resolved = texplore::resolved_config_yaml(cfg, nullptr);
+  const texplore::Config back = parse_config(resolved, "config.resolved.yaml");
+  EXPECT_EQ(back.experiment.output, cfg.experiment.output);
+  EXPECT_EQ(back.plot.title, "a\tb\x01" "c");
+  EXPECT_EQ(texplore::resolved_config_yaml(back, nullptr), resolved);
+}
