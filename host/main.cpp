@@ -195,7 +195,8 @@ const char* kCheckHelp =
 const char* kPluginsHelp =
     "usage: texplore plugins [--plugin-path DIR]... [--problems]\n"
     "\n"
-    "Lists every plugin found: kind, name, version and file.\n"
+    "Lists every plugin found: kind, name, version, package (built-in, a drop-in\n"
+    "package's name, or - for a loose library) and file, then the packages found.\n"
     "  --problems   also list the libraries that were skipped, with the reason\n";
 
 const char* kDescribeHelp =
