@@ -139,6 +139,8 @@ ExplorationPlanning::ExplorationPlanning(const Agent& agent, CallBoard* board)
     : agent_(agent), board_(board), explorer_(agent.explorer) {
   planners_.emplace_back(agent.planner);
   for (const auto& p : agent.objective_planners) planners_.emplace_back(p);
+  for (const auto& p : planners_)
+    if (p.observer_ext()) observing_.push_back(p);
   num_actions_ = agent.spec.num_actions();
   planning_actions_ = agent.planning_spec_c.spec().num_actions();
   if (const auto* ext = explorer_.objectives_ext()) {
@@ -235,16 +237,14 @@ void ExplorationPlanning::observe(const tx::Experience& e) const {
     explorer_.observe(e);
   }
   // A model-free planner's own update (TX_PLANNER_EXT_OBSERVER).
-  for (const auto& p : planners_) {
-    if (!p.observer_ext()) continue;
+  for (const auto& p : observing_) {
     const CallScope w(board_, kActSlot, PluginCall::planner_observe);
     p.observe(e);
   }
 }
 
 void ExplorationPlanning::learn_seeds(const std::vector<tx::Experience>& seeds) const {
-  for (const auto& p : planners_) {
-    if (!p.observer_ext()) continue;
+  for (const auto& p : observing_) {
     for (const auto& e : seeds) {
       {
         const CallScope w(board_, kActSlot, PluginCall::planner_observe);
@@ -261,8 +261,7 @@ void ExplorationPlanning::episode_end(double episode_return) const {
     const CallScope w(board_, kActSlot, PluginCall::explorer_episode_end);
     explorer_.episode_end(episode_return);
   }
-  for (const auto& p : planners_) {
-    if (!p.observer_ext()) continue;
+  for (const auto& p : observing_) {
     const CallScope w(board_, kActSlot, PluginCall::planner_episode_end);
     p.episode_end();
   }

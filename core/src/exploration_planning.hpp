@@ -68,6 +68,9 @@ class ExplorationPlanning {
   CallBoard* board_;
   tx::ExplorerRef explorer_;
   std::vector<tx::PlannerRef> planners_;
+  // The planners that learn from real experience (TX_PLANNER_EXT_OBSERVER),
+  // found once: observe() is on the act path of every step.
+  std::vector<tx::PlannerRef> observing_;
   // Host-made explorers, one per objective (empty without objectives).
   std::vector<std::unique_ptr<ObjectiveView>> objective_views_;
   uint32_t view_kind_ = TX_MODEL_VIEW_AGGREGATE;

@@ -65,16 +65,15 @@ class FittedRmax final : public tx::Model {
   void update(const std::vector<tx::Experience>& xs) override {
     for (const auto& x : xs) {
       if (x.action >= A_) throw tx::InvalidArgument("update: action " + std::to_string(x.action) + " out of range");
+      const std::string bad = tx::non_finite_part(x, env_);
+      if (!bad.empty()) throw tx::InvalidArgument("update: an experience from env '" + env_.name + "' has a non-finite " + bad);
       Transition t;
       t.scaled.resize(n_);
       t.delta.resize(n_);
       for (uint32_t i = 0; i < n_; ++i) {
-        if (!std::isfinite(x.state[i]) || !std::isfinite(x.next_state[i]))
-          throw tx::InvalidArgument("update: a non-finite feature " + std::to_string(i));
         t.scaled[i] = scaled(x.state[i], i);
         t.delta[i] = x.next_state[i] - x.state[i];
       }
-      if (!std::isfinite(x.reward)) throw tx::InvalidArgument("update: a non-finite reward");
       t.reward = x.reward;
       t.terminal = x.terminal;
       data_[x.action].push_back(std::move(t));

@@ -89,14 +89,7 @@ class GpRegression final : public tx::Learner {
 
   void update(const double* inputs, const double* outputs, uint32_t count) override {
     const size_t d = inputs_.size();
-    for (uint32_t e = 0; e < count; ++e) {
-      for (size_t j = 0; j < d; ++j)
-        if (!std::isfinite(inputs[e * d + j]))
-          throw tx::InvalidArgument("update: input " + std::to_string(j) + " of example " + std::to_string(e) +
-                                    " is not finite");
-      if (!std::isfinite(outputs[e]))
-        throw tx::InvalidArgument("update: output of example " + std::to_string(e) + " is not finite");
-    }
+    tx::check_finite_examples(inputs, outputs, count, static_cast<uint32_t>(d));
     for (uint32_t e = 0; e < count; ++e) {
       std::vector<double> x(d);
       for (size_t j = 0; j < d; ++j) x[j] = (inputs[e * d + j] - lo_[j]) / span_[j];

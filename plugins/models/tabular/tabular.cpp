@@ -72,15 +72,7 @@ class Tabular final : public tx::Learner {
   std::unique_ptr<tx::Learner> clone() const override { return std::make_unique<Tabular>(*this); }
 
   void update(const double* inputs, const double* outputs, uint32_t count) override {
-    for (uint32_t e = 0; e < count; ++e) {
-      const double* x = inputs + static_cast<size_t>(e) * inputs_;
-      for (uint32_t j = 0; j < inputs_; ++j)
-        if (!std::isfinite(x[j]))
-          throw tx::InvalidArgument("update: input " + std::to_string(j) + " of example " + std::to_string(e) +
-                                    " is not finite");
-      if (!std::isfinite(outputs[e]))
-        throw tx::InvalidArgument("update: output of example " + std::to_string(e) + " is not finite");
-    }
+    tx::check_finite_examples(inputs, outputs, count, inputs_);
     Cell key;
     for (uint32_t e = 0; e < count; ++e) {
       cell_of(inputs + static_cast<size_t>(e) * inputs_, key);

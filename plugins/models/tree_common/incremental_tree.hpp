@@ -136,18 +136,6 @@ inline uint32_t descend(const QNode* q, const double* x) {
   }
 }
 
-inline void check_finite(const double* in, const double* out, uint32_t count, uint32_t p) {
-  if (count > 0 && (out == nullptr || (p > 0 && in == nullptr)))
-    throw tx::InvalidArgument("update: null input or output array");
-  for (uint32_t i = 0; i < count; ++i) {
-    if (!std::isfinite(out[i]))
-      throw tx::InvalidArgument("update: output of example " + std::to_string(i) + " is not finite");
-    for (uint32_t j = 0; j < p; ++j)
-      if (!std::isfinite(in[static_cast<size_t>(i) * p + j]))
-        throw tx::InvalidArgument("update: input " + std::to_string(j) + " of example " +
-                                  std::to_string(i) + " is not finite");
-  }
-}
 
 // CRTP base. Derived provides:
 //   using Extra = ...;                         per-node payload (POD)
@@ -184,7 +172,7 @@ class TreeBase {
   // already holds is built from the root in one pass (cheaper, and by the
   // invariant above the same tree); otherwise each example is inserted.
   void update(const double* in, const double* out, uint32_t count) {
-    check_finite(in, out, count, p_);
+    tx::check_finite_examples(in, out, count, p_);
     if (count == 0) return;
     const uint32_t before = num_examples();
     if (static_cast<uint64_t>(before) + count > std::numeric_limits<uint32_t>::max() / 2)

@@ -178,9 +178,8 @@ class QLearning final : public tx::Planner {
     }
     // SARSA: the pending step's target needs this step's action.
     if (pending_) {
-      std::vector<uint64_t> f;
-      features(x.state.data(), f);
-      sarsa_update(pending_x_, q(f, x.action));
+      features(x.state.data(), scratch_g_);
+      sarsa_update(pending_x_, q(scratch_g_, x.action));
     }
     pending_x_ = x;
     pending_ = true;
@@ -194,10 +193,9 @@ class QLearning final : public tx::Planner {
   void episode_end() override {
     std::lock_guard<std::mutex> lock(mutex_);
     if (sarsa_ && pending_) {  // cut by a step limit: bootstrap from the greedy value
-      std::vector<uint64_t> f;
-      features(pending_x_.next_state.data(), f);
+      features(pending_x_.next_state.data(), scratch_g_);
       double best = -HUGE_VAL;
-      for (uint32_t a = 0; a < A_; ++a) best = std::max(best, q(f, a));
+      for (uint32_t a = 0; a < A_; ++a) best = std::max(best, q(scratch_g_, a));
       sarsa_update(pending_x_, best);
     }
     pending_ = false;
@@ -243,8 +241,10 @@ class QLearning final : public tx::Planner {
     return v;
   }
 
+  // The callers hold mutex_, so the scratch vectors are not shared.
   void q_update(const double* s, uint32_t a, double r, const double* next, bool terminal) {
-    std::vector<uint64_t> f, g;
+    std::vector<uint64_t>& f = scratch_f_;
+    std::vector<uint64_t>& g = scratch_g_;
     features(s, f);
     double target = r;
     if (!terminal) {
@@ -260,7 +260,7 @@ class QLearning final : public tx::Planner {
   // SARSA(lambda) with replacing traces for the pending step x, given
   // Q(s', a') (0 after a terminal step).
   void sarsa_update(const tx::Experience& x, double next_q) {
-    std::vector<uint64_t> f;
+    std::vector<uint64_t>& f = scratch_f_;
     features(x.state.data(), f);
     const double delta = x.reward + gamma_ * next_q - q(f, x.action);
     for (uint64_t fe : f) {
@@ -298,6 +298,7 @@ class QLearning final : public tx::Planner {
   std::unordered_set<std::string> seen_keys_;
   bool pending_ = false;
   tx::Experience pending_x_;
+  std::vector<uint64_t> scratch_f_, scratch_g_;  // under mutex_
   mutable std::mutex mutex_;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "texplore/abi.h"
+#include "texplore/sdk/error.hpp"
 
 namespace tx {
 
@@ -65,6 +66,23 @@ inline std::string non_finite_part(const Experience& e, const EnvSpec& spec) {
     if (!std::isfinite(e.next_state[i])) return named("next_state", i, e.next_state[i]);
   if (!std::isfinite(e.reward)) return "reward = " + std::to_string(e.reward);
   return "";
+}
+
+// A learner's update() input check: `count` examples, row-major `inputs`
+// (count x num_inputs) and `outputs`; throws InvalidArgument naming the first
+// number that is not finite (or a null array), so that every learner words
+// it alike: "update: input 2 of example 7 is not finite".
+inline void check_finite_examples(const double* inputs, const double* outputs, uint32_t count, uint32_t num_inputs) {
+  if (count > 0 && (outputs == nullptr || (num_inputs > 0 && inputs == nullptr)))
+    throw InvalidArgument("update: null input or output array");
+  for (uint32_t e = 0; e < count; ++e) {
+    if (!std::isfinite(outputs[e]))
+      throw InvalidArgument("update: output of example " + std::to_string(e) + " is not finite");
+    for (uint32_t j = 0; j < num_inputs; ++j)
+      if (!std::isfinite(inputs[static_cast<size_t>(e) * num_inputs + j]))
+        throw InvalidArgument("update: input " + std::to_string(j) + " of example " + std::to_string(e) +
+                              " is not finite");
+  }
 }
 
 struct ModelStats {
