@@ -14,10 +14,14 @@ namespace {
 // Gains below this (nats) are rounding noise, not information.
 constexpr double kMinGain = 1e-9;
 
-struct NoExtra {};
+constexpr uint32_t kNoLeaf = 0xffffffffu;
 
-class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
-  using Base = txtree::TreeBase<C45Core, NoExtra>;
+struct C45Extra {
+  uint32_t leaf = kNoLeaf;  // a leaf's payload in leaves_ (since the last finalize)
+};
+
+class C45Core : public txtree::TreeBase<C45Core, C45Extra> {
+  using Base = txtree::TreeBase<C45Core, C45Extra>;
   friend Base;
 
  public:
@@ -187,37 +191,100 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
   }
 
   // Leaves predict the ratio of the outputs that reached them (Fig. 4.1),
-  // outcomes sorted by value.
+  // outcomes sorted by value. An update rewrites only what changed: its
+  // path's leaf payload (in place, or at the end when the leaf gained a
+  // class) and moved thresholds; a rebuilt subtree is appended to the query
+  // array and its old root becomes a jump there. The arrays are rebuilt
+  // (unchanged leaves' payloads copied) when the abandoned query nodes
+  // outnumber the live ones, or when several subtrees were rebuilt at once.
   void finalize() {
+    const auto as_leaf = [](uint32_t) { return false; };
+    const auto& rb = rebuilt();
+    bool full = q_.empty() || rb.size() > 1;
+    for (const Rebuilt& r : rb) full = full || r.old_q == kNone;
+    if (!full) {
+      for (uint32_t i : dirty_nodes()) {
+        Node& nd = nodes_[i];
+        if (nd.q == kNone) continue;  // fresh: emitted below
+        if (nd.leaf())
+          nd.extra.leaf = write_leaf(i, &leaves_[nd.extra.leaf]);
+        else
+          q_[nd.q].threshold = nd.split.threshold;
+      }
+      for (const Rebuilt& r : rb) {
+        const uint32_t to = static_cast<uint32_t>(q_.size());
+        emit_query(q_, r.node, as_leaf, [this](uint32_t i) {
+          nodes_[i].extra.leaf = write_leaf(i, nullptr);
+          return nodes_[i].extra.leaf;
+        });
+        make_jump(q_, r.old_q, to);
+        abandoned_ += r.old_size;
+      }
+      if (abandoned_ <= q_.size() / 2) return;
+    }
+    abandoned_ = 0;
+    auto& old_outcomes = old_outcomes_.v;
+    auto& old_cum = old_cum_.v;
+    auto& old_leaves = old_leaves_.v;
+    old_outcomes.swap(outcomes_);
+    old_cum.swap(cum_);
+    old_leaves.swap(leaves_);
     leaves_.clear();
     outcomes_.clear();
     cum_.clear();
-    build_query(q_, [](uint32_t) { return false; }, [this](uint32_t i) { return make_leaf(i); });
+    build_query(q_, as_leaf, [&](uint32_t i) {
+      Node& nd = nodes_[i];
+      if (nd.dirty || nd.extra.leaf == kNoLeaf || nd.extra.leaf >= old_leaves.size()) {
+        nd.extra.leaf = write_leaf(i, nullptr);
+      } else {
+        const Leaf o = old_leaves[nd.extra.leaf];
+        Leaf l{static_cast<uint32_t>(outcomes_.size()), o.count};
+        outcomes_.insert(outcomes_.end(), old_outcomes.begin() + o.offset, old_outcomes.begin() + o.offset + o.count);
+        cum_.insert(cum_.end(), old_cum.begin() + o.offset, old_cum.begin() + o.offset + o.count);
+        leaves_.push_back(l);
+        nd.extra.leaf = static_cast<uint32_t>(leaves_.size() - 1);
+      }
+      return nd.extra.leaf;
+    });
   }
 
-  uint32_t make_leaf(uint32_t i) {
+  // Leaf i's distribution, written over `slot` when it has room, otherwise
+  // appended as a new leaf payload; returns the payload's index.
+  uint32_t write_leaf(uint32_t i, Leaf* slot) {
     const Node& nd = nodes_[i];
     auto& tot = total_.v;
     auto& present = present_.v;
     if (tot.size() < class_value_.size()) tot.resize(class_value_.size(), 0);
     present.clear();
-    for (uint32_t r = nd.begin; r < nd.end; ++r)
-      if (tot[cls_[perm_[r]]]++ == 0) present.push_back(cls_[perm_[r]]);
+    const uint32_t* ex = leaf_examples(nd);
+    for (uint32_t r = 0; r < nd.n; ++r)
+      if (tot[cls_[ex[r]]]++ == 0) present.push_back(cls_[ex[r]]);
     std::sort(present.begin(), present.end(),
               [this](uint32_t a, uint32_t b) { return class_value_[a] < class_value_[b]; });
-    Leaf l;
-    l.offset = static_cast<uint32_t>(outcomes_.size());
-    l.count = static_cast<uint32_t>(present.size());
+    const uint32_t count = static_cast<uint32_t>(present.size());
+    uint32_t at;
+    if (slot != nullptr && count <= slot->count) {
+      at = slot->offset;
+    } else {
+      at = static_cast<uint32_t>(outcomes_.size());
+      outcomes_.resize(at + count);
+      cum_.resize(at + count);
+    }
     const double n = nd.count();
     double acc = 0;
-    for (uint32_t c : present) {
+    for (uint32_t r = 0; r < count; ++r) {
+      const uint32_t c = present[r];
       const double prob = tot[c] / n;
-      outcomes_.push_back({class_value_[c], prob});
+      outcomes_[at + r] = {class_value_[c], prob};
       acc += prob;
-      cum_.push_back(acc);
+      cum_[at + r] = acc;
       tot[c] = 0;
     }
-    leaves_.push_back(l);
+    if (slot != nullptr) {
+      *slot = {at, count};
+      return static_cast<uint32_t>(slot - leaves_.data());
+    }
+    leaves_.push_back({at, count});
     return static_cast<uint32_t>(leaves_.size() - 1);
   }
 
@@ -230,8 +297,12 @@ class C45Core : public txtree::TreeBase<C45Core, NoExtra> {
   std::vector<Leaf> leaves_;
   std::vector<tx_outcome> outcomes_;
   std::vector<double> cum_;
+  size_t abandoned_ = 0;  // query nodes only old jumps lead to
   // Working memory (kept zeroed between uses).
   txtree::Scratch<uint32_t> total_, left_, run_, present_;
+  txtree::Scratch<tx_outcome> old_outcomes_;
+  txtree::Scratch<double> old_cum_;
+  txtree::Scratch<Leaf> old_leaves_;
   txtree::Scratch<Cat> cats_;
 };
 
@@ -268,6 +339,7 @@ class C45Tree final : public tx::Learner {
                            "[CHOICE]. Count of examples.")
             .at_least(2),
         txtree::max_depth_param(),
+        txtree::split_recheck_param(),
     };
     return i;
   }

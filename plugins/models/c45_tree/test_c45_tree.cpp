@@ -212,6 +212,94 @@ TEST(C45Tree, IncrementalEqualsBatchWithLimits) {
   incremental_equals_batch("{max_depth: 3, min_examples_to_split: 10}", false);
 }
 
+// split_recheck g > 0 (lazy): a node re-checks its split only once its
+// examples grew by g since its last check, every example while it holds
+// fewer than 1/g. With every node that small the tree is still exact.
+// `count` examples of 3 integer inputs in [0, top], labelled by `label`.
+template <class Label>
+Data integer_data(uint64_t seed, int count, int top, Label label) {
+  tx::Rng rng(seed);
+  Data d;
+  d.n = 3;
+  for (int i = 0; i < count; ++i) {
+    std::vector<double> x(3);
+    for (auto& v : x) v = static_cast<double>(rng.uniform_int(0, top));
+    d.add(x, label(x, rng));
+  }
+  return d;
+}
+
+TEST(C45Tree, LazyTreeIsExactWhileEveryNodeIsSmall) {
+  const Data d = integer_data(5, 19, 4, [](const std::vector<double>& x, tx::Rng&) {
+    return x[0] + x[1] > 4 ? 1.0 : 0.0;
+  });
+  tx::Object batch = make("{}", 3, 7), lazy = make("{split_recheck: 0.05}", 3, 7);
+  train(batch, d);
+  train_one_by_one(lazy, d);
+  expect_same_trees(lazy, batch, 3, {0, 1, 2, 3, 4, 5}, "lazy, nodes below 1/g");
+}
+
+// A leaf checked at 100 examples splits off a new kind of example at once
+// when exact, and only at its 10th (100 * 0.1) when lazy; until then it
+// predicts the mixture.
+TEST(C45Tree, LazyLeafWaitsForItsShareOfNewExamples) {
+  Data base;
+  base.n = 1;
+  for (int i = 0; i < 100; ++i) base.add({static_cast<double>(i % 5)}, 0.0);
+  tx::Object exact = make("{}", 1), lazy = make("{split_recheck: 0.1}", 1);
+  train(exact, base);
+  train(lazy, base);
+  const std::vector<double> far = {9.0};
+  const double x9 = 9.0, y1 = 1.0;
+  for (int k = 1; k <= 10; ++k) {
+    tx::LearnerRef(exact).update(&x9, &y1, 1);
+    tx::LearnerRef(lazy).update(&x9, &y1, 1);
+    ASSERT_TRUE(same(predict(exact, far), {{1.0, 1.0}})) << k << ": " << show(predict(exact, far));
+    if (k < 10) {
+      const std::vector<tx_outcome> mix = {{0.0, 100.0 / (100 + k)}, {1.0, k / (100.0 + k)}};
+      ASSERT_TRUE(same(predict(lazy, far), mix)) << k << ": " << show(predict(lazy, far));
+    } else {
+      ASSERT_TRUE(same(predict(lazy, far), {{1.0, 1.0}})) << k << ": " << show(predict(lazy, far));
+    }
+  }
+  EXPECT_TRUE(same(predict(lazy, {2.0}), {{0.0, 1.0}}));
+}
+
+// A copy carries the lazy tree's check schedule: the copy and the original
+// answer alike after the same further examples, as RTMBA's model copies must.
+TEST(C45Tree, LazyTreeCopyContinuesLikeTheOriginal) {
+  const Data d = integer_data(8, 1500, 6, [](const std::vector<double>& x, tx::Rng& rng) {
+    const double y = (x[0] > 3 ? 1.0 : 0.0) + (x[1] == 2 ? 2.0 : 0.0);
+    return rng.bernoulli(0.1) ? 5.0 : y;
+  });
+  tx::Object a = make("{split_recheck: 0.2}", 3, 4), again = make("{split_recheck: 0.2}", 3, 4);
+  for (uint32_t i = 0; i < 700; ++i) tx::LearnerRef(a).update(&d.x[3 * i], &d.y[i], 1);
+  tx::Object b = a;  // a deep copy through the plugin
+  for (uint32_t i = 700; i < d.size(); ++i) {
+    tx::LearnerRef(a).update(&d.x[3 * i], &d.y[i], 1);
+    tx::LearnerRef(b).update(&d.x[3 * i], &d.y[i], 1);
+  }
+  train_one_by_one(again, d);
+  const std::vector<double> values = {-1, 0, 1, 2, 3, 4, 5, 6, 7};
+  expect_same_trees(a, b, 3, values, "copy vs original");
+  expect_same_trees(a, again, 3, values, "rerun vs original");
+  // And it learned the rule where the data is clean enough.
+  const auto p = predict(a, {5, 2, 0});
+  double top = 0, at = 0;
+  for (const auto& o : p)
+    if (o.probability > top) top = o.probability, at = o.value;
+  EXPECT_EQ(at, 3.0) << show(p);
+}
+
+TEST(C45Tree, SplitRecheckOutsideZeroToOneIsRefused) {
+  try {
+    make("{split_recheck: 1.5}", 2);
+    FAIL() << "accepted split_recheck 1.5";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("split_recheck"), std::string::npos) << e.what();
+  }
+}
+
 // y = (x0 > 5 and x1 > 5) needs two levels of tests.
 Data and_data() {
   Data d;
@@ -287,3 +375,4 @@ TEST(C45Tree, RefusesNonFiniteExamples) {
 
 TEXPLORE_LEARNER_CONFORMANCE(C45TreeConformance, "c45_tree", "{}", 3);
 TEXPLORE_LEARNER_CONFORMANCE(C45TreeDropConformance, "c45_tree", "{feature_drop: 0.3}", 3);
+TEXPLORE_LEARNER_CONFORMANCE(C45TreeLazyConformance, "c45_tree", "{split_recheck: 0.1}", 3);

@@ -28,7 +28,9 @@ struct M5Extra {
   double lm_est = 0;           // estimated error of the node's linear model
   double est = 0;              // estimated error of the node as pruned
   uint32_t model = kNoModel;   // its model's slot in hot_coef_ when queries reach it
-  uint32_t fresh = 0;          // its model's slot among this round's refits (dirty nodes)
+  uint32_t fresh = 0;          // its model's slot among this round's refits
+  uint32_t fitted_n = 0;       // examples at its last fit (0: never fitted)
+  bool refit = false;          // refitted in this round
   bool stop = false;           // queries stop here: a leaf, or a subtree pruned to its model
 };
 
@@ -375,23 +377,23 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
   // tested somewhere in the subtree, unless all_inputs. Returns the mean
   // absolute training error; writes w0..wp at `w`.
   double fit(uint32_t i, const uint64_t* refs, double* w) {
-    const Node& nd = nodes_[i];
-    const uint32_t n = nd.count();
+    const uint32_t* ex = examples_of(i);
+    const uint32_t n = nodes_[i].count();
     const double dn = n;
     auto& s = fit_;
     s.cols.clear();
     for (uint32_t j = 0; j < p_; ++j) {
       if (refs && !((refs[j / 64] >> (j % 64)) & 1u)) continue;
-      const double v0 = input(perm_[nd.begin])[j];
+      const double v0 = input(ex[0])[j];
       bool varies = false;
-      for (uint32_t r = nd.begin + 1; r < nd.end && !varies; ++r) varies = input(perm_[r])[j] != v0;
+      for (uint32_t r = 1; r < n && !varies; ++r) varies = input(ex[r])[j] != v0;
       if (varies) s.cols.push_back(j);
     }
     const Eigen::Index q = static_cast<Eigen::Index>(s.cols.size());
     // The output's and the inputs' sums, each in range order.
     s.mu.assign(s.cols.size(), 0.0);
     s.sd.assign(s.cols.size(), 0.0);
-    double ybar = column_sums(perm_.data() + nd.begin, n, s.cols.data(), s.cols.size(), s.mu.data());
+    double ybar = column_sums(ex, n, s.cols.data(), s.cols.size(), s.mu.data());
     ybar /= dn;
     std::fill(w, w + p_ + 1, 0.0);
     w[0] = ybar;
@@ -401,10 +403,10 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
       if (s.ybuf.size() < n) s.ybuf.resize(n);
       Eigen::Map<Eigen::MatrixXd> z(s.zbuf.data(), n, q);
       auto y = s.ybuf.head(n);
-      for (uint32_t r = nd.begin; r < nd.end; ++r) {
-        const double* x = input(perm_[r]);
-        for (Eigen::Index c = 0; c < q; ++c) z(r - nd.begin, c) = x[s.cols[c]] - s.mu[c];
-        y(r - nd.begin) = y_[perm_[r]] - ybar;
+      for (uint32_t r = 0; r < n; ++r) {
+        const double* x = input(ex[r]);
+        for (Eigen::Index c = 0; c < q; ++c) z(r, c) = x[s.cols[c]] - s.mu[c];
+        y(r) = y_[ex[r]] - ybar;
       }
       for (Eigen::Index c = 0; c < q; ++c) {
         s.sd[c] = std::sqrt(z.col(c).squaredNorm() / dn);
@@ -426,12 +428,12 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
     // The other weights are 0: adding their products (+-0, the inputs are
     // finite) could only change the sign of a zero prediction, which
     // |y - pr| does not see.
-    double mae = 0, ymin = y_[perm_[nd.begin]], ymax = ymin;
-    for (uint32_t r = nd.begin; r < nd.end; ++r) {
-      const double* x = input(perm_[r]);
+    double mae = 0, ymin = y_[ex[0]], ymax = ymin;
+    for (uint32_t r = 0; r < n; ++r) {
+      const double* x = input(ex[r]);
       double pr = w[0];
       for (const uint32_t j : s.cols) pr += w[j + 1] * x[j];
-      const double y = y_[perm_[r]];
+      const double y = y_[ex[r]];
       mae += std::fabs(y - pr);
       ymin = std::min(ymin, y);
       ymax = std::max(ymax, y);
@@ -445,19 +447,35 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
     return dn > v ? mae * (dn + v) / (dn - v) : kInf;
   }
 
+  // A dirty node is refitted when the tree is exact, when it was never
+  // fitted, or once its examples grew by split_recheck since its last fit;
+  // otherwise it keeps its model and error estimate (a lazy tree's choice,
+  // like its split checks).
+  bool refit_due(const Node& nd) const {
+    if (exact() || nd.extra.fitted_n == 0) return true;
+    const double n0 = nd.extra.fitted_n;
+    return nd.n >= n0 + std::max(1.0, settings_.recheck * n0);
+  }
+
   void finalize() {
     const size_t m = nodes_.size();
     const uint32_t stride = p_ + 1;
-    // Inputs tested in each subtree, bottom-up (children follow parents).
+    // Inputs tested in each subtree, bottom-up over the changed nodes (the
+    // others' subtrees did not change); leaves test none.
     const uint32_t words = (p_ + 63) / 64;
-    auto& refs = refs_.v;
+    auto& refs = refs_;
     if (!opt_.all_inputs) {
-      refs.assign(m * words, 0);
-      for (size_t i = m; i-- > 0;) {
+      refs.resize(m * words, 0);
+      const std::vector<uint32_t>& changed = dirty_nodes();
+      for (size_t d = changed.size(); d-- > 0;) {
+        const uint32_t i = changed[d];
         const auto& nd = nodes_[i];
-        if (nd.leaf()) continue;
-        uint64_t* r = refs.data() + i * words;
-        const uint64_t* a = refs.data() + (i + 1) * words;
+        uint64_t* r = refs.data() + static_cast<size_t>(i) * words;
+        if (nd.leaf()) {
+          std::fill(r, r + words, 0);
+          continue;
+        }
+        const uint64_t* a = refs.data() + static_cast<size_t>(nd.left) * words;
         const uint64_t* b = refs.data() + static_cast<size_t>(nd.right) * words;
         for (uint32_t k = 0; k < words; ++k) r[k] = a[k] | b[k];
         const uint32_t f = static_cast<uint32_t>(nd.split.feature);
@@ -470,19 +488,24 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
     auto& fresh = fresh_coef_.v;  // models of this round's refitted nodes
     fresh.clear();
     auto ref_of = [&](size_t i) { return opt_.all_inputs ? nullptr : refs.data() + i * words; };
-    for (size_t i = m; i-- > 0;) {
+    const std::vector<uint32_t>& dirty = dirty_nodes();
+    for (size_t d = dirty.size(); d-- > 0;) {
+      const uint32_t i = dirty[d];
       auto& nd = nodes_[i];
-      if (!nd.dirty) continue;
       M5Extra& x = nd.extra;
-      x.fresh = static_cast<uint32_t>(fresh.size() / stride);
-      fresh.resize(fresh.size() + stride);
-      x.lm_est = fit(static_cast<uint32_t>(i), ref_of(i), fresh.data() + static_cast<size_t>(x.fresh) * stride);
+      x.refit = refit_due(nd);
+      if (x.refit) {
+        x.fresh = static_cast<uint32_t>(fresh.size() / stride);
+        fresh.resize(fresh.size() + stride);
+        x.lm_est = fit(i, ref_of(i), fresh.data() + static_cast<size_t>(x.fresh) * stride);
+        x.fitted_n = nd.n;
+      }
       if (nd.leaf()) {
         x.stop = true;
         x.est = x.lm_est;
         continue;
       }
-      const auto& f = nodes_[i + 1];
+      const auto& f = nodes_[nd.left];
       const auto& t = nodes_[nd.right];
       const double sub =
           (f.count() * f.extra.est + t.count() * t.extra.est) / static_cast<double>(nd.count());
@@ -490,38 +513,44 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
       x.est = x.stop ? x.lm_est : sub;
     }
     // Only the models queries reach are kept: a refitted node's from this
-    // round, an unchanged one's from the last query arrays, and a node that
-    // was hidden under a pruned ancestor is refitted (same data, same model).
+    // round, another one's from the last query arrays, and a node that was
+    // hidden under a pruned ancestor is refitted (same data, same model in
+    // an exact tree).
     auto& hot = next_hot_.v;
     hot.clear();
-    auto& where = model_of_.v;
-    where.assign(m, kNoModel);
+    auto& shown = next_visible_.v;
+    shown.clear();
     build_query(q_, [this](uint32_t i) { return nodes_[i].extra.stop; },
                 [&](uint32_t i) {
                   const M5Extra& x = nodes_[i].extra;
                   const size_t at = hot.size();
                   hot.resize(at + stride);
-                  if (nodes_[i].dirty)
+                  if (nodes_[i].dirty && x.refit)
                     std::copy_n(fresh.data() + static_cast<size_t>(x.fresh) * stride, stride, hot.data() + at);
                   else if (x.model != kNoModel)
                     std::copy_n(hot_coef_.data() + static_cast<size_t>(x.model) * stride, stride, hot.data() + at);
                   else
                     fit(i, ref_of(i), hot.data() + at);
-                  where[i] = static_cast<uint32_t>(at / stride);
-                  return where[i];
+                  shown.push_back(i);
+                  return static_cast<uint32_t>(at / stride);
                 });
-    for (size_t i = 0; i < m; ++i) nodes_[i].extra.model = where[i];
+    // The last round's visible nodes lose their slots, this round's get theirs.
+    for (uint32_t i : visible_)
+      if (i < m) nodes_[i].extra.model = kNoModel;  // a batch rebuild may have fewer nodes
+    for (size_t r = 0; r < shown.size(); ++r) nodes_[shown[r]].extra.model = static_cast<uint32_t>(r);
+    visible_.assign(shown.begin(), shown.end());
     hot_coef_.assign(hot.begin(), hot.end());
   }
 
   M5Options opt_;
   std::vector<txtree::QNode> q_;   // query side
   std::vector<double> hot_coef_;   // one model per query leaf: w0, w_1..w_p
+  std::vector<uint32_t> visible_;  // the build nodes of those leaves, in slot order
   txtree::Scratch<double> fresh_coef_, next_hot_;
-  txtree::Scratch<uint32_t> model_of_;
+  txtree::Scratch<uint32_t> next_visible_;
   txtree::Scratch<Entry> entries_;
   txtree::Scratch<Sums> prefix_;
-  txtree::Scratch<uint64_t> refs_;
+  std::vector<uint64_t> refs_;     // per node id: the inputs tested in its subtree
   FitScratch fit_;
 };
 
@@ -569,6 +598,7 @@ class M5Tree final : public tx::Learner {
                            "[CHOICE]. Count of examples.")
             .at_least(2),
         txtree::max_depth_param(),
+        txtree::split_recheck_param(),
         tx::param::real("ridge", "1e-9",
                         "Ridge added to the diagonal of the standardised normal equations "
                         "(inputs scaled to unit variance, so it is relative). Keeps collinear or "

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -190,6 +191,52 @@ TEST(M5Tree, IncrementalEqualsBatchWithoutPruning) {
   incremental_equals_batch("{prune: false, min_examples_to_split: 8}");
 }
 
+// split_recheck > 0 (lazy, see c45_tree's tests): exact while every node
+// holds fewer than 1/g examples; a copy continues like the original; and
+// it still learns a piecewise linear target.
+// `count` examples of 2 inputs uniform in [-1, 1): y = f(x) + N(0, 0.01^2).
+template <class F>
+Data noisy_plane_data(uint64_t seed, int count, F f) {
+  tx::Rng rng(seed);
+  Data d;
+  d.n = 2;
+  for (int i = 0; i < count; ++i) {
+    std::vector<double> x = {rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    d.add(x, f(x[0], x[1]) + 0.01 * rng.normal());
+  }
+  return d;
+}
+
+TEST(M5Tree, LazyTreeIsExactWhileEveryNodeIsSmall) {
+  const Data d = noisy_plane_data(4, 24, [](double a, double b) { return a > 0 ? 2 * b : -b; });
+  tx::Object batch = make("{min_examples_to_split: 4}", 2, 3), lazy = make("{split_recheck: 0.04}", 2, 3);
+  train(batch, d);
+  train_one_by_one(lazy, d);
+  for (double a = -1; a <= 1; a += 0.1)
+    for (double b = -1; b <= 1; b += 0.25) ASSERT_EQ(value(lazy, {a, b}), value(batch, {a, b})) << a << ", " << b;
+}
+
+TEST(M5Tree, LazyTreeCopyContinuesLikeTheOriginalAndLearns) {
+  const Data d = noisy_plane_data(9, 3000, [](double a, double b) { return a > 0 ? 3 * b + 1 : -b; });
+  tx::Object a = make("{split_recheck: 0.1}", 2, 5), again = make("{split_recheck: 0.1}", 2, 5);
+  for (uint32_t i = 0; i < 1200; ++i) tx::LearnerRef(a).update(&d.x[2 * i], &d.y[i], 1);
+  tx::Object b = a;
+  for (uint32_t i = 1200; i < d.size(); ++i) {
+    tx::LearnerRef(a).update(&d.x[2 * i], &d.y[i], 1);
+    tx::LearnerRef(b).update(&d.x[2 * i], &d.y[i], 1);
+  }
+  train_one_by_one(again, d);
+  double worst = 0;
+  for (double x0 = -0.95; x0 <= 0.95; x0 += 0.1)
+    for (double x1 = -0.95; x1 <= 0.95; x1 += 0.1) {
+      const double va = value(a, {x0, x1});
+      ASSERT_EQ(va, value(b, {x0, x1}));
+      ASSERT_EQ(va, value(again, {x0, x1}));
+      if (std::fabs(x0) > 0.05) worst = std::max(worst, std::fabs(va - (x0 > 0 ? 3 * x1 + 1 : -x1)));
+    }
+  EXPECT_LT(worst, 0.1);
+}
+
 TEST(M5Tree, SampleIsThePrediction) {
   tx::Object t = make("{}", 2);
   train(t, piecewise_data());
@@ -217,3 +264,4 @@ TEST(M5Tree, FewExamplesStillPredict) {
 TEXPLORE_LEARNER_CONFORMANCE(M5TreeConformance, "m5_tree", "{}", 3);
 TEXPLORE_LEARNER_CONFORMANCE(M5TreeAllInputsConformance, "m5_tree",
                              "{model_inputs: all, feature_drop: 0.3}", 3);
+TEXPLORE_LEARNER_CONFORMANCE(M5TreeLazyConformance, "m5_tree", "{split_recheck: 0.1}", 3);
