@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -587,6 +588,54 @@ std::string yaml_node_json(const YAML::Node& n) {
 
 // The trials saved so far, for the lines that say what a stop kept:
 // "trials 1-3, 5" for one run; per run ("a: 1-3; b: none") for a sweep.
+// What each run learned, as the summaries have it: the mean return of the
+// first and last 10 episodes with 95% CIs across trials, and the CPU time.
+std::string learned_table(const Store& store) {
+  std::vector<std::array<std::string, 5>> rows;
+  rows.push_back({"run", "trials", "first 10 episodes", "last 10 episodes", "CPU s/trial"});
+  auto pm = [](const MeanCI& m) {
+    char buf[64];
+    if (m.n == 0) return std::string("-");
+    if (m.n < 2) std::snprintf(buf, sizeof(buf), "%.2f", m.mean);
+    else std::snprintf(buf, sizeof(buf), "%.2f ± %.2f", m.mean, m.half_width);
+    return std::string(buf);
+  };
+  for (const auto& run : store.runs) {
+    std::vector<TrialResult> trials;
+    std::vector<double> cpu;
+    for (const auto& kv : run.saved) {
+      trials.push_back(kv.second.result);
+      if (kv.second.result.failed || kv.second.result.interrupted) continue;
+      double c = 0;
+      for (const auto& e : kv.second.result.episodes) c += e.cpu_time_s;
+      cpu.push_back(c);
+    }
+    const FirstLast fl = first_last_10(trials);
+    char cpu_text[32];
+    std::snprintf(cpu_text, sizeof(cpu_text), "%.1f", mean_ci(cpu).mean);
+    rows.push_back({run.name, std::to_string(fl.first10.n), pm(fl.first10), pm(fl.last10), cpu_text});
+  }
+  // Column widths in characters ("±" is one, two bytes).
+  auto width = [](const std::string& t) {
+    size_t w = 0;
+    for (unsigned char c : t) w += (c & 0xC0) != 0x80;
+    return w;
+  };
+  std::array<size_t, 5> w{};
+  for (const auto& r : rows)
+    for (size_t c = 0; c < 5; ++c) w[c] = std::max(w[c], width(r[c]));
+  std::string out;
+  for (const auto& r : rows) {
+    std::string line;
+    for (size_t c = 0; c < 5; ++c) {
+      line += r[c];
+      if (c + 1 < 5) line += std::string(w[c] - width(r[c]) + 2, ' ');
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 std::string saved_trials_text(const Store& store) {
   auto saved_of = [](const RunState& r) {
     std::vector<uint32_t> t;
@@ -981,6 +1030,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     *o.err << "texplore: interrupted: " << out.saved << " of " << out.trials << " trials saved in " << store.root
            << " (" << saved_trials_text(store) << "); continue with: texplore run --resume " << store.root << "\n";
   } else {
+    os << learned_table(store);
     if (store.runs.size() == 1 && store.runs[0].rel == ".")
       os << "results: " << store.root << "/episodes.csv, " << store.root << "/summary.json\n";
     else

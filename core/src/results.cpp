@@ -101,7 +101,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 
 std::string episodes_csv_header() {
   return "trial,episode,return,steps,terminated,wall_time_s,act_latency_median_us,act_latency_p99_us,"
-         "act_latency_max_us,rollouts,model_updates,deadline_misses\n";
+         "act_latency_max_us,rollouts,model_updates,deadline_misses,cpu_time_s,peak_rss_mb,model_lag_max_ms\n";
 }
 
 std::string episode_csv_row(const EpisodeRecord& r) {
@@ -109,8 +109,24 @@ std::string episode_csv_row(const EpisodeRecord& r) {
   os << std::setprecision(10) << r.trial << ',' << r.episode << ',' << r.episode_return << ',' << r.steps << ','
      << (r.terminated ? 1 : 0) << ',' << r.wall_time_s << ',' << r.latency_median_us << ',' << r.latency_p99_us
      << ',' << r.latency_max_us << ',' << r.rollouts << ',' << r.model_updates << ',' << r.deadline_misses
-     << '\n';
+     << ',' << r.cpu_time_s << ',' << r.peak_rss_mb << ',' << r.model_lag_max_ms << '\n';
   return os.str();
+}
+
+FirstLast first_last_10(const std::vector<TrialResult>& all) {
+  auto window_mean = [&](bool last) {
+    std::vector<double> v;
+    for (const auto& t : all) {
+      if (t.failed || t.interrupted || t.episodes.empty()) continue;
+      const size_t w = std::min<size_t>(10, t.episodes.size());
+      const size_t begin = last ? t.episodes.size() - w : 0;
+      double s = 0;
+      for (size_t i = begin; i < begin + w; ++i) s += t.episodes[i].episode_return;
+      v.push_back(s / static_cast<double>(w));
+    }
+    return mean_ci(v);
+  };
+  return {window_mean(false), window_mean(true)};
 }
 
 std::string summary_json(const Config& config, const std::vector<TrialResult>& all) {
@@ -182,20 +198,9 @@ std::string summary_json(const Config& config, const std::vector<TrialResult>& a
   } else {
     os << "  \"time_to_threshold\": null,\n";
   }
-  // First-10 vs last-10 episode means, per trial, then across trials.
-  auto window_mean = [&](bool last) {
-    std::vector<double> v;
-    for (const auto& t : trials) {
-      if (t.episodes.empty()) continue;
-      const size_t w = std::min<size_t>(10, t.episodes.size());
-      const size_t begin = last ? t.episodes.size() - w : 0;
-      double s = 0;
-      for (size_t i = begin; i < begin + w; ++i) s += t.episodes[i].episode_return;
-      v.push_back(s / static_cast<double>(w));
-    }
-    return mean_ci(v);
-  };
-  const MeanCI f10 = window_mean(false), l10 = window_mean(true);
+  const FirstLast fl = first_last_10(trials);
+  const MeanCI& f10 = fl.first10;
+  const MeanCI& l10 = fl.last10;
   std::vector<double> cum;
   for (const auto& t : trials) {
     double s = 0;
@@ -206,7 +211,24 @@ std::string summary_json(const Config& config, const std::vector<TrialResult>& a
   os << "  \"first10_mean\": " << num(f10.mean) << ", \"first10_ci95\": " << num(f10.half_width) << ",\n"
      << "  \"last10_mean\": " << num(l10.mean) << ", \"last10_ci95\": " << num(l10.half_width) << ",\n"
      << "  \"cumulative_return_mean\": " << num(c.mean) << ", \"cumulative_return_ci95\": " << num(c.half_width)
-     << "\n}\n";
+     << ",\n";
+  // What the run cost: CPU seconds per trial, the largest peak memory an
+  // episode ended with, the longest wait of an experience for the model.
+  std::vector<double> cpu;
+  double rss = 0, lag = 0;
+  for (const auto& t : trials) {
+    double sum = 0;
+    for (const auto& e : t.episodes) {
+      sum += e.cpu_time_s;
+      rss = std::max(rss, e.peak_rss_mb);
+      lag = std::max(lag, e.model_lag_max_ms);
+    }
+    if (!t.episodes.empty()) cpu.push_back(sum);
+  }
+  const MeanCI cc = mean_ci(cpu);
+  os << "  \"cost\": {\"cpu_time_s_per_trial_mean\": " << num(cc.mean)
+     << ", \"cpu_time_s_per_trial_ci95\": " << num(cc.half_width) << ", \"peak_rss_mb_max\": " << num(rss)
+     << ", \"model_lag_max_ms\": " << num(lag) << "}\n}\n";
   return os.str();
 }
 
@@ -306,10 +328,14 @@ bool set_column(EpisodeRecord& r, const std::string& name, const std::string& va
   double d = 0;
   uint64_t u = 0;
   if (name == "return" || name == "wall_time_s" || name == "act_latency_median_us" ||
-      name == "act_latency_p99_us" || name == "act_latency_max_us") {
+      name == "act_latency_p99_us" || name == "act_latency_max_us" || name == "cpu_time_s" ||
+      name == "peak_rss_mb" || name == "model_lag_max_ms") {
     if (!to_double(value, d)) return false;
     if (name == "return") r.episode_return = d;
     else if (name == "wall_time_s") r.wall_time_s = d;
+    else if (name == "cpu_time_s") r.cpu_time_s = d;
+    else if (name == "peak_rss_mb") r.peak_rss_mb = d;
+    else if (name == "model_lag_max_ms") r.model_lag_max_ms = d;
     else if (name == "act_latency_median_us") r.latency_median_us = d;
     else if (name == "act_latency_p99_us") r.latency_p99_us = d;
     else r.latency_max_us = d;
@@ -363,7 +389,8 @@ std::string trial_file_text(const TrialRecord& rec) {
     os << "e " << e.trial << ',' << e.episode << ',' << full(e.episode_return) << ',' << e.steps << ','
        << (e.terminated ? 1 : 0) << ',' << full(e.wall_time_s) << ',' << full(e.latency_median_us) << ','
        << full(e.latency_p99_us) << ',' << full(e.latency_max_us) << ',' << e.rollouts << ',' << e.model_updates
-       << ',' << e.deadline_misses << '\n';
+       << ',' << e.deadline_misses << ',' << full(e.cpu_time_s) << ',' << full(e.peak_rss_mb) << ','
+       << full(e.model_lag_max_ms) << '\n';
   }
   for (size_t ep = 0; ep < rec.visits.size(); ++ep) {
     for (const auto& v : rec.visits[ep]) {

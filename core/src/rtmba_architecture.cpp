@@ -20,13 +20,16 @@
 #include <oneapi/tbb/task_group.h>
 
 #include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
 
+#include "cost_meter.hpp"
 #include "planning_gate.hpp"
 #include "shared_model.hpp"
+#include "cost_meter.hpp"
 #include "trial_context.hpp"
 
 namespace texplore::detail {
@@ -58,17 +61,20 @@ class UpdateList {
   void push(tx::Experience e) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (list_.empty()) oldest_ = std::chrono::steady_clock::now();
       list_.push_back(std::move(e));
     }
     cv_.notify_one();
   }
   // Waits for experiences and moves them all into `out`; false once closed.
-  bool take(std::vector<tx::Experience>& out) {
+  // `oldest`: when the first of them arrived.
+  bool take(std::vector<tx::Experience>& out, std::chrono::steady_clock::time_point& oldest) {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait(lock, [&] { return !list_.empty() || closed_; });
     if (closed_) return false;
     out.clear();
     out.swap(list_);
+    oldest = oldest_;
     return true;
   }
   // Ends the waits of take(), now and later. `closed_` changes only under the
@@ -86,6 +92,7 @@ class UpdateList {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<tx::Experience> list_;
+  std::chrono::steady_clock::time_point oldest_;
   bool closed_ = false;
 };
 
@@ -99,6 +106,11 @@ struct Background {
   std::atomic<bool> stop{false};
   std::atomic<uint64_t> rollouts{0};
   std::atomic<uint64_t> model_updates{0};
+  // Costs (cost_meter.hpp): CPU time of the model thread and of the
+  // planning slices, and the longest wait of an experience for the model
+  // since the act thread last read it.
+  std::atomic<uint64_t> background_cpu_ns{0};
+  std::atomic<uint64_t> model_lag_max_ns{0};
   std::mutex error_mutex;
   std::string error;
 
@@ -162,6 +174,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.trial = ctx.trial;
       rec.episode = ep;
       const auto t0 = std::chrono::steady_clock::now();
+      const uint64_t cpu0 = thread_cpu_ns();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
       ctx.reset_env(ep, s.data());
       visits.add(s);
@@ -184,7 +197,9 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         ++rec.steps;
         tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
         ctx.planning.observe(e);
+        const auto u0 = std::chrono::steady_clock::now();
         learn({std::move(e)}, kActSlot);
+        rec.model_lag_max_ms = std::max(rec.model_lag_max_ms, seconds_since(u0) * 1e3);
         ctx.push_history(h, a);
         s.swap(s_next);
         visits.add(s);
@@ -203,6 +218,8 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.rollouts = bg.rollouts.load() - rollouts0;
       rec.model_updates = bg.model_updates.load() - updates0;
       rec.wall_time_s = seconds_since(t0);
+      rec.cpu_time_s = static_cast<double>(thread_cpu_ns() - cpu0) * 1e-9;
+      rec.peak_rss_mb = peak_rss_mb();
       visits.move_into(rec);
       result.episodes.push_back(rec);
       if (ctx.on_episode) ctx.on_episode(rec);
@@ -219,7 +236,14 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   std::thread model_thread([&] {
     try {
       std::vector<tx::Experience> batch;
-      while (bg.updates.take(batch)) learn(batch, kModelSlot);
+      std::chrono::steady_clock::time_point oldest;
+      while (bg.updates.take(batch, oldest)) {
+        const uint64_t c0 = thread_cpu_ns();
+        learn(batch, kModelSlot);
+        bg.background_cpu_ns.fetch_add(thread_cpu_ns() - c0, std::memory_order_relaxed);
+        const auto waited = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - oldest);
+        store_max(bg.model_lag_max_ns, static_cast<uint64_t>(waited.count()));
+      }
     } catch (const std::exception& e) {
       bg.fail(std::string("model learning: ") + e.what());
     }
@@ -270,8 +294,10 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       // Each chain has its own slot: its slices run one after the other.
       const uint32_t slot = kFirstPlanningSlot + static_cast<uint32_t>(stream % 1000003);
       const uint64_t now = ctx.session.now_ns();
+      const uint64_t c0 = thread_cpu_ns();
       bg.rollouts +=
           ctx.planning.plan(m->c(), ps, ph, 0, now + slice_ns, now, rng, slot, slice_ns, should_stop, &bg);
+      bg.background_cpu_ns.fetch_add(thread_cpu_ns() - c0, std::memory_order_relaxed);
     } catch (const std::exception& e) {
       failure = std::string("planning: ") + e.what();
     }
@@ -298,6 +324,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.trial = ctx.trial;
       rec.episode = ep;
       const auto t0 = std::chrono::steady_clock::now();
+      const uint64_t cpu0 = thread_cpu_ns(), background0 = bg.background_cpu_ns.load();
       const uint64_t rollouts0 = bg.rollouts.load(), updates0 = bg.model_updates.load();
       if (ep > 0) ctx.reset_env(ep, s.data());
       visits.add(s);
@@ -380,6 +407,10 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       rec.rollouts = bg.rollouts.load() - rollouts0;
       rec.model_updates = bg.model_updates.load() - updates0;
       rec.wall_time_s = seconds_since(t0);
+      rec.cpu_time_s =
+          static_cast<double>(thread_cpu_ns() - cpu0 + (bg.background_cpu_ns.load() - background0)) * 1e-9;
+      rec.peak_rss_mb = peak_rss_mb();
+      rec.model_lag_max_ms = static_cast<double>(bg.model_lag_max_ns.exchange(0)) * 1e-6;
       visits.move_into(rec);
       result.episodes.push_back(rec);
       if (ctx.on_episode) ctx.on_episode(rec);

@@ -2,8 +2,10 @@
 // act, update the model with the experience, plan on the updated model.
 // In deterministic mode the planning budget is a fixed number of rollouts
 // and the host clock is virtual, so a run repeats bit for bit for its seed.
+#include <algorithm>
 #include <chrono>
 
+#include "cost_meter.hpp"
 #include "trial_context.hpp"
 
 namespace texplore::detail {
@@ -44,6 +46,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     rec.trial = ctx.trial;
     rec.episode = ep;
     const auto t0 = std::chrono::steady_clock::now();
+    const uint64_t cpu0 = thread_cpu_ns();
     ctx.reset_env(ep, s.data());
     visits.add(s);
     h.clear();
@@ -68,8 +71,10 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       ++rec.steps;
       tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
       ctx.planning.observe(e);
+      const auto u0 = std::chrono::steady_clock::now();
       ctx.update_model(model, {e}, kActSlot);  // line 8
       ctx.model_changed(kActSlot);
+      rec.model_lag_max_ms = std::max(rec.model_lag_max_ms, seconds_since(u0) * 1e3);
       ++rec.model_updates;
       ctx.push_history(h, a);
       s.swap(s_next);  // line 10
@@ -88,6 +93,8 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     rec.latency_p99_us = lat.p99_us;
     rec.latency_max_us = lat.max_us;
     rec.wall_time_s = seconds_since(t0);
+    rec.cpu_time_s = static_cast<double>(thread_cpu_ns() - cpu0) * 1e-9;
+    rec.peak_rss_mb = peak_rss_mb();
     visits.move_into(rec);
     result.episodes.push_back(rec);
     if (ctx.on_episode) ctx.on_episode(rec);

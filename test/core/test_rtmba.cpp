@@ -5,6 +5,7 @@
 // two internal pieces that carry the last two guarantees.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -89,6 +90,36 @@ TEST(Rtmba, RealTimeEpisodeEndNeverOverlapsPlanning) {
   uint64_t rollouts = 0;
   for (const auto& e : r.episodes) rollouts += e.rollouts;
   EXPECT_GT(rollouts, 0u) << "planning ran";
+}
+
+// Each real-time episode records how long an experience waited for a model
+// trained on it (a 20 ms update: at least that) and the CPU time of the
+// act, model and planning threads.
+TEST(Rtmba, RealTimeEpisodesRecordTheModelLagAndTheirCpuTime) {
+  Runtime::Options o;
+  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
+  Runtime rt(o);
+  const Config cfg = parse_config(
+      "env: two_rooms\n"
+      "agent:\n"
+      "  model: {name: slow_model, params: {delay_ms: 20, jitter_us: 0}}\n"
+      "  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
+      "  explorer: greedy\n"
+      "architecture: {type: rtmba, deterministic: false, action_rate_hz: 1000, planning_threads: 1,\n"
+      "               planning_slice: 0.001}\n"
+      "experiment: {episodes: 3, max_steps: 40, seed: 3}\n",
+      "exp.yaml");
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.episodes.size(), 3u);
+  double lag = 0;
+  for (const auto& e : r.episodes) {
+    lag = std::max(lag, e.model_lag_max_ms);
+    EXPECT_GT(e.cpu_time_s, 0) << "episode " << e.episode;
+    EXPECT_GT(e.peak_rss_mb, 1.0) << "episode " << e.episode;
+  }
+  EXPECT_GE(lag, 20.0);
+  EXPECT_LT(lag, 60000.0);
 }
 
 // Records which model is current each time it is told the model changed.

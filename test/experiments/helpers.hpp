@@ -55,8 +55,16 @@ inline void write(const fs::path& p, const std::string& text) {
 
 inline bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
-// episodes.csv without the columns that measure real time (wall time, act
-// latencies): what must be identical between runs in deterministic mode.
+// The columns of episodes.csv that measure the machine rather than the
+// learning: wall time, act latencies, CPU time, peak memory, model lag.
+inline bool measures_the_machine(const std::string& column) {
+  for (const char* m : {"wall", "latency", "cpu_time", "peak_rss", "model_lag"})
+    if (column.find(m) != std::string::npos) return true;
+  return false;
+}
+
+// episodes.csv without those columns: what must be identical between runs
+// in deterministic mode.
 inline std::string deterministic_columns(const fs::path& csv) {
   std::ifstream in(csv);
   std::string line, out;
@@ -68,7 +76,7 @@ inline std::string deterministic_columns(const fs::path& csv) {
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
     if (header) {
       for (const auto& c : cells)
-        keep.push_back(c.find("wall") == std::string::npos && c.find("latency") == std::string::npos);
+        keep.push_back(!measures_the_machine(c));
       header = false;
     }
     for (size_t i = 0; i < cells.size() && i < keep.size(); ++i)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 
 #include "helpers.hpp"
@@ -50,6 +52,54 @@ std::string section(const std::string& json, const std::string& from, const std:
 }
 
 using ExperimentParallel = TempDir;
+
+// The values of one column of an episodes.csv.
+std::vector<double> csv_column(const fs::path& csv, const std::string& name) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  const size_t at = static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  std::vector<double> v;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string c;
+    for (size_t i = 0; std::getline(ss, c, ','); ++i)
+      if (i == at) v.push_back(std::stod(c));
+  }
+  return v;
+}
+
+// A run ends with a table of what each run learned (first and last 10
+// episodes with 95% CIs, CPU time), and every episode records its cost.
+TEST_F(ExperimentParallel, RunEndsWithWhatWasLearnedAndRecordsItsCost) {
+  Quiet q;
+  const auto out = run_experiment(parse_sweep(sweep_text(dir_ / "s", 3, 12), "s.yaml"), q.options(2));
+  ASSERT_EQ(out.exit_code(), 0) << q.err.str();
+  const std::string text = q.out.str();
+  EXPECT_NE(text.find("run    trials  first 10 episodes"), std::string::npos) << text;
+  for (const char* run : {"\ndet  ", "\nstoch"}) EXPECT_NE(text.find(run), std::string::npos) << text;
+  EXPECT_NE(text.find(" ± "), std::string::npos) << text;
+  for (const char* run : {"det", "stoch"}) {
+    const fs::path csv = dir_ / "s" / run / "episodes.csv";
+    const auto cpu = csv_column(csv, "cpu_time_s"), rss = csv_column(csv, "peak_rss_mb"),
+               lag = csv_column(csv, "model_lag_max_ms");
+    ASSERT_EQ(cpu.size(), 36u);
+    ASSERT_EQ(rss.size(), 36u);
+    ASSERT_EQ(lag.size(), 36u);
+    for (size_t i = 0; i < cpu.size(); ++i) {
+      EXPECT_GE(cpu[i], 0);
+      EXPECT_GT(rss[i], 1.0);  // MiB: a process holds more than one
+      EXPECT_GT(lag[i], 0);    // every episode updates the model at least once
+    }
+    EXPECT_GT(*std::max_element(cpu.begin(), cpu.end()), 0);
+    const std::string summary = read(dir_ / "s" / run / "summary.json");
+    EXPECT_NE(summary.find("\"cost\": {\"cpu_time_s_per_trial_mean\": "), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"model_lag_max_ms\": "), std::string::npos) << summary;
+  }
+}
 
 TEST_F(ExperimentParallel, ConcurrentTrialsEqualSequentialBitForBit) {
   Quiet q1, q3;

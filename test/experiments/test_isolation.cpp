@@ -346,7 +346,9 @@ std::string without_timing(const std::string& text) {
       std::vector<std::string> cells;
       std::stringstream ss(line);
       for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-      for (size_t i = 5; i <= 8 && i < cells.size(); ++i) cells[i] = "-";
+      // Wall time and latencies (5-8); CPU time, peak memory, model lag (12-14).
+      for (size_t i = 5; i < cells.size(); ++i)
+        if (i <= 8 || i >= 12) cells[i] = "-";
       line.clear();
       for (size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
     }

@@ -10,6 +10,12 @@ namespace {
 
 using namespace txtest;
 
+// The episodes.csv header written before the cost columns (cpu_time_s,
+// peak_rss_mb, model_lag_max_ms) existed: such folders still read.
+const std::string kHeaderBeforeCostColumns =
+    "trial,episode,return,steps,terminated,wall_time_s,act_latency_median_us,act_latency_p99_us,"
+    "act_latency_max_us,rollouts,model_updates,deadline_misses\n";
+
 std::string small_sweep(const fs::path& out) {
   return "name: plotme\n"
          "env: two_rooms\n"
@@ -97,7 +103,7 @@ TEST_F(Plot, HeatMapsFromRecordedVisits) {
 TEST_F(Plot, FolderWrittenBeforeTrialFilesStillPlots) {
   skip_without_gnuplot();
   write(dir_ / "old" / "episodes.csv",
-        texplore::episodes_csv_header() + "0,0,-10,10,1,0.1,1,2,3,100,10,0\n0,1,-5,5,1,0.1,1,2,3,100,10,0\n"
+        kHeaderBeforeCostColumns + "0,0,-10,10,1,0.1,1,2,3,100,10,0\n0,1,-5,5,1,0.1,1,2,3,100,10,0\n"
                                           "1,0,-12,12,1,0.1,1,2,3,100,10,0\n1,1,-4,4,1,0.1,1,2,3,100,10,0\n");
   const CliRun r = cli("plot " + (dir_ / "old").string() + " --format png");
   ASSERT_EQ(r.status, 0) << r.output;

@@ -9,11 +9,17 @@
 namespace {
 
 using namespace txtest;
+
+// The episodes.csv header written before the cost columns (cpu_time_s,
+// peak_rss_mb, model_lag_max_ms) existed: such folders still read.
+const std::string kHeaderBeforeCostColumns =
+    "trial,episode,return,steps,terminated,wall_time_s,act_latency_median_us,act_latency_p99_us,"
+    "act_latency_max_us,rollouts,model_updates,deadline_misses\n";
 using Summarize = TempDir;
 
 // Three trials; the third stops after 2 episodes. Steps equal -return.
 std::string three_trials() {
-  std::string csv = texplore::episodes_csv_header();
+  std::string csv = kHeaderBeforeCostColumns;
   const int returns[3][3] = {{-10, -6, -2}, {-12, -8, -4}, {-14, -10, 0}};
   for (int t = 0; t < 3; ++t)
     for (int e = 0; e < (t == 2 ? 2 : 3); ++e)

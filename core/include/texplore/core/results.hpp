@@ -33,6 +33,14 @@ std::string episode_csv_row(const EpisodeRecord& r);
 // but left out of every mean: their episodes stop part way.
 std::string summary_json(const Config& config, const std::vector<TrialResult>& trials);
 
+// The mean return of each trial's first and last 10 episodes (all of them
+// when it has fewer), then their mean and 95% CI across the trials that
+// neither failed nor were interrupted.
+struct FirstLast {
+  MeanCI first10, last10;
+};
+FirstLast first_last_10(const std::vector<TrialResult>& trials);
+
 // JSON text helpers shared by the writers.
 std::string json_string(const std::string& s);
 std::string json_number(double v);  // null when not finite

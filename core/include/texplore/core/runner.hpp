@@ -34,6 +34,14 @@ struct EpisodeRecord {
   uint64_t rollouts = 0;
   uint64_t model_updates = 0;
   uint64_t deadline_misses = 0;
+  // CPU time of the threads that ran the episode (acting, model learning,
+  // planning), the process's peak resident memory at its end (shared by
+  // trials that run in one process), and the longest an experience waited
+  // until a model trained on it was in use, among the model updates that
+  // finished during the episode (sequential: the update's own duration).
+  double cpu_time_s = 0;
+  double peak_rss_mb = 0;
+  double model_lag_max_ms = 0;
   // With experiment.record_visits: every state of the episode (the start
   // state and each next state), sorted by state. Empty otherwise.
   std::vector<StateVisit> visits;
