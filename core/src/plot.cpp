@@ -344,25 +344,14 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
       failed += t.result.failed ? 1 : 0;
       episodes = std::max(episodes, t.result.episodes.size());
     }
-    auto window_mean = [&](bool last) {
-      std::vector<double> v;
-      for (const auto& t : results) {
-        if (t.episodes.empty()) continue;
-        const size_t w = std::min<size_t>(10, t.episodes.size());
-        const size_t b = last ? t.episodes.size() - w : 0;
-        double s = 0;
-        for (size_t e = b; e < b + w; ++e) s += t.episodes[e].episode_return;
-        v.push_back(s / static_cast<double>(w));
-      }
-      return mean_ci(v);
-    };
     std::vector<double> cum;
     for (const auto& t : results) {
       double s = 0;
       for (const auto& e : t.episodes) s += e.episode_return;
       if (!t.episodes.empty()) cum.push_back(s);
     }
-    const MeanCI f10 = window_mean(false), l10 = window_mean(true), c = mean_ci(cum);
+    const FirstLast fl = first_last_10(results);
+    const MeanCI &f10 = fl.first10, &l10 = fl.last10, c = mean_ci(cum);
     char buf[512];
     std::snprintf(buf, sizeof(buf),
                   "<tr><td>%s</td><td>%zu</td><td>%zu</td><td>%zu</td><td>%.4g</td><td>%.4g</td><td>%.5g &plusmn; "

@@ -70,21 +70,25 @@ TEST(Rtmba, RealTimeTrialStartsAndStopsThousandsOfTimes) {
 // every state-action it backs up. The fixture explorer fails the trial on
 // any overlap; with two planning threads sweeping without pause, a 2 ms
 // episode_end that ran beside them would be caught in nearly every episode.
-TEST(Rtmba, RealTimeEpisodeEndNeverOverlapsPlanning) {
+// One real-time trial on Two Rooms at 1000 Hz, value iteration of one sweep
+// per plan, with fixtures loadable.
+TrialResult real_time_trial(const std::string& model, const std::string& explorer, int planning_threads,
+                            const std::string& experiment) {
   Runtime::Options o;
   o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
   Runtime rt(o);
   const Config cfg = parse_config(
-      "env: two_rooms\n"
-      "agent:\n"
-      "  model: tabular_model\n"
-      "  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
-      "  explorer: {name: overlap_checking_explorer, params: {hold_us: 2000}}\n"
-      "architecture: {type: rtmba, deterministic: false, action_rate_hz: 1000, planning_threads: 2,\n"
-      "               planning_slice: 0.001}\n"
-      "experiment: {episodes: 8, max_steps: 10, seed: 11}\n",
+      "env: two_rooms\nagent:\n  model: " + model + "\n  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
+      "  explorer: " + explorer + "\narchitecture: {type: rtmba, deterministic: false, action_rate_hz: 1000,\n"
+      "               planning_threads: " + std::to_string(planning_threads) + ", planning_slice: 0.001}\n"
+      "experiment: " + experiment + "\n",
       "exp.yaml");
-  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  return run_trial(rt, cfg, 0, nullptr, nullptr);
+}
+
+TEST(Rtmba, RealTimeEpisodeEndNeverOverlapsPlanning) {
+  const TrialResult r = real_time_trial("tabular_model", "{name: overlap_checking_explorer, params: {hold_us: 2000}}", 2,
+                                        "{episodes: 8, max_steps: 10, seed: 11}");
   ASSERT_FALSE(r.failed) << r.error;
   ASSERT_EQ(r.episodes.size(), 8u);
   uint64_t rollouts = 0;
@@ -96,20 +100,8 @@ TEST(Rtmba, RealTimeEpisodeEndNeverOverlapsPlanning) {
 // trained on it (a 20 ms update: at least that) and the CPU time of the
 // act, model and planning threads.
 TEST(Rtmba, RealTimeEpisodesRecordTheModelLagAndTheirCpuTime) {
-  Runtime::Options o;
-  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
-  Runtime rt(o);
-  const Config cfg = parse_config(
-      "env: two_rooms\n"
-      "agent:\n"
-      "  model: {name: slow_model, params: {delay_ms: 20, jitter_us: 0}}\n"
-      "  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
-      "  explorer: greedy\n"
-      "architecture: {type: rtmba, deterministic: false, action_rate_hz: 1000, planning_threads: 1,\n"
-      "               planning_slice: 0.001}\n"
-      "experiment: {episodes: 3, max_steps: 40, seed: 3}\n",
-      "exp.yaml");
-  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  const TrialResult r = real_time_trial("{name: slow_model, params: {delay_ms: 20, jitter_us: 0}}", "greedy", 1,
+                                        "{episodes: 3, max_steps: 40, seed: 3}");
   ASSERT_FALSE(r.failed) << r.error;
   ASSERT_EQ(r.episodes.size(), 3u);
   double lag = 0;

@@ -53,25 +53,6 @@ std::string section(const std::string& json, const std::string& from, const std:
 
 using ExperimentParallel = TempDir;
 
-// The values of one column of an episodes.csv.
-std::vector<double> csv_column(const fs::path& csv, const std::string& name) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
-  const size_t at = static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  std::vector<double> v;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string c;
-    for (size_t i = 0; std::getline(ss, c, ','); ++i)
-      if (i == at) v.push_back(std::stod(c));
-  }
-  return v;
-}
-
 // A run ends with a table of what each run learned (first and last 10
 // episodes with 95% CIs, CPU time), and every episode records its cost.
 TEST_F(ExperimentParallel, RunEndsWithWhatWasLearnedAndRecordsItsCost) {
@@ -84,17 +65,19 @@ TEST_F(ExperimentParallel, RunEndsWithWhatWasLearnedAndRecordsItsCost) {
   EXPECT_NE(text.find(" ± "), std::string::npos) << text;
   for (const char* run : {"det", "stoch"}) {
     const fs::path csv = dir_ / "s" / run / "episodes.csv";
-    const auto cpu = csv_column(csv, "cpu_time_s"), rss = csv_column(csv, "peak_rss_mb"),
-               lag = csv_column(csv, "model_lag_max_ms");
-    ASSERT_EQ(cpu.size(), 36u);
-    ASSERT_EQ(rss.size(), 36u);
-    ASSERT_EQ(lag.size(), 36u);
-    for (size_t i = 0; i < cpu.size(); ++i) {
-      EXPECT_GE(cpu[i], 0);
-      EXPECT_GT(rss[i], 1.0);  // MiB: a process holds more than one
-      EXPECT_GT(lag[i], 0);    // every episode updates the model at least once
+    const auto trials = parse_episodes_csv(read(csv), csv.string());
+    ASSERT_EQ(trials.size(), 3u);
+    double cpu = 0;
+    for (const auto& t : trials) {
+      ASSERT_EQ(t.episodes.size(), 12u);
+      for (const auto& e : t.episodes) {
+        EXPECT_GE(e.cpu_time_s, 0);
+        EXPECT_GT(e.peak_rss_mb, 1.0);     // MiB: a process holds more than one
+        EXPECT_GT(e.model_lag_max_ms, 0);  // every episode updates the model at least once
+        cpu += e.cpu_time_s;
+      }
     }
-    EXPECT_GT(*std::max_element(cpu.begin(), cpu.end()), 0);
+    EXPECT_GT(cpu, 0);
     const std::string summary = read(dir_ / "s" / run / "summary.json");
     EXPECT_NE(summary.find("\"cost\": {\"cpu_time_s_per_trial_mean\": "), std::string::npos) << summary;
     EXPECT_NE(summary.find("\"model_lag_max_ms\": "), std::string::npos) << summary;
