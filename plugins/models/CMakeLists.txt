@@ -1,5 +1,6 @@
 # One line per plugin folder.
 add_subdirectory(tabular_model)
+add_subdirectory(dirichlet_model)
 add_subdirectory(texplore_model)
 add_subdirectory(c45_tree)
 add_subdirectory(tabular)

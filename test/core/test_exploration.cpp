@@ -67,6 +67,9 @@ const std::vector<std::string>& new_explorers() {
       "{name: texplore_ee, params: {v_min: -5}}",
       "bayesian_dp_like",
       "boss_like",
+      // The full Bayesian methods (book Sec. 5.1.1): explorer|model.
+      "bayesian_dp_like|{name: dirichlet_model, params: {members: 4}}",
+      "boss_like|{name: dirichlet_model, params: {members: 3, resample_visits: 3}}",
       "{name: leo, params: {strategies: [greedy, vanir_novelty_only, max:COL], feature_strategies: false}}",
   };
   return all;
@@ -74,9 +77,16 @@ const std::vector<std::string>& new_explorers() {
 
 class EveryExplorer : public ::testing::TestWithParam<std::string> {};
 
+// The agent of a parameter "explorer" or "explorer|model".
+std::string agent_config_of(const std::string& param, const std::string& architecture) {
+  const size_t bar = param.find('|');
+  if (bar == std::string::npos) return agent_config(param, architecture);
+  return agent_config(param.substr(0, bar), architecture, param.substr(bar + 1));
+}
+
 TEST_P(EveryExplorer, SequentialDeterministicRepeatsBitForBit) {
   const Config cfg =
-      parse_config(agent_config(GetParam(), "{type: sequential, deterministic: true, rollouts_per_step: 10}"),
+      parse_config(agent_config_of(GetParam(), "{type: sequential, deterministic: true, rollouts_per_step: 10}"),
                    "exp.yaml");
   Runtime rt1, rt2;
   const TrialResult a = run_trial(rt1, cfg, 0, nullptr, nullptr);
@@ -90,7 +100,7 @@ TEST_P(EveryExplorer, SequentialDeterministicRepeatsBitForBit) {
 
 TEST_P(EveryExplorer, RtmbaDeterministicRepeatsBitForBit) {
   const Config cfg =
-      parse_config(agent_config(GetParam(), "{type: rtmba, deterministic: true, rollouts_per_step: 10}"), "exp.yaml");
+      parse_config(agent_config_of(GetParam(), "{type: rtmba, deterministic: true, rollouts_per_step: 10}"), "exp.yaml");
   Runtime rt;
   const TrialResult a = run_trial(rt, cfg, 0, nullptr, nullptr);
   const TrialResult b = run_trial(rt, cfg, 0, nullptr, nullptr);
@@ -103,7 +113,7 @@ TEST_P(EveryExplorer, RtmbaDeterministicRepeatsBitForBit) {
 
 TEST_P(EveryExplorer, RtmbaRealTimeRuns) {
   const Config cfg = parse_config(
-      agent_config(GetParam(), "{type: rtmba, deterministic: false, action_rate_hz: 200, planning_threads: 2}"),
+      agent_config_of(GetParam(), "{type: rtmba, deterministic: false, action_rate_hz: 200, planning_threads: 2}"),
       "exp.yaml");
   Runtime rt;
   const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
@@ -160,6 +170,21 @@ TEST(ExplorationChecks, ModelViewWithoutMembersRefused) {
   for (const char* e : {"bayesian_dp_like", "boss_like"})
     expect_one_line_with(refusal(agent_config(e, kSeq, "tabular_model")),
                          {"exp.yaml:5:", "agent.explorer", e, "tabular_model", "has no members"});
+}
+
+// Issue 11's bad input: a Dirichlet prior is over a discretized domain, so
+// a continuous feature without bins is refused at check time, at its place.
+TEST(ExplorationChecks, DirichletPriorOnAContinuousEnvWithoutBinsRefused) {
+  const std::string text =
+      "env: mountain_car\n"
+      "agent:\n"
+      "  model: dirichlet_model\n"
+      "  planner: uct_planner\n"
+      "  explorer: boss_like\n";
+  expect_one_line_with(refusal(text), {"exp.yaml:3", "nbins", "continuous feature", "discretized"});
+  EXPECT_EQ(refusal("env: mountain_car\nagent:\n  model: {name: dirichlet_model, params: {nbins: [20]}}\n"
+                    "  planner: uct_planner\n  explorer: boss_like\n"),
+            "");
 }
 
 TEST(ExplorationChecks, BadExplorerParametersRefusedNamingTheirPlace) {

@@ -38,13 +38,8 @@ class TabularModel final : public tx::Model {
     }
     // key() packs cell, history and action into 64 bits; a grid too large
     // for that would silently merge cells, so it is refused here.
-    const uint64_t na = spec_.actions.size();
-    uint64_t keys = disc_.size();
-    for (uint32_t i = 0; i <= k_ && keys != UINT64_MAX; ++i) {
-      const uint64_t factor = i < k_ ? na + 1 : na;
-      keys = keys > UINT64_MAX / factor ? UINT64_MAX : keys * factor;
-    }
-    if (keys == UINT64_MAX)
+    keys_ = tx::StateActionKeys(disc_, static_cast<uint32_t>(spec_.actions.size()), k_);
+    if (!keys_.fit())
       ctx.params().fail("nbins", "the table's cells x action histories x actions exceed 2^64; use fewer bins or a shorter history");
     const double g = ctx.params().get_real("gamma");
     const double gamma = g > 0 ? g : spec_.discount;
@@ -84,12 +79,7 @@ class TabularModel final : public tx::Model {
     const size_t n = spec_.features.size();
     // A NaN would land in some cell (or average into one) without a word;
     // it is the environment's fault and is named as such.
-    for (size_t i = 0; i < experiences.size(); ++i) {
-      const std::string bad = tx::non_finite_part(experiences[i], spec_);
-      if (!bad.empty())
-        throw tx::InvalidArgument(instance_ + ": update: experience " + std::to_string(i) + " (from env '" +
-                                  spec_.name + "') has a non-finite " + bad);
-    }
+    tx::check_finite_experiences(experiences, spec_, instance_);
     for (const auto& e : experiences) {
       Cell& cell = table_[key(e.state.data(), e.history.data(), static_cast<uint32_t>(e.history.size()), e.action)];
       ++cell.count;
@@ -163,12 +153,7 @@ class TabularModel final : public tx::Model {
   }
 
  private:
-  uint64_t key(const double* s, const uint32_t* h, uint32_t hl, uint32_t a) const {
-    uint64_t k = disc_.index(s);
-    const uint64_t na = spec_.actions.size();
-    for (uint32_t i = 0; i < k_; ++i) k = k * (na + 1) + (i < hl ? h[i] + 1 : 0);
-    return k * na + a;
-  }
+  uint64_t key(const double* s, const uint32_t* h, uint32_t hl, uint32_t a) const { return keys_.key(s, h, hl, a); }
   const Cell* find(const double* s, const uint32_t* h, uint32_t hl, uint32_t a) const {
     auto it = table_.find(key(s, h, hl, a));
     return it == table_.end() ? nullptr : &it->second;
@@ -186,6 +171,7 @@ class TabularModel final : public tx::Model {
   std::string instance_;
   double optimistic_value_ = 0;
   tx::Discretizer disc_;
+  tx::StateActionKeys keys_;
   std::unordered_map<uint64_t, Cell> table_;
 };
 

@@ -224,12 +224,7 @@ class TexploreModel final : public tx::Model {
     if (exps.empty()) return;
     // A NaN would fail deep inside a learner, which would then be blamed;
     // it came from the environment.
-    for (size_t e = 0; e < exps.size(); ++e) {
-      const std::string bad = tx::non_finite_part(exps[e], env_);
-      if (!bad.empty())
-        throw tx::InvalidArgument(instance_ + ": update: experience " + std::to_string(e) + " (from env '" +
-                                  env_.name + "') has a non-finite " + bad);
-    }
+    tx::check_finite_experiences(exps, env_, instance_);
     const uint32_t count = static_cast<uint32_t>(exps.size());
     std::vector<double> base(static_cast<size_t>(count) * width_);
     std::vector<double> rel(static_cast<size_t>(count) * n_);

@@ -92,4 +92,34 @@ class Discretizer {
   std::vector<Axis> axes_;
 };
 
+// One 64-bit key per discretized state, k-action history and action, for
+// tables over state-history-actions (tabular models). A history slot holds
+// its action + 1, or 0 where the history is shorter than k.
+class StateActionKeys {
+ public:
+  StateActionKeys() = default;
+  StateActionKeys(const Discretizer& disc, uint32_t num_actions, uint32_t history_length)
+      : disc_(disc), na_(num_actions), k_(history_length) {}
+  // False when cells x histories x actions exceed 2^64 (keys would merge).
+  bool fit() const {
+    uint64_t keys = disc_.size();
+    for (uint32_t i = 0; i <= k_ && keys != UINT64_MAX; ++i) {
+      const uint64_t factor = i < k_ ? na_ + 1 : na_;
+      keys = keys > UINT64_MAX / factor ? UINT64_MAX : keys * factor;
+    }
+    return keys != UINT64_MAX;
+  }
+  uint64_t key(const double* s, const uint32_t* h, uint32_t hl, uint32_t a) const {
+    uint64_t k = disc_.index(s);
+    for (uint32_t i = 0; i < k_; ++i) k = k * (na_ + 1) + (i < hl ? h[i] + 1 : 0);
+    return k * na_ + a;
+  }
+  const Discretizer& discretizer() const { return disc_; }
+
+ private:
+  Discretizer disc_;
+  uint64_t na_ = 1;
+  uint32_t k_ = 0;
+};
+
 }  // namespace tx

@@ -68,6 +68,20 @@ inline std::string non_finite_part(const Experience& e, const EnvSpec& spec) {
   return "";
 }
 
+// A model's update() input check: throws InvalidArgument naming the model
+// (`who`), the experience, the env and the first number that is not finite,
+// so that every model words it alike and blames the environment:
+// "model: update: experience 3 (from env 'taxi') has a non-finite reward = nan".
+inline void check_finite_experiences(const std::vector<Experience>& experiences, const EnvSpec& spec,
+                                     const std::string& who) {
+  for (size_t i = 0; i < experiences.size(); ++i) {
+    const std::string bad = non_finite_part(experiences[i], spec);
+    if (!bad.empty())
+      throw InvalidArgument(who + ": update: experience " + std::to_string(i) + " (from env '" + spec.name +
+                            "') has a non-finite " + bad);
+  }
+}
+
 // A learner's update() input check: `count` examples, row-major `inputs`
 // (count x num_inputs) and `outputs`; throws InvalidArgument naming the first
 // number that is not finite (or a null array), so that every learner words
