@@ -18,6 +18,7 @@ add_subdirectory(puddle_world)
 add_subdirectory(fuel_world)
 add_subdirectory(vehicle_velocity)
 add_subdirectory(discretized_env)
+add_subdirectory(delayed_env)
 # The ROS 1 interface's agent side (cmake/TexploreRos.cmake).
 if(TEXPLORE_ROS_ENABLED)
   add_subdirectory(ros_env)

@@ -30,6 +30,7 @@ class TabularModel final : public tx::Model {
         k_(ctx.history_length()),
         known_count_(ctx.params().get<uint32_t>("known_count")),
         optimistic_(ctx.params().get_bool("optimistic")),
+        action_delay_(ctx.params().get<uint32_t>("action_delay")),
         instance_(ctx.instance_name().empty() ? "tabular_model" : ctx.instance_name()) {
     try {
       disc_ = tx::Discretizer(spec_.features, ctx.params().get_int_list("nbins"));
@@ -38,7 +39,12 @@ class TabularModel final : public tx::Model {
     }
     // key() packs cell, history and action into 64 bits; a grid too large
     // for that would silently merge cells, so it is refused here.
-    keys_ = tx::StateActionKeys(disc_, static_cast<uint32_t>(spec_.actions.size()), k_);
+    if (action_delay_ > k_)
+      ctx.params().fail("action_delay", "a delay of " + std::to_string(action_delay_) +
+                                            " steps needs the last " + std::to_string(action_delay_) +
+                                            " actions, but the agent's history holds " + std::to_string(k_) +
+                                            " (set agent.history)");
+    keys_ = tx::StateActionKeys(disc_, static_cast<uint32_t>(spec_.actions.size()), action_delay_ > 0 ? 0 : k_);
     if (!keys_.fit())
       ctx.params().fail("nbins", "the table's cells x action histories x actions exceed 2^64; use fewer bins or a shorter history");
     const double g = ctx.params().get_real("gamma");
@@ -69,6 +75,14 @@ class TabularModel final : public tx::Model {
                                  "or one per feature. Integer features with at most that many "
                                  "values keep one cell per value; 0 = one per integer value.")
                  .at_least(0),
+             tx::param::uint32("action_delay", "0",
+                                "d > 0: the env executes each action d steps after it is chosen "
+                                "(book Sec. 5.3), and the table is of the undelayed MDP, for MBS "
+                                "(Walsh et al. 2009; planner mbs): it learns each experience with "
+                                "the action executed then, the history's d-th (an experience "
+                                "whose history is shorter is skipped), and keys ignore the "
+                                "history. Needs agent.history >= d. 0 = actions take effect at once.")
+                 .range(0, 64),
              tx::param::real("gamma", "0",
                              "Discount used for the optimistic value rmax/(1-gamma); 0 = the "
                              "environment's discount.")
@@ -81,7 +95,10 @@ class TabularModel final : public tx::Model {
     // it is the environment's fault and is named as such.
     tx::check_finite_experiences(experiences, spec_, instance_);
     for (const auto& e : experiences) {
-      Cell& cell = table_[key(e.state.data(), e.history.data(), static_cast<uint32_t>(e.history.size()), e.action)];
+      // With a delay the action that took effect is the one chosen d steps before.
+      if (action_delay_ > 0 && e.history.size() < action_delay_) continue;
+      const uint32_t executed = action_delay_ > 0 ? e.history[action_delay_ - 1] : e.action;
+      Cell& cell = table_[key(e.state.data(), e.history.data(), static_cast<uint32_t>(e.history.size()), executed)];
       ++cell.count;
       Outcome& o = cell.outcomes[disc_.index(e.next_state.data())];
       if (o.next_sum.empty()) o.next_sum.assign(n, 0.0);
@@ -168,6 +185,7 @@ class TabularModel final : public tx::Model {
   uint32_t k_;
   uint32_t known_count_;
   bool optimistic_;
+  uint32_t action_delay_ = 0;
   std::string instance_;
   double optimistic_value_ = 0;
   tx::Discretizer disc_;
