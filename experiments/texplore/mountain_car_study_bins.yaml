@@ -2,7 +2,8 @@
 # of mountain_car_study.yaml that moved Continuous TEXPLORE on Mountain Car
 # (episodes 4-10: 20 bins -90.5, 40 bins -70.3, 10 bins -104.0; docs/results.md).
 # The same settings, 30 trials x 10 episodes, finer grids, and the finest with
-# three times the rollouts. The optimum: -47.97 per episode.
+# three times the rollouts; then the best grid with longer rollouts (depth 200
+# alone gave -75.6 against -90.5 at 20 bins). The optimum: -47.97 per episode.
 name: mountain_car_study_bins
 env: mountain_car
 agent:
@@ -22,3 +23,7 @@ sweep:
       set: {agent.planner.params.nbins: [100]}
     - name: nbins_60_rollouts_300
       set: {agent.planner.params.nbins: [60], architecture.rollouts_per_step: 300}
+    - name: nbins_60_depth_200
+      set: {agent.planner.params.nbins: [60], agent.planner.params.max_depth: 200}
+    - name: nbins_60_depth_400
+      set: {agent.planner.params.nbins: [60], agent.planner.params.max_depth: 400}
