@@ -24,6 +24,10 @@ const std::map<std::string, std::string>& required_params() {
   static const std::map<std::string, std::string> table{
       // A wrapper: `env` (the wrapped environment) has no default.
       {"discretized_env", "{env: mountain_car, nbins: [20]}"},
+      {"delayed_env", "{env: mountain_car, action_delay: 2}"},
+      // MBS simulates `delay` pending actions from the agent's history, which
+      // the suite's planner has none of (delay 1 is refused there).
+      {"mbs", "{delay: 0}"},
       // V_min, the threshold of Alg. 6.1, depends on the task.
       {"texplore_ee", "{v_min: -10}"},
       // The suite asks about its 60 training inputs over 3 inputs, which the
