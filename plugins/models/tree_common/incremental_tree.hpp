@@ -24,16 +24,22 @@
 //     nothing. With the path hash, a node position keeps its candidate set
 //     for the tree's lifetime; different trees (seeds) draw different sets.
 //
-// Storage is flat: examples in one row-major array, node example sets as
-// ranges of one permutation array (a node's range is its false branch's
-// range followed by its true branch's), nodes in preorder (false branch =
-// next node, true branch = `right`). Queries walk a separate compact array
-// of 16-byte nodes built after each update; see QNode.
+// Storage: examples in one row-major array; nodes with stable ids and
+// explicit children (the root is id 0; a rebuilt subtree's root keeps the
+// replaced node's id, its other nodes reuse freed ids); each leaf's example
+// indices a slot of one pool array, so a node's examples are its leaves'
+// lists in preorder (false branch first), the order a batch build leaves
+// them in. An update touches its path and any rebuilt subtree, never every
+// node. Queries walk a separate compact array of 16-byte nodes (QNode) that
+// the derived class keeps up to date after each update.
 //
-// Split search never sorts: each input keeps all examples ordered by
-// (value, index); a node's ordered lists are its parent's filtered by the
-// parent's test (down the insertion path) or stably partitioned (during a
-// rebuild). An update costs O(inputs x examples on the path).
+// Exact trees (split_recheck 0) never sort during an update: each input
+// keeps all examples ordered by (value, index); a node's ordered lists are
+// its parent's filtered by the parent's test (down the insertion path) or
+// stably partitioned (during a rebuild). An update costs O(inputs x
+// examples on the path). Lazy trees (split_recheck g > 0) keep no global
+// order: a node due for its check sorts its own examples, once per g x n
+// new ones, so an update costs O(inputs x log n / g) per node of its path.
 #pragma once
 
 #include <algorithm>
