@@ -602,17 +602,12 @@ std::string learned_table(const Store& store) {
   };
   for (const auto& run : store.runs) {
     std::vector<TrialResult> trials;
-    std::vector<double> cpu;
-    for (const auto& kv : run.saved) {
-      trials.push_back(kv.second.result);
-      if (kv.second.result.failed || kv.second.result.interrupted) continue;
-      double c = 0;
-      for (const auto& e : kv.second.result.episodes) c += e.cpu_time_s;
-      cpu.push_back(c);
-    }
+    for (const auto& kv : run.saved) trials.push_back(kv.second.result);
     const FirstLast fl = first_last_10(trials);
+    const MeanCI cpu = cpu_time_per_trial(trials);
     char cpu_text[32];
-    std::snprintf(cpu_text, sizeof(cpu_text), "%.1f", mean_ci(cpu).mean);
+    if (cpu.n == 0) std::snprintf(cpu_text, sizeof(cpu_text), "-");
+    else std::snprintf(cpu_text, sizeof(cpu_text), "%.1f", cpu.mean);
     rows.push_back({run.name, std::to_string(fl.first10.n), pm(fl.first10), pm(fl.last10), cpu_text});
   }
   // Column widths in characters ("±" is one, two bytes).

@@ -129,6 +129,17 @@ FirstLast first_last_10(const std::vector<TrialResult>& all) {
   return {window_mean(false), window_mean(true)};
 }
 
+MeanCI cpu_time_per_trial(const std::vector<TrialResult>& all) {
+  std::vector<double> cpu;
+  for (const auto& t : all) {
+    if (t.failed || t.interrupted) continue;
+    double sum = 0;
+    for (const auto& e : t.episodes) sum += e.cpu_time_s;
+    if (sum > 0) cpu.push_back(sum);  // 0: written before the column existed
+  }
+  return mean_ci(cpu);
+}
+
 std::string summary_json(const Config& config, const std::vector<TrialResult>& all) {
   // A failed or interrupted trial's episodes are partial: averaged in, they
   // would bias every mean from the episode it stopped at on.
@@ -214,18 +225,13 @@ std::string summary_json(const Config& config, const std::vector<TrialResult>& a
      << ",\n";
   // What the run cost: CPU seconds per trial, the largest peak memory an
   // episode ended with, the longest wait of an experience for the model.
-  std::vector<double> cpu;
   double rss = 0, lag = 0;
-  for (const auto& t : trials) {
-    double sum = 0;
+  for (const auto& t : trials)
     for (const auto& e : t.episodes) {
-      sum += e.cpu_time_s;
       rss = std::max(rss, e.peak_rss_mb);
       lag = std::max(lag, e.model_lag_max_ms);
     }
-    if (!t.episodes.empty()) cpu.push_back(sum);
-  }
-  const MeanCI cc = mean_ci(cpu);
+  const MeanCI cc = cpu_time_per_trial(trials);
   os << "  \"cost\": {\"cpu_time_s_per_trial_mean\": " << num(cc.mean)
      << ", \"cpu_time_s_per_trial_ci95\": " << num(cc.half_width) << ", \"peak_rss_mb_max\": " << num(rss)
      << ", \"model_lag_max_ms\": " << num(lag) << "}\n}\n";

@@ -53,6 +53,25 @@ std::string section(const std::string& json, const std::string& from, const std:
 
 using ExperimentParallel = TempDir;
 
+// CPU per trial over the trials that record it: one saved before the
+// column existed (all 0), a failed one and an interrupted one are left out.
+TEST(CostSummary, CpuPerTrialLeavesOutTrialsWithoutTheColumn) {
+  auto trial = [](std::vector<double> cpu, bool failed = false, bool interrupted = false) {
+    TrialResult t;
+    t.failed = failed;
+    t.interrupted = interrupted;
+    for (double c : cpu) {
+      EpisodeRecord e;
+      e.cpu_time_s = c;
+      t.episodes.push_back(e);
+    }
+    return t;
+  };
+  const MeanCI m = cpu_time_per_trial({trial({1, 2}), trial({2, 4}), trial({0, 0}), trial({50}, true), trial({70}, false, true)});
+  EXPECT_EQ(m.n, 2u);
+  EXPECT_DOUBLE_EQ(m.mean, 4.5);
+}
+
 // A run ends with a table of what each run learned (first and last 10
 // episodes with 95% CIs, CPU time), and every episode records its cost.
 TEST_F(ExperimentParallel, RunEndsWithWhatWasLearnedAndRecordsItsCost) {

@@ -67,10 +67,11 @@ class DelayedEnv final : public tx::Env {
     pending_.push_back(action);
     const uint32_t executed = pending_.front();
     pending_.pop_front();
-    std::vector<double> s(n_);
+    // The oldest observation leaves the window; its buffer takes the new one.
+    std::vector<double> s = std::move(seen_.front());
+    seen_.pop_front();
     const tx::StepResult r = tx::EnvRef(inner_).step(executed, s.data());
     seen_.push_back(std::move(s));
-    seen_.pop_front();
     const std::vector<double>& shown = seen_.front();
     std::copy(shown.begin(), shown.end(), observation);
     return r;

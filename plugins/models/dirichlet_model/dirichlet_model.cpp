@@ -186,21 +186,15 @@ class DirichletModel final : public tx::Model {
     if (support_.empty()) return false;
     const Counts* pr = now(key(state, history, history_length, action));
     // The posterior predictive: each seen outcome (count + prior), the rest novel.
+    thread_local std::vector<double> weights;
+    weights.clear();
     double total = novel_mass_;
     if (pr)
-      for (const Outcome& o : pr->outcomes) total += o.count + outcome_prior_;
-    double u = rng.uniform() * total;
-    const Outcome* pick = nullptr;
-    if (pr)
       for (const Outcome& o : pr->outcomes) {
-        const double w = o.count + outcome_prior_;
-        if (u < w) {
-          pick = &o;
-          break;
-        }
-        u -= w;
+        weights.push_back(o.count + outcome_prior_);
+        total += weights.back();
       }
-    write(pr, pick, rng, next_state, reward, terminal);
+    write(pr, pick(pr, weights.data(), total, rng), rng, next_state, reward, terminal);
     return true;
   }
 
@@ -227,19 +221,8 @@ class DirichletModel final : public tx::Model {
         weights.push_back(gamma_draw(o.count + outcome_prior_, draw));
         total += weights.back();
       }
-    const double novel = gamma_draw(novel_mass_, draw);
-    total += novel;
-    double u = rng.uniform() * total;
-    const Outcome* pick = nullptr;
-    if (pr)
-      for (size_t i = 0; i < pr->outcomes.size(); ++i) {
-        if (u < weights[i]) {
-          pick = &pr->outcomes[i];
-          break;
-        }
-        u -= weights[i];
-      }
-    write(pr, pick, rng, next_state, reward, terminal);
+    total += gamma_draw(novel_mass_, draw);
+    write(pr, pick(pr, weights.data(), total, rng), rng, next_state, reward, terminal);
     return true;
   }
 
@@ -307,6 +290,17 @@ class DirichletModel final : public tx::Model {
     for (size_t i = 0; i < pl.sum.size(); ++i) pl.sum[i] += s[i];
     ++pl.count;
     return cell;
+  }
+  // A seen outcome with probability weights[i] / total, or none (a novel
+  // outcome) with the rest.
+  static const Outcome* pick(const Counts* pr, const double* weights, double total, tx::Rng& rng) {
+    double u = rng.uniform() * total;
+    if (pr)
+      for (size_t i = 0; i < pr->outcomes.size(); ++i) {
+        if (u < weights[i]) return &pr->outcomes[i];
+        u -= weights[i];
+      }
+    return nullptr;
   }
   static bool seen(const Counts& pr, uint64_t cell) {
     for (const Outcome& o : pr.outcomes)

@@ -451,11 +451,7 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
   // fitted, or once its examples grew by split_recheck since its last fit;
   // otherwise it keeps its model and error estimate (a lazy tree's choice,
   // like its split checks).
-  bool refit_due(const Node& nd) const {
-    if (exact() || nd.extra.fitted_n == 0) return true;
-    const double n0 = nd.extra.fitted_n;
-    return nd.n >= n0 + std::max(1.0, settings_.recheck * n0);
-  }
+  bool refit_due(const Node& nd) const { return nd.extra.fitted_n == 0 || due_again(nd.n, nd.extra.fitted_n); }
 
   void finalize() {
     const size_t m = nodes_.size();

@@ -253,6 +253,11 @@ class TreeBase {
   // path (the book's §4.1). Otherwise a node re-checks once its examples
   // grew by the split_recheck fraction since its last check [CHOICE].
   bool exact() const { return settings_.recheck <= 0.0; }
+  // A lazy node last checked (or fitted) at `since` examples is due again at
+  // n: once it grew by the split_recheck fraction, every example below 1/g.
+  bool due_again(uint32_t n, uint32_t since) const {
+    return exact() || n >= since + std::max<double>(1.0, settings_.recheck * since);
+  }
 
   // The nodes whose examples changed in this update, every parent before
   // its children; the subtrees rebuilt (in order); whether any was.
@@ -461,7 +466,7 @@ class TreeBase {
       Node& cur = nodes_[i];
       const uint32_t n = cur.n + 1;
       touch(i);
-      const bool due = exact() || n >= cur.checked + std::max<double>(1.0, settings_.recheck * cur.checked);
+      const bool due = due_again(n, cur.checked);
       if (!due || !may_split(n, cur.depth)) {
         if (cur.leaf()) {
           append(k, i);
@@ -473,11 +478,15 @@ class TreeBase {
           continue;
         }
       }
+      // The node's examples plus k: sorted here by a lazy tree, and what a
+      // rebuild below starts from (gathered once).
+      auto& ex = ord_in_.v;
+      bool gathered = false;
       const uint32_t* const* node_lists = lists.data();
       if (!exact()) {
-        auto& ex = gathered_.v;
         gather(i, ex);
         ex.push_back(k);
+        gathered = true;
         node_lists = sort_examples(ex.data(), n);
       }
       const Split best = evaluate(node_lists, n, cur.depth, cur.key, cur.split);
@@ -516,9 +525,10 @@ class TreeBase {
         append(k, i);
         return;
       }
-      auto& ex = ord_in_.v;
-      gather(i, ex);
-      ex.push_back(k);
+      if (!gathered) {
+        gather(i, ex);
+        ex.push_back(k);
+      }
       build_subtree(i, &best, node_lists, ex.data(), n);
       return;
     }

@@ -75,13 +75,7 @@ class Mbs final : public tx::Planner {
       auto it = now_.find(context_key(state, history, history_length));
       if (it != now_.end()) ahead = it->second;
     }
-    const tx::PlannerRef inner(inner_);
-    if (ahead.empty()) {
-      std::vector<double> s(state, state + n_);
-      inner.action_values(s.data(), nullptr, 0, values);
-      return;
-    }
-    inner.action_values(ahead.data(), nullptr, 0, values);
+    tx::PlannerRef(inner_).action_values(ahead.empty() ? state : ahead.data(), nullptr, 0, values);
   }
 
   void model_changed() override {

@@ -41,6 +41,11 @@ struct FirstLast {
 };
 FirstLast first_last_10(const std::vector<TrialResult>& trials);
 
+// CPU seconds per trial (the sum of its episodes' cpu_time_s), mean and 95%
+// CI over the trials that neither failed nor were interrupted; trials saved
+// before the column existed (all 0) are left out.
+MeanCI cpu_time_per_trial(const std::vector<TrialResult>& trials);
+
 // JSON text helpers shared by the writers.
 std::string json_string(const std::string& s);
 std::string json_number(double v);  // null when not finite
