@@ -88,6 +88,10 @@ struct TrialContext {
     for (size_t i = 0; i < seeds.size(); ++i) {
       const std::string bad = tx::non_finite_part(seeds[i], agent.spec);
       if (!bad.empty()) throw env_fault("returned a non-finite seed experience " + std::to_string(i) + ": " + bad);
+      // An env gives its seeds the history its dynamics need (e.g. a delayed
+      // env's last actions); an agent that keeps fewer (agent.history)
+      // learns from the most recent of them, as from its own experience.
+      if (seeds[i].history.size() > config.history) seeds[i].history.resize(config.history);
     }
     return seeds;
   }

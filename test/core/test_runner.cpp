@@ -120,6 +120,29 @@ TEST(Runner, RtmbaActLoopDoesNotWaitForSlowModelUpdates) {
   EXPECT_LT(e.model_updates * 3, e.steps) << "updates batched: " << e.model_updates << " for " << e.steps;
 }
 
+// Delayed Gridworld's seeds carry the 2 actions still in flight as their
+// history; an agent keeping fewer learns from the most recent ones instead
+// of its model refusing the seeds (Fig. 5.15's k = 0 run).
+TEST(Runner, SeedHistoriesAreCutToTheAgentsHistory) {
+  for (const char* k : {"0", "1"}) {
+    const Config cfg = parse_config(
+        std::string("env: {name: delayed_gridworld, params: {delay: 2, seeds: book}}\n"
+                    "agent:\n"
+                    "  history: ") + k + "\n"
+                    "  model: {name: tabular_model, params: {known_count: 1}}\n"
+                    "  planner: value_iteration\n"
+                    "  explorer: greedy\n"
+                    "architecture: {type: sequential, deterministic: true}\n"
+                    "experiment: {episodes: 2, max_steps: 50, seed: 3}\n",
+        "exp.yaml");
+    Runtime rt;
+    if (!rt.find("delayed_gridworld")) GTEST_SKIP() << "delayed_gridworld not built";
+    const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+    EXPECT_FALSE(r.failed) << "history " << k << ": " << r.error;
+    EXPECT_EQ(r.episodes.size(), 2u);
+  }
+}
+
 TEST(Runner, StopFlagEndsTheTrialEarly) {
   const Config cfg = parse_config(config_text("{type: sequential}", "greedy", 50), "exp.yaml");
   Runtime rt;
