@@ -311,12 +311,17 @@ class TexploreModel final : public tx::Model {
   }
   bool sample_known(const uint32_t* member, const double* state, const uint32_t* history, uint32_t history_length,
                     uint32_t action, tx::Rng& rng, double* next_state, double& reward, bool& terminal) const {
-    thread_local std::vector<double> in, next_buf;
-    in.resize(width_ + n_);
-    next_buf.resize(n_);
-    fill_base(state, history, history_length, action, in.data());
+    // Rows on the stack for the usual few inputs: this runs at every
+    // simulated step, and a thread_local in a loaded plugin costs a TLS
+    // lookup per use.
+    constexpr size_t kInline = 32;
+    double in_inline[kInline], next_inline[kInline];
+    std::vector<double> in_heap, next_heap;
+    double* const in = scratch(in_inline, kInline, in_heap, width_ + n_);
+    double* const next_buf = scratch(next_inline, kInline, next_heap, n_);
+    fill_base(state, history, history_length, action, in);
     auto draw = [&](const tx::LearnerRef& L, double& v) {
-      return member ? draw_member(L, *member, in.data(), rng, v) : L.sample(in.data(), rng, v);
+      return member ? draw_member(L, *member, in, rng, v) : L.sample(in, rng, v);
     };
     for (uint32_t i = 0; i < n_; ++i) {
       double v = 0;
@@ -330,8 +335,8 @@ class TexploreModel final : public tx::Model {
     double r = 0;
     if (reward_of_transition_) {
       thread_local std::vector<double> reward_in;
-      reward_in.assign(in.begin(), in.begin() + width_);
-      reward_in.insert(reward_in.end(), next_buf.begin(), next_buf.end());
+      reward_in.assign(in, in + width_);
+      reward_in.insert(reward_in.end(), next_buf, next_buf + n_);
       if (!(member ? draw_member(reward_learner(), *member, reward_in.data(), rng, r)
                    : reward_learner().sample(reward_in.data(), rng, r)))
         return false;
@@ -342,8 +347,8 @@ class TexploreModel final : public tx::Model {
     if (threshold_terminal_) {
       thread_local std::vector<tx_outcome> d;
       const tx::LearnerRef T = terminal_learner();
-      if (member) T.predict_member(*member % T.members(), in.data(), d);
-      else T.predict(in.data(), d);
+      if (member) T.predict_member(*member % T.members(), in, d);
+      else T.predict(in, d);
       if (d.empty()) return false;
       term = terminal_probability(d) >= 0.5;
     } else {
@@ -353,10 +358,16 @@ class TexploreModel final : public tx::Model {
       term = t >= 1.0 ? true : (t <= 0.0 ? false : rng.bernoulli(t));
     }
     // Written only when every learner answered (abi.h: nothing else on unknown).
-    std::copy_n(next_buf.data(), n_, next_state);
+    std::copy_n(next_buf, n_, next_state);
     reward = r;
     terminal = term;
     return true;
+  }
+
+  static double* scratch(double* inline_buffer, size_t inline_size, std::vector<double>& heap, size_t size) {
+    if (size <= inline_size) return inline_buffer;
+    heap.resize(size);
+    return heap.data();
   }
 
   // One draw (one uniform number) from member `member` mod m of L.

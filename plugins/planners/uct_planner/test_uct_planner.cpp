@@ -108,6 +108,14 @@ class UctTest : public ::testing::Test {
     return out;
   }
 
+  // The exact model of the deterministic Two Room, every transition known.
+  tx::Object known_two_rooms(tx::EnvSpec& spec) {
+    const auto data = two_rooms_transitions(spec);
+    tx::Object m = model(spec);
+    tx::ModelRef(m).update(data);
+    return m;
+  }
+
   texplore::Runtime rt_;
   std::vector<std::unique_ptr<tx::EnvSpecMirror>> mirrors_;
 };
@@ -421,9 +429,7 @@ TEST_F(UctTest, ConcurrentPlanIsSafeAndSensible) {
   REQUIRE_PLUGIN("two_rooms");
   REQUIRE_PLUGIN("tabular_model");
   tx::EnvSpec spec;
-  const auto data = two_rooms_transitions(spec);
-  tx::Object m = model(spec);
-  tx::ModelRef(m).update(data);
+  tx::Object m = known_two_rooms(spec);
   tx::Object p = planner(spec, "{max_depth: 40, nbins: 0}");
   const double s[2] = {2, 6};
   std::atomic<bool> stop{false};
@@ -517,6 +523,90 @@ TEST_F(UctTest, CachedStatsPlanExactlyAsAskingEveryStep) {
   }
 }
 
+// One thread computes the per-step algorithm whatever share_every is: its
+// copies of the records are exactly what the shared table would hold, so
+// writing them back after every rollout or after 1000 gives the same values,
+// also across a UCT-RESET and with k-action histories in the table.
+TEST_F(UctTest, OneThreadPlansTheSameForAnyShareEvery) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("tabular_model");
+  tx::EnvSpec spec;
+  const auto data = two_rooms_transitions(spec);
+  tx::Object m = model(spec, 1);
+  std::vector<tx::Experience> with_history;  // every transition after every action
+  for (uint32_t before : {NORTH, SOUTH, EAST, WEST})
+    for (tx::Experience x : data) {
+      x.history = {before};
+      with_history.push_back(x);
+    }
+  tx::ModelRef(m).update(with_history);
+  const double s[2] = {2, 6}, t[2] = {4, 9};
+  const uint32_t h[1] = {EAST};
+  std::vector<std::vector<double>> seen;
+  for (const char* every : {"1", "7", "1000"}) {
+    tx::Object p = planner(spec, std::string("{max_depth: 40, nbins: 0, first_visit_only: true, share_every: ") +
+                                     every + "}", 1);
+    tx::PlannerRef P(p);
+    tx::Rng rng(21);
+    P.plan(m.c(), nullptr, s, h, 1, 350, 0, rng);
+    P.model_changed();
+    P.plan(m.c(), nullptr, t, nullptr, 0, 250, 0, rng);
+    std::vector<double> q(8);
+    P.action_values(s, h, 1, q.data());
+    P.action_values(t, nullptr, 0, q.data() + 4);
+    seen.push_back(q);
+  }
+  EXPECT_EQ(seen[0], seen[1]);
+  EXPECT_EQ(seen[0], seen[2]);
+  EXPECT_NE(seen[0], std::vector<double>(8, 0.0));
+}
+
+// A copy taken while two threads plan on the original is a consistent table
+// (TSan checks the reads) and plans on by itself.
+TEST_F(UctTest, CopyWhileThreadsPlanIsConsistent) {
+  REQUIRE_PLUGIN("two_rooms");
+  REQUIRE_PLUGIN("tabular_model");
+  tx::EnvSpec spec;
+  tx::Object m = known_two_rooms(spec);
+  tx::Object p = planner(spec, "{max_depth: 40, nbins: 0, share_every: 3}");
+  const double s[2] = {2, 6};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&, t] {
+      tx::Rng rng(40 + t);
+      tx::PlannerRef(p).plan(m.c(), nullptr, s, nullptr, 0, 1500, 0, rng);
+    });
+  tx::Object copy(p);  // deep copy through the ABI
+  for (auto& th : threads) th.join();
+  tx::Rng rng(9);
+  tx::PlannerRef(copy).plan(m.c(), nullptr, s, nullptr, 0, 1500, 0, rng);
+  double q[4];
+  tx::PlannerRef(copy).action_values(s, nullptr, 0, q);
+  EXPECT_EQ(static_cast<uint32_t>(std::max_element(q, q + 4) - q), WEST);
+  for (double v : q) EXPECT_TRUE(std::isfinite(v) && v <= 0.0) << v;
+}
+
+// A history naming an action the env does not have is refused, not packed
+// into another state-history's key.
+TEST_F(UctTest, RefusesOutOfRangeHistoryActions) {
+  REQUIRE_PLUGIN("tabular_model");
+  const auto spec = one_state_spec(2);
+  tx::Object m = model(spec, 1);
+  tx::Object p = planner(spec, "{}", 1);
+  const double s[1] = {0};
+  const uint32_t bad[1] = {2};
+  tx::Rng rng(1);
+  double q[2];
+  try {
+    tx::PlannerRef(p).action_values(s, bad, 1, q);
+    FAIL() << "accepted history action 2 of 2 actions";
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("history action 2 at position 0 is out of range"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(tx::PlannerRef(p).plan(m.c(), nullptr, s, bad, 1, 5, 0, rng), tx::Error);
+}
+
 TEST_F(UctTest, RejectsBadParameters) {
   tx::EnvSpec spec = one_state_spec(2);
   spec.features = {{"x", 0, 1, false}, {"n", 0, 3, true}};
@@ -531,6 +621,7 @@ TEST_F(UctTest, RejectsBadParameters) {
   EXPECT_THROW(planner(spec, "{alpha_pseudo_count: 0}"), tx::Error);
   EXPECT_THROW(planner(spec, "{max_depth_value: one}"), tx::Error);
   EXPECT_THROW(planner(spec, "{max_depth: 0}"), tx::Error);
+  EXPECT_THROW(planner(spec, "{share_every: 0}"), tx::Error);
   EXPECT_THROW(planner(spec, "{unknown: 1}"), tx::Error);
 }
 

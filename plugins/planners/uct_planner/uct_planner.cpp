@@ -1,14 +1,27 @@
 // UCT(λ) with k-action histories (book Alg. 3.2, 3.3, in full Alg. A.2):
 // rollouts through the model's real-valued states, one value table over
 // discretised state-histories shared by every depth, λ-returns, UCB1 action
-// choice, and UCT-RESET when the model changes. plan() may run on many
-// threads at once on one planner: the table is a sharded hash map, each shard
-// behind its own mutex, held only to read or write one entry. UCT-RESET is
-// lazy: model_changed() only advances an epoch, and an entry's counts are
-// lowered the next time its counts are read, so a model swap costs O(1)
-// instead of a walk over the whole table under its locks (the walk delayed
-// the act thread's value lookups on large tables). Lowering to a cap is
-// idempotent, so applying several missed resets at once equals applying each.
+// choice, and UCT-RESET when the model changes.
+//
+// plan() may run on many threads at once on one planner (value_table.hpp:
+// insert-only, lock-free lookups, a spin lock per record inline with its
+// values). A thread works on its own copies of the records it meets: it
+// copies a record (under the record's lock) the first time it meets it,
+// chooses actions from and applies Alg. A.2's backups to the copies, and
+// every share_every rollouts (and at the end of plan()) writes each changed
+// record back, once, under its lock. A record nobody else wrote (and no
+// UCT-RESET lowered) since the copy takes the copy, which is what the
+// per-step algorithm would have left there, so one thread computes exactly
+// the per-step algorithm; a record another thread wrote meanwhile gets this
+// thread's updates replayed on it (count + 1, Q moved towards the step's
+// return), so Q stays an average of returns (adding the copy's changes
+// instead would double-count two threads' moves towards the same return).
+// Threads so trade a record's cache line once per share, not twice per step.
+// UCT-RESET is lazy: model_changed() only advances an epoch, and a record's
+// counts are lowered the next time a thread or the act path reads them, so a
+// model swap costs O(1); a thread's copies made before it are shared and made
+// again. Lowering to a cap is idempotent, so applying several missed resets
+// at once equals applying each.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -17,36 +30,12 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "texplore/sdk.hpp"
+#include "value_table.hpp"
 
 namespace {
-
-// DISCRETIZE(s) followed by the history (its length first, so that a short
-// history at the start of life is its own state-history).
-using Key = std::vector<int32_t>;
-
-struct KeyHash {
-  size_t operator()(const Key& k) const noexcept {
-    uint64_t h = 0x9E3779B97F4A7C15ull ^ k.size();
-    for (int32_t v : k) {
-      uint64_t x = h + static_cast<uint32_t>(v);
-      h = tx::splitmix64(x);
-    }
-    return static_cast<size_t>(h);
-  }
-};
-
-// Q(s,h,.), c(s,h,.) and c(s,h) of Alg. A.2 for one state-history.
-struct Entry {
-  std::vector<double> q, count;  // count starts at 1 (Alg. A.2 line 3)
-  double visits = 0;             // c(s, h), starts at 0 (line 4)
-  uint64_t reset_epoch = 0;      // the last UCT-RESET applied to the counts
-};
-
-constexpr size_t kShards = 256;
 
 // The model's statistics of one exact (s, h, a) during one plan() call. The
 // model passed to plan() does not change during the call and stats() is
@@ -67,11 +56,6 @@ struct StatsKeyHash {
 };
 // Bounds the cache on a continuous domain, where exact states rarely repeat.
 constexpr size_t kMaxCachedStats = size_t{1} << 16;
-
-struct Shard {
-  mutable std::mutex mutex;
-  std::unordered_map<Key, Entry, KeyHash> map;
-};
 
 class UctPlanner final : public tx::Planner {
  public:
@@ -118,7 +102,9 @@ class UctPlanner final : public tx::Planner {
         "offers is probed once per plan() call; the stats of an exact (s, h, a) are asked for once "
         "per plan() call and reused for its other rollouts (stats_cache), since the model does "
         "not change during a call and stats() is [const] and draws nothing; (7) the table grows without bound (one entry per visited "
-        "state-history).";
+        "state-history); (8) several threads may plan at once: each works on its own copies of "
+        "the records it meets and writes them back every share_every rollouts (one thread gives "
+        "the same values as the per-step algorithm).";
     i.features = {TX_FEATURE_PLANNER_PLANNING_REWARD};
     i.params = {
         tx::param::uint32("max_depth", "200",
@@ -159,6 +145,15 @@ class UctPlanner final : public tx::Planner {
                             "Integer features with at most that many values keep one cell per "
                             "value; 0 = one cell per integer value (integer features only).")
             .at_least(0),
+        tx::param::uint32("share_every", "10",
+                           "Rollouts after which a planning thread writes its updates to the "
+                           "value table the other threads and the act path read (and always at the "
+                           "end of plan()). A thread works on its own copies of the records it "
+                           "meets in between, so threads do not trade the records' cache lines at "
+                           "every step. One thread computes the same values for any setting; "
+                           "with several, each sees the others' rollouts up to this many late. "
+                           "1 = after every rollout. Count.")
+            .range(1, 1000000),
         tx::param::boolean("stats_cache", "true",
                            "Ask the model for the stats of an exact (s, h, a) once per plan() call "
                            "and reuse them (at most 65536 kept; results are identical, the cost of a "
@@ -173,11 +168,12 @@ class UctPlanner final : public tx::Planner {
         n_(env_.num_features()),
         A_(env_.num_actions()),
         k_(ctx.history_length()),
-        shards_(std::make_unique<std::array<Shard, kShards>>()) {
+        layout_{A_} {
     const tx::Params& p = ctx.params();
     host_ = ctx.host();
     max_depth_ = p.get<uint32_t>("max_depth");
     stats_cache_ = p.get_bool("stats_cache");
+    share_every_ = p.get<uint32_t>("share_every");
     lambda_ = p.get_real("lambda");
     gamma_ = p.get_real("gamma");
     if (gamma_ < 0) {
@@ -198,6 +194,8 @@ class UctPlanner final : public tx::Planner {
     } catch (const tx::InvalidArgument& e) {
       p.fail("nbins", e.what());
     }
+    packer_ = uct::KeyPacker(disc_, A_, k_);
+    table_ = uct::ValueTable(packer_.words(), layout_);
     const double range = env_.reward_max - env_.reward_min;
     const double horizon = gamma_ < 1.0 ? 1.0 / (1.0 - gamma_) : static_cast<double>(max_depth_);
     ucb_c_ = 2.0 * std::max(0.0, range) * horizon;  // Alg. 3.2 line 29
@@ -219,67 +217,219 @@ class UctPlanner final : public tx::Planner {
         bootstrap_max_q_(o.bootstrap_max_q_),
         first_visit_only_(o.first_visit_only_),
         stats_cache_(o.stats_cache_),
+        share_every_(o.share_every_),
         disc_(o.disc_),
-        shards_(std::make_unique<std::array<Shard, kShards>>()),
-        reset_epoch_(o.reset_epoch_.load()) {
-    for (size_t i = 0; i < kShards; ++i) {
-      std::lock_guard<std::mutex> lock((*o.shards_)[i].mutex);
-      (*shards_)[i].map = (*o.shards_)[i].map;
-    }
-  }
+        packer_(o.packer_),
+        layout_(o.layout_),
+        table_(o.table_, o.packer_.words()),
+        reset_epoch_(o.reset_epoch_.load()) {}
 
   uint64_t plan(const tx::ModelRef& model, const tx::ExplorerRef& explorer, const double* state,
                 const uint32_t* history, uint32_t history_length, const tx::Budget& budget,
                 tx::Rng& rng) override {
+    check_history_actions(history, history_length);
     // An explorer without a bonus or planning reward leaves it absent
     // (abi.h), so the model's statistics are asked for only when used.
     const tx::RewardShaping shaping(explorer);
     uint64_t done = 0;
-    Rollout ro;
-    while (budget.max_rollouts == 0 || done < budget.max_rollouts) {
-      if (budget.deadline_ns != 0 && host_.now_ns() >= budget.deadline_ns) break;
-      if (budget.stop_requested()) break;
-      search(model, shaping.active() ? &shaping : nullptr, state, history, history_length, rng, ro);
-      ++done;
+    ScratchLease lease(packer_.words(), layout_.size());
+    Scratch& ro = lease.scratch();
+    try {
+      while (budget.max_rollouts == 0 || done < budget.max_rollouts) {
+        if (budget.deadline_ns != 0 && host_.now_ns() >= budget.deadline_ns) break;
+        if (budget.stop_requested()) break;
+        search(model, shaping.active() ? &shaping : nullptr, state, history, history_length, rng, ro);
+        ++done;
+        if (++ro.since_shared >= share_every_) share(ro);
+      }
+    } catch (...) {
+      share(ro);  // the finished rollouts' updates; a failed one made none
+      throw;
     }
+    share(ro);
     return done;
   }
 
   void action_values(const double* state, const uint32_t* history, uint32_t history_length,
                      double* values) const override {
-    thread_local Key key;
-    make_key(state, history, history_length, key);
-    Shard& sh = shard_of(key);
-    std::lock_guard<std::mutex> lock(sh.mutex);
-    auto it = sh.map.find(key);
-    if (it == sh.map.end()) std::fill_n(values, A_, 0.0);
-    else std::copy_n(it->second.q.data(), A_, values);
+    check_history_actions(history, history_length);
+    KeyBuffer key(packer_.words());
+    packer_.pack(disc_, state, history, history_length, key.data());
+    const uint64_t hash = uct::hash_key(key.data(), packer_.words());
+    const uct::Shard& sh = table_.shard(uct::ValueTable::shard_of(hash));
+    const int64_t r = sh.find(key.data(), hash);
+    if (r < 0) {
+      std::fill_n(values, A_, 0.0);
+      return;
+    }
+    const uint32_t rec = static_cast<uint32_t>(r);
+    std::lock_guard<uct::SpinLock> lock(sh.head(rec)->lock);
+    std::copy_n(layout_.q(sh.values(rec)), A_, values);
   }
 
-  // UCT-RESET (Alg. A.2 lines 12-23), applied to each entry by apply_reset().
+  // UCT-RESET (Alg. A.2 lines 12-23), applied to each record by apply_reset().
   void model_changed() override { reset_epoch_.fetch_add(1, std::memory_order_acq_rel); }
 
  private:
+  // A packed key on the stack for the usual few words.
+  class KeyBuffer {
+   public:
+    explicit KeyBuffer(uint32_t words) {
+      if (words > inline_.size()) heap_.resize(words);
+    }
+    uint64_t* data() { return heap_.empty() ? inline_.data() : heap_.data(); }
+
+   private:
+    std::array<uint64_t, 8> inline_;
+    std::vector<uint64_t> heap_;
+  };
+
+  static constexpr uint32_t kNone = UINT32_MAX;
+  // A record this thread met since it last shared its updates: where it
+  // lives, what it was when copied, and its updates; its working copy and
+  // UCB scores are in Scratch::work and Scratch::scores_of.
+  struct Visited {
+    uint32_t shard, record;
+    uint32_t epoch;  // the record's UCT-RESET epoch when copied
+    double visits;   // and its c(s,h): any write raises it, a reset changes the epoch
+    uint32_t first_update = kNone, last_update = kNone;  // in Scratch::updates, in order
+    uint64_t seen_in = 0;        // first_visit_only: the rollout that last updated it
+    bool scores_stale = false;   // the copy changed after its scores were computed
+  };
   struct Step {
-    Entry* entry;
-    Shard* shard;
+    uint32_t visited;
     uint32_t action;
     double reward;
     bool first;  // first occurrence of this state-history in the rollout
   };
-  // Per-call scratch, reused across the rollouts of one plan() call.
-  struct Rollout {
+  // Lines 36-38 applied to one record: the action and the return Q moved
+  // towards (line 35), chained per record.
+  struct Update {
+    uint32_t action;
+    double target;
+    uint32_t next = kNone;
+  };
+  // A planning thread's scratch: the rollout's steps, and the records met
+  // since the thread last shared its updates, with an open-addressing index
+  // over their keys whose slots are valid when their stamp is the current one.
+  struct Scratch {
+    // Ready for a plan() call of a planner with these sizes; the statistics
+    // of the last call's model are dropped.
+    void start(uint32_t key_words, uint32_t record_size) {
+      words = key_words;
+      size = record_size;
+      key.resize(words);
+      if (slots.empty()) {
+        slots.assign(64, 0);
+        stamps.assign(64, 0);
+      }
+      stats.clear();
+      forget();
+    }
+    uint32_t words = 0, size = 0;
     std::vector<Step> steps;
-    std::vector<double> s, next, scores;
+    std::vector<double> s, next;
     std::vector<uint32_t> h;
-    std::unordered_set<const Entry*> seen;
-    Key key;
+    std::vector<uint64_t> key;
+    uint64_t rollout = 0;        // rollouts searched with this scratch
+    uint32_t since_shared = 0;   // rollouts whose updates are not shared yet
+    uint32_t epoch = 0;          // UCT-RESET epoch the copies were made in
+    std::vector<Visited> visited;
+    std::vector<uint64_t> visited_keys, visited_hashes;
+    std::vector<double> work, scores_of;
+    std::vector<Update> updates;
+    std::vector<uint32_t> slots, stamps;
+    uint32_t stamp = 1;
     StatsKey stats_key;
     std::unordered_map<StatsKey, tx::ModelStats, StatsKeyHash> stats;
     tx::ModelStats uncached;
+
+    // Drops the copies (after sharing their updates).
+    void forget() {
+      visited.clear();
+      visited_keys.clear();
+      visited_hashes.clear();
+      work.clear();
+      scores_of.clear();
+      updates.clear();
+      since_shared = 0;
+      if (++stamp == 0) {
+        std::fill(stamps.begin(), stamps.end(), 0);
+        stamp = 1;
+      }
+    }
+    int64_t find(const uint64_t* k, uint64_t hash) const {
+      const size_t mask = slots.size() - 1;
+      for (size_t i = hash & mask;; i = (i + 1) & mask) {
+        if (stamps[i] != stamp) return -1;
+        const uint32_t v = slots[i];
+        if (visited_hashes[v] == hash &&
+            std::equal(k, k + words, visited_keys.data() + size_t{v} * words))
+          return v;
+      }
+    }
+    void place(uint32_t v) {
+      const size_t mask = slots.size() - 1;
+      size_t i = visited_hashes[v] & mask;
+      while (stamps[i] == stamp) i = (i + 1) & mask;
+      slots[i] = v;
+      stamps[i] = stamp;
+    }
+    void add(const uint64_t* k, uint64_t hash) {
+      const uint32_t v = static_cast<uint32_t>(visited_hashes.size());
+      visited_hashes.push_back(hash);
+      visited_keys.insert(visited_keys.end(), k, k + words);
+      if ((size_t{v} + 1) * 2 > slots.size()) {
+        slots.assign(slots.size() * 2, 0);
+        stamps.assign(stamps.size() * 2, 0);
+        stamp = 1;
+        for (uint32_t u = 0; u < v; ++u) place(u);
+      }
+      place(v);
+    }
+    double* copy(uint32_t v) { return work.data() + size_t{v} * size; }
   };
 
-  const tx::ModelStats& cached_stats(const tx::ModelRef& model, Rollout& ro, uint32_t a) const {
+  // The calling thread's scratch, kept between plan() calls so that a call
+  // allocates nothing once the buffers have grown; a nested call on the same
+  // thread gets a scratch of its own.
+  class ScratchLease {
+   public:
+    ScratchLease(uint32_t words, uint32_t size) {
+      thread_local Scratch cached;
+      thread_local bool busy = false;
+      if (!busy) {
+        busy = true;
+        busy_ = &busy;
+        ro_ = &cached;
+      } else {
+        own_ = std::make_unique<Scratch>();
+        ro_ = own_.get();
+      }
+      ro_->start(words, size);
+    }
+    ~ScratchLease() {
+      if (busy_) *busy_ = false;
+    }
+    ScratchLease(const ScratchLease&) = delete;
+    ScratchLease& operator=(const ScratchLease&) = delete;
+    Scratch& scratch() { return *ro_; }
+
+   private:
+    Scratch* ro_ = nullptr;
+    bool* busy_ = nullptr;
+    std::unique_ptr<Scratch> own_;
+  };
+
+  void check_history_actions(const uint32_t* history, uint32_t history_length) const {
+    for (uint32_t j = 0; j < history_length; ++j)
+      if (history[j] >= A_)
+        throw tx::InvalidArgument("history action " + std::to_string(history[j]) + " at position " +
+                                  std::to_string(j) + " is out of range: the environment has " +
+                                  std::to_string(A_) + " actions");
+  }
+
+  const tx::ModelStats& cached_stats(const tx::ModelRef& model, Scratch& ro, uint32_t a) const {
     const uint32_t hl = static_cast<uint32_t>(ro.h.size());
     if (!stats_cache_) {
       ro.uncached = model.stats(ro.s.data(), ro.h.data(), hl, a);
@@ -296,66 +446,135 @@ class UctPlanner final : public tx::Planner {
     return ro.stats.emplace(k, model.stats(ro.s.data(), ro.h.data(), hl, a)).first->second;
   }
 
-  Shard& shard_of(const Key& key) const { return (*shards_)[KeyHash{}(key) % kShards]; }
-
-  // Brings one entry's counts up to date with UCT-RESET; the caller holds the
-  // entry's shard lock.
-  void apply_reset(Entry& e) const {
-    const uint64_t epoch = reset_epoch_.load(std::memory_order_acquire);
-    if (e.reset_epoch == epoch) return;
-    e.reset_epoch = epoch;
-    e.visits = std::min(e.visits, reset_count_ * static_cast<double>(A_));
-    for (double& c : e.count) c = std::min(c, reset_count_);
+  // Brings one record's counts up to date with UCT-RESET; the caller holds
+  // the record's lock.
+  void apply_reset(const uct::Shard& sh, uint32_t r) const {
+    const uint32_t epoch = static_cast<uint32_t>(reset_epoch_.load(std::memory_order_acquire));
+    uct::RecordHead* head = sh.head(r);
+    if (head->epoch == epoch) return;
+    head->epoch = epoch;
+    double* v = sh.values(r);
+    uct::Layout::visits(v) = std::min(uct::Layout::visits(v), reset_count_ * static_cast<double>(A_));
+    double* c = layout_.count(v);
+    for (uint32_t a = 0; a < A_; ++a) c[a] = std::min(c[a], reset_count_);
   }
 
-  void make_key(const double* s, const uint32_t* h, uint32_t hl, Key& key) const {
-    key.resize(n_ + 1 + hl);
-    for (uint32_t i = 0; i < n_; ++i) key[i] = static_cast<int32_t>(disc_.cell(i, s[i]));
-    key[n_] = static_cast<int32_t>(hl);
-    for (uint32_t j = 0; j < hl; ++j) key[n_ + 1 + j] = static_cast<int32_t>(h[j]);
+  // Alg. A.2 line 29 for one record, from the thread's copy.
+  void score(Scratch& ro, uint32_t v) const {
+    const double* e = ro.copy(v);
+    const double visits = uct::Layout::visits(e);
+    const double* q = layout_.q(e);
+    const double* count = layout_.count(e);
+    const double lv = visits > 1.0 ? std::log(visits) : 0.0;
+    double* scores = ro.scores_of.data() + size_t{v} * A_;
+    for (uint32_t a = 0; a < A_; ++a) scores[a] = q[a] + ucb_c_ * std::sqrt(lv / count[a]);
+    ro.visited[v].scores_stale = false;
   }
 
-  // Finds or creates the entry; entries are never erased, so the pointer
-  // stays valid (unordered_map nodes do not move on rehash).
-  Entry* entry_for(const Key& key, Shard*& shard_out) {
-    Shard& sh = shard_of(key);
-    shard_out = &sh;
-    std::lock_guard<std::mutex> lock(sh.mutex);
-    auto it = sh.map.find(key);
-    if (it == sh.map.end()) {
-      Entry e;
-      e.q.assign(A_, 0.0);
-      e.count.assign(A_, 1.0);
-      e.reset_epoch = reset_epoch_.load(std::memory_order_acquire);
-      it = sh.map.emplace(key, std::move(e)).first;
+  // The thread's copy of the record of ro.key, copied (and the record
+  // created, as Alg. A.2 lines 3-4) when the thread meets it first since it
+  // last shared its updates.
+  uint32_t visit(Scratch& ro, uint64_t hash) {
+    const int64_t found = ro.find(ro.key.data(), hash);
+    if (found >= 0) {
+      const uint32_t v = static_cast<uint32_t>(found);
+      if (ro.visited[v].scores_stale) score(ro, v);
+      return v;
     }
-    return &it->second;
+    const uint32_t v = static_cast<uint32_t>(ro.visited.size());
+    ro.add(ro.key.data(), hash);
+    const uint32_t shard = uct::ValueTable::shard_of(hash);
+    uct::Shard& sh = table_.shard(shard);
+    ro.work.resize(ro.work.size() + ro.size);
+    ro.scores_of.resize(ro.scores_of.size() + A_);
+    const uint32_t rec = sh.find_or_insert(ro.key.data(), hash, layout_,
+                                           static_cast<uint32_t>(reset_epoch_.load(std::memory_order_acquire)));
+    {
+      std::lock_guard<uct::SpinLock> lock(sh.head(rec)->lock);
+      apply_reset(sh, rec);
+      std::copy_n(sh.values(rec), ro.size, ro.copy(v));
+      ro.visited.push_back({shard, rec, sh.head(rec)->epoch, uct::Layout::visits(ro.copy(v))});
+    }
+    score(ro, v);
+    return v;
+  }
+
+  // Lines 36-38 for one visit: c(s,h) and c(s,h,a) + 1, Q(s,h,a) moved
+  // towards the return with the rate of the count before the visit.
+  void update(double* e, uint32_t action, double target) const {
+    double* q = layout_.q(e);
+    double* count = layout_.count(e);
+    const double before = count[action];
+    uct::Layout::visits(e) += 1;
+    count[action] += 1;
+    const double alpha = alpha_ > 0 ? alpha_ : alpha_m_ / (before + alpha_m_);
+    q[action] += alpha * (target - q[action]);
+  }
+
+  // Writes each updated record back and drops the copies: a record as it was
+  // copied (same UCT-RESET epoch, same c(s,h)) takes the copy, which is what
+  // the per-step updates would have left there, a UCT-RESET still to be
+  // applied when it is next read, as it would have been; any other gets the
+  // updates replayed on it in order, after its pending UCT-RESET.
+  void share(Scratch& ro) {
+    for (uint32_t v = 0; v < ro.visited.size(); ++v) {
+      const Visited& vis = ro.visited[v];
+      if (vis.first_update == kNone) continue;
+      uct::Shard& sh = table_.shard(vis.shard);
+      std::lock_guard<uct::SpinLock> lock(sh.head(vis.record)->lock);
+      double* shared = sh.values(vis.record);
+      if (sh.head(vis.record)->epoch == vis.epoch && uct::Layout::visits(shared) == vis.visits) {
+        std::copy_n(ro.copy(v), ro.size, shared);
+      } else {
+        apply_reset(sh, vis.record);
+        for (uint32_t i = vis.first_update; i != kNone; i = ro.updates[i].next)
+          update(shared, ro.updates[i].action, ro.updates[i].target);
+      }
+    }
+    ro.forget();
+  }
+
+  // max_a Q of ro.key's record, 0 if no rollout has met it.
+  double best_value(Scratch& ro, uint64_t hash) const {
+    const int64_t v = ro.find(ro.key.data(), hash);
+    if (v >= 0) {
+      const double* q = layout_.q(ro.copy(static_cast<uint32_t>(v)));
+      return *std::max_element(q, q + A_);
+    }
+    const uct::Shard& sh = table_.shard(uct::ValueTable::shard_of(hash));
+    const int64_t r = sh.find(ro.key.data(), hash);
+    if (r < 0) return 0;
+    const uint32_t rec = static_cast<uint32_t>(r);
+    std::lock_guard<uct::SpinLock> lock(sh.head(rec)->lock);
+    const double* q = layout_.q(sh.values(rec));
+    return *std::max_element(q, q + A_);
+  }
+
+  uint64_t key_of(Scratch& ro) const {
+    packer_.pack(disc_, ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), ro.key.data());
+    return uct::hash_key(ro.key.data(), ro.words);
   }
 
   // One UCT-SEARCH (Alg. A.2 lines 24-40), unrolled: walk forward choosing
   // actions and sampling the model, then apply the updates from the deepest
   // step back to the root, carrying the λ-return.
   void search(const tx::ModelRef& model, const tx::RewardShaping* shaping, const double* state,
-              const uint32_t* history, uint32_t history_length, tx::Rng& rng, Rollout& ro) {
+              const uint32_t* history, uint32_t history_length, tx::Rng& rng, Scratch& ro) {
+    // Copies made before a UCT-RESET are shared and made again after it.
+    const uint32_t epoch = static_cast<uint32_t>(reset_epoch_.load(std::memory_order_acquire));
+    if (epoch != ro.epoch) {
+      share(ro);
+      ro.epoch = epoch;
+    }
+    ++ro.rollout;
     ro.steps.clear();
     ro.s.assign(state, state + n_);
     ro.next.resize(n_);
     ro.h.assign(history, history + history_length);
-    ro.scores.resize(A_);
-    if (first_visit_only_) ro.seen.clear();
     bool at_depth_limit = true;
     for (uint32_t d = 0; d < max_depth_; ++d) {
-      make_key(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), ro.key);
-      Shard* sh = nullptr;
-      Entry* e = entry_for(ro.key, sh);
-      {
-        std::lock_guard<std::mutex> lock(sh->mutex);
-        apply_reset(*e);
-        const double lv = e->visits > 1.0 ? std::log(e->visits) : 0.0;
-        for (uint32_t a = 0; a < A_; ++a)  // Alg. A.2 line 29
-          ro.scores[a] = e->q[a] + ucb_c_ * std::sqrt(lv / e->count[a]);
-      }
-      const uint32_t a = tx::argmax_random_tie(ro.scores.data(), A_, rng);
+      const uint32_t v = visit(ro, key_of(ro));
+      const uint32_t a = tx::argmax_random_tie(ro.scores_of.data() + size_t{v} * A_, A_, rng);
       double r = 0;
       bool terminal = false;
       if (!model.sample(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), a, rng,
@@ -371,8 +590,12 @@ class UctPlanner final : public tx::Planner {
         r = shaping->reward(&st, ro.s.data(), ro.h.data(), hl, a, ro.next.data(), r, terminal, &ends);
         terminal = terminal || ends;
       }
-      const bool first = !first_visit_only_ || ro.seen.insert(e).second;
-      ro.steps.push_back({e, sh, a, r, first});
+      bool first = true;
+      if (first_visit_only_) {
+        first = ro.visited[v].seen_in != ro.rollout;
+        ro.visited[v].seen_in = ro.rollout;
+      }
+      ro.steps.push_back({v, a, r, first});
       if (k_ > 0) {  // Alg. A.2 lines 31-34
         ro.h.insert(ro.h.begin(), a);
         if (ro.h.size() > k_) ro.h.pop_back();
@@ -386,13 +609,7 @@ class UctPlanner final : public tx::Planner {
     // Value after the last step: 0 after a terminal or an unknown prediction;
     // at max_depth 0 (line 26) or, as the code does, max_a Q there.
     double ret = 0;
-    if (at_depth_limit && bootstrap_max_q_) {
-      make_key(ro.s.data(), ro.h.data(), static_cast<uint32_t>(ro.h.size()), ro.key);
-      Shard& sh = shard_of(ro.key);
-      std::lock_guard<std::mutex> lock(sh.mutex);
-      auto it = sh.map.find(ro.key);
-      if (it != sh.map.end()) ret = *std::max_element(it->second.q.begin(), it->second.q.end());
-    }
+    if (at_depth_limit && bootstrap_max_q_) ret = best_value(ro, key_of(ro));
     for (size_t i = ro.steps.size(); i-- > 0;) {
       const Step& st = ro.steps[i];
       const double sample_return = st.reward + gamma_ * ret;  // line 35
@@ -400,15 +617,17 @@ class UctPlanner final : public tx::Planner {
         ret = sample_return;
         continue;
       }
-      std::lock_guard<std::mutex> lock(st.shard->mutex);
-      Entry& e = *st.entry;
-      apply_reset(e);
-      const double before = e.count[st.action];
-      e.visits += 1;  // lines 36-37
-      e.count[st.action] += 1;
-      const double alpha = alpha_ > 0 ? alpha_ : alpha_m_ / (before + alpha_m_);
-      e.q[st.action] += alpha * (sample_return - e.q[st.action]);  // line 38
-      const double best = *std::max_element(e.q.begin(), e.q.end());
+      Visited& vis = ro.visited[st.visited];
+      const uint32_t u = static_cast<uint32_t>(ro.updates.size());
+      ro.updates.push_back({st.action, sample_return});
+      if (vis.last_update == kNone) vis.first_update = u;
+      else ro.updates[vis.last_update].next = u;
+      vis.last_update = u;
+      vis.scores_stale = true;
+      double* e = ro.copy(st.visited);
+      update(e, st.action, sample_return);  // lines 36-38
+      const double* q = layout_.q(e);
+      const double best = *std::max_element(q, q + A_);
       ret = lambda_ * sample_return + (1.0 - lambda_) * best;  // line 39
     }
   }
@@ -419,8 +638,11 @@ class UctPlanner final : public tx::Planner {
   uint32_t max_depth_ = 200;
   double lambda_ = 0.05, gamma_ = 0.99, reset_count_ = 10, alpha_ = 0, alpha_m_ = 10, ucb_c_ = 0;
   bool bootstrap_max_q_ = false, first_visit_only_ = false, stats_cache_ = true;
+  uint32_t share_every_ = 10;
   tx::Discretizer disc_;
-  std::unique_ptr<std::array<Shard, kShards>> shards_;
+  uct::KeyPacker packer_;
+  uct::Layout layout_;
+  uct::ValueTable table_;
   std::atomic<uint64_t> reset_epoch_{0};
 };
 
