@@ -156,7 +156,8 @@ TEST_F(Book, EveryEvidenceFileIsValidAndComposes) {
     for (const auto& e : fs::directory_iterator(fs::path(TEXPLORE_SOURCE_DIR) / "experiments" / folder)) {
       if (e.path().extension() != ".yaml") continue;
       ++n;
-      const CliRun r = cli("check " + e.path().string());
+      // Study files may plan on the study plugins (experiments/tools).
+      const CliRun r = cli("check " + e.path().string() + " --plugin-path " + TEXPLORE_STUDY_PLUGIN_DIR);
       EXPECT_EQ(r.status, 0) << e.path() << "\n" << r.output;
     }
   }
