@@ -28,9 +28,9 @@ texplore::Runtime& runtime() {
 
 TEST(MountainCarDynamics, StepsAsTheEnvDoes) {
   for (const char* order : {"book", "code"}) {
-    for (const char* update : {"old_velocity", "new_velocity"}) {
-      const std::string params = std::string("{stochastic: false, action_order: ") + order +
-                                 ", position_update: " + update + "}";
+    for (const char* physics : {"position_update: old_velocity", "position_update: new_velocity",
+                                "force: 0.0015, gravity: 0.002, goal_position: 0.5, max_speed: 0.06"}) {
+      const std::string params = std::string("{stochastic: false, action_order: ") + order + ", " + physics + "}";
       texplore::CreateRequest env_req;
       env_req.params_yaml = params;
       env_req.seed = 4;

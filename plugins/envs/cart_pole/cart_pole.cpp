@@ -11,11 +11,6 @@
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity = 9.8, kCartMass = 1.0, kPoleMass = 0.1;
-constexpr double kTotalMass = kCartMass + kPoleMass;
-constexpr double kHalfLength = 0.5;  // the pole is 1 m long
-constexpr double kForce = 10.0;
-constexpr double kTau = 0.02;                        // 50 Hz Euler step
 constexpr double kThetaLimit = 12 * 0.01745329;      // 12 degrees, the code's constant
 constexpr double kXLimit = 2.4;
 constexpr double kMaxCartVel = 3.0;
@@ -24,11 +19,22 @@ struct State {
   double x = 0, x_dot = 0, theta = 0, theta_dot = 0;
 };
 
+// The book's constants, as parameters.
+struct Physics {
+  double gravity, cart_mass, pole_mass, half_length, force, tau;
+  double total_mass() const { return cart_mass + pole_mass; }
+  static Physics read(const tx::Params& p) {
+    return {p.get_real("gravity"), p.get_real("cart_mass"), p.get_real("pole_mass"),
+            p.get_real("pole_half_length"), p.get_real("force"), p.get_real("tau")};
+  }
+};
+
 class CartPole : public tx::Env {
  public:
   explicit CartPole(const tx::Context& ctx)
       : stochastic_(ctx.params().get_bool("stochastic")),
         code_fail_reward_(ctx.params().get_string("fail_reward") == "code"),
+        physics_(Physics::read(ctx.params())),
         seeds_(ctx.params().get_string("seeds")),
         seed_(ctx.seed()),
         clock_(tx::read_max_steps(ctx.params())) {
@@ -64,11 +70,24 @@ class CartPole : public tx::Env {
         "all-zero start), discount 0.99. [DISAGREE] The failing step pays +1 as the book says "
         "(`fail_reward: code` pays 0 as the code does). [DISAGREE] No seeds, as the book says "
         "(`seeds: code` gives the code's 4, which go through the env's own transition with its "
-        "noise, drawn from a stream of the object's seed). action_rate_hz 50.",
+        "noise, drawn from a stream of the object's seed). action_rate_hz 50 (1 / tau). "
+        "The physical constants are parameters with the book's values as defaults (gravity, "
+        "cart_mass, pole_mass, pole_half_length, force, tau); the force noise stays 'force "
+        "U[-0.5, 0.5)' and the failure limits stay 12 degrees and 2.4 m.",
         {tx::param::boolean("stochastic", "true",
                             "Force noise 10 U[-0.5, 0.5) N added to the push and a random start "
                             "state (the code runner's default; the book mentions neither). "
                             "false = deterministic dynamics from the all-zero start."),
+         tx::param::real("gravity", "9.8", "Gravity in m/s^2 (the book's 9.8).").range(0, 1000),
+         tx::param::real("cart_mass", "1.0", "The cart's mass in kg (the book's 1.0).").range(1e-6, 1e6),
+         tx::param::real("pole_mass", "0.1", "The pole's mass in kg (the book's 0.1).").range(1e-6, 1e6),
+         tx::param::real("pole_half_length", "0.5",
+                         "Half the pole's length in m (the book's 0.5: a 1 m pole).")
+             .range(1e-6, 1e3),
+         tx::param::real("force", "10", "The push of LEFT / RIGHT in N (the book's 10).").range(0, 1e6),
+         tx::param::real("tau", "0.02",
+                         "The Euler step in s (the book's 0.02: 50 Hz); the env's action rate is 1 / tau.")
+             .range(1e-6, 10),
          tx::param::string("fail_reward", "book",
                            "Reward of the failing step: book = +1 (\"+1 each step until the "
                            "episode terminates\"); code = 0.")
@@ -97,7 +116,7 @@ class CartPole : public tx::Env {
     s.reward_min = 0;
     s.reward_max = 1;
     s.discount = 0.99;  // not stated in the book; the code's default
-    s.action_rate_hz = 50;
+    s.action_rate_hz = 1.0 / physics_.tau;
     return s;
   }
 
@@ -135,17 +154,19 @@ class CartPole : public tx::Env {
  private:
   // One Euler step of docs/domains/cart_pole.md.
   tx::StepResult apply(State& s, uint32_t action, tx::Rng& rng) const {
-    double f = action == 1 ? kForce : -kForce;
-    if (stochastic_) f += kForce * rng.uniform(-0.5, 0.5);
+    const Physics& ph = physics_;
+    const double total_mass = ph.total_mass();
+    double f = action == 1 ? ph.force : -ph.force;
+    if (stochastic_) f += ph.force * rng.uniform(-0.5, 0.5);
     const double sin_t = std::sin(s.theta), cos_t = std::cos(s.theta);
-    const double tmp = (f + kPoleMass * kHalfLength * s.theta_dot * s.theta_dot * sin_t) / kTotalMass;
-    const double theta_acc = (kGravity * sin_t - cos_t * tmp) /
-                             (kHalfLength * (4.0 / 3.0 - kPoleMass * cos_t * cos_t / kTotalMass));
-    const double x_acc = tmp - kPoleMass * kHalfLength * theta_acc * cos_t / kTotalMass;
-    s.x += kTau * s.x_dot;
-    s.x_dot += kTau * x_acc;
-    s.theta += kTau * s.theta_dot;
-    s.theta_dot += kTau * theta_acc;
+    const double tmp = (f + ph.pole_mass * ph.half_length * s.theta_dot * s.theta_dot * sin_t) / total_mass;
+    const double theta_acc = (ph.gravity * sin_t - cos_t * tmp) /
+                             (ph.half_length * (4.0 / 3.0 - ph.pole_mass * cos_t * cos_t / total_mass));
+    const double x_acc = tmp - ph.pole_mass * ph.half_length * theta_acc * cos_t / total_mass;
+    s.x += ph.tau * s.x_dot;
+    s.x_dot += ph.tau * x_acc;
+    s.theta += ph.tau * s.theta_dot;
+    s.theta_dot += ph.tau * theta_acc;
     while (s.theta >= kPi) s.theta -= 2 * kPi;
     while (s.theta < -kPi) s.theta += 2 * kPi;
     s.x_dot = std::clamp(s.x_dot, -kMaxCartVel, kMaxCartVel);
@@ -171,6 +192,7 @@ class CartPole : public tx::Env {
   }
 
   bool stochastic_, code_fail_reward_;
+  Physics physics_;
   std::string seeds_;
   uint64_t seed_;
   tx::EpisodeClock clock_;

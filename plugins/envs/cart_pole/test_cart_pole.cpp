@@ -23,8 +23,11 @@ std::string start_yaml(const V4& s, const std::string& extra = "") {
 }
 
 // The step of docs/domains/cart_pole.md, written out independently of the plugin.
-V4 expected(const V4& s, double force) {
-  const double g = 9.8, mp = 0.1, M = 1.1, l = 0.5, tau = 0.02, pi = std::acos(-1.0);
+struct Constants {
+  double g = 9.8, mc = 1.0, mp = 0.1, l = 0.5, tau = 0.02;
+};
+V4 expected(const V4& s, double force, const Constants& k = {}) {
+  const double g = k.g, mp = k.mp, M = k.mc + k.mp, l = k.l, tau = k.tau, pi = std::acos(-1.0);
   double x = s[0], xd = s[1], th = s[2], thd = s[3];
   const double tmp = (force + mp * l * thd * thd * std::sin(th)) / M;
   const double thacc =
@@ -202,6 +205,29 @@ TEST(CartPole, Seeds) {
     const V4 e = expected(states[i], actions[i] == 0 ? -10.0 : 10.0);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(seeds[i].next_state[k], e[k], 1e-12);
   }
+}
+
+// The physical constants are parameters: one step of a heavier, longer
+// pole with a weaker push and a finer time step follows the same equations
+// with those constants, and the action rate follows tau.
+TEST(CartPole, PhysicsAreParameters) {
+  const V4 s0 = {0.1, -0.2, 0.05, 0.3};
+  Constants k;
+  k.g = 9.81;
+  k.mc = 2.0;
+  k.mp = 0.3;
+  k.l = 1.0;
+  k.tau = 0.01;
+  Env env("cart_pole", start_yaml(s0, "gravity: 9.81, cart_mass: 2, pole_mass: 0.3, pole_half_length: 1, "
+                                      "force: 5, tau: 0.01"));
+  EXPECT_DOUBLE_EQ(env.spec.action_rate_hz, 100.0);
+  EXPECT_EQ(Env("cart_pole").spec.action_rate_hz, 50.0);
+  env.reset(1);
+  env.step(1);
+  const V4 e = expected(s0, 5.0, k);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(env.obs[i], e[i], 1e-12) << "feature " << i;
+  txenv_test::expect_refused("cart_pole", "{pole_mass: 0}", "pole_mass");
+  txenv_test::expect_refused("cart_pole", "{tau: -0.01}", "tau");
 }
 
 TEST(CartPole, BadParametersAreRefused) {

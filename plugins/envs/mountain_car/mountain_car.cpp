@@ -7,12 +7,10 @@
 
 #include "../common/goal_step.hpp"
 #include "../common/seed_experience.hpp"
+#include "mountain_car_physics.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
-
-constexpr double kMinPos = -1.2, kMaxPos = 0.6;
-constexpr double kMaxVel = 0.07;
 
 struct Car {
   double p = -0.5, v = 0;
@@ -22,7 +20,7 @@ class MountainCar : public tx::Env {
  public:
   explicit MountainCar(const tx::Context& ctx)
       : stochastic_(ctx.params().get_bool("stochastic")),
-        new_velocity_(ctx.params().get_string("position_update") == "new_velocity"),
+        physics_(mountain_car::Physics::read(ctx.params())),
         code_order_(ctx.params().get_string("action_order") == "code"),
         seeds_(ctx.params().get_string("seeds")),
         seed_(ctx.seed()),
@@ -31,9 +29,13 @@ class MountainCar : public tx::Env {
     const std::vector<double> start =
         tx::read_real_start(p, 2, "expected [POSITION, VELOCITY] or [] for the random start");
     if (!start.empty()) {
-      if (start[0] < kMinPos || start[0] >= kMaxPos)
-        p.fail("start", "POSITION must lie in [-1.2, 0.6) (0.6 is the terminal goal)");
-      if (start[1] < -kMaxVel || start[1] > kMaxVel) p.fail("start", "VELOCITY must lie in [-0.07, 0.07]");
+      if (start[0] < physics_.min_position || start[0] >= physics_.goal_position)
+        p.fail("start", "POSITION must lie in [min_position, goal_position) = [" +
+                            std::to_string(physics_.min_position) + ", " + std::to_string(physics_.goal_position) +
+                            ") (the goal is terminal)");
+      if (std::fabs(start[1]) > physics_.max_speed)
+        p.fail("start", "VELOCITY must lie in [-max_speed, max_speed] = [-" + std::to_string(physics_.max_speed) +
+                            ", " + std::to_string(physics_.max_speed) + "]");
       fixed_start_ = true;
       start_.p = start[0];
       start_.v = start[1];
@@ -43,7 +45,7 @@ class MountainCar : public tx::Env {
   }
 
   static tx::Info info() {
-    return {
+    tx::Info i{
         "mountain_car", "1.0.0",
         "Mountain Car (book Sections 5.2.2/5.4.2, Table 5.3/B.3; "
         "docs/domains/mountain_car.md): POSITION in "
@@ -62,15 +64,14 @@ class MountainCar : public tx::Env {
         "adds the code's three random-state seeds, one per action. Seeds go through the "
         "env's own transition (with its noise, drawn from a stream of the object's seed), as "
         "in the code. action_rate_hz 10 (the code's default rate; the book's Section 5.4.2 "
-        "also ran 25 and 100 Hz).",
+        "also ran 25 and 100 Hz). The constants are parameters (force, gravity, "
+        "min_position, goal_position, max_speed) with the book's values as defaults; with "
+        "others, the random start is p ~ U[min_position, min(0.59, goal_position - 0.01)), "
+        "the bounds of POSITION and VELOCITY follow, and the goal seed stays at (0.58, 0.03).",
         {tx::param::boolean("stochastic", "true",
                             "Add uniform noise U[-0.5, 0.5) to the push f each step (the code "
                             "runner's default; the book does not mention noise). false = the "
                             "deterministic domain."),
-         tx::param::string("position_update", "old_velocity",
-                           "old_velocity: p' = p + v (2015 code, the default); new_velocity: "
-                           "p' = p + v' (code HEAD, Sutton and Barto).")
-             .one_of("old_velocity|new_velocity"),
          tx::param::string("action_order", "book",
                            "book: 0 = LEFT, 1 = RIGHT, 2 = NONE (Table B.3); code: 0 = LEFT, "
                            "1 = NONE, 2 = RIGHT.")
@@ -88,11 +89,15 @@ class MountainCar : public tx::Env {
                                  "VELOCITY in [-0.07, 0.07]) instead of the random start; "
                                  "default [] = random. [0, 0] is the code HEAD's deterministic "
                                  "start.")}};
+    const std::vector<tx::ParamDef> physics = mountain_car::Physics::params();
+    i.params.insert(i.params.begin() + 1, physics.begin(), physics.end());
+    return i;
   }
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s = tx::episodic_spec(clock_);
-    s.features = {{"POSITION", kMinPos, kMaxPos, false}, {"VELOCITY", -kMaxVel, kMaxVel, false}};
+    s.features = {{"POSITION", physics_.min_position, physics_.goal_position, false},
+                  {"VELOCITY", -physics_.max_speed, physics_.max_speed, false}};
     s.actions = code_order_ ? std::vector<std::string>{"LEFT", "NONE", "RIGHT"}
                             : std::vector<std::string>{"LEFT", "RIGHT", "NONE"};
     s.reward_min = -1;
@@ -108,8 +113,8 @@ class MountainCar : public tx::Env {
       car_ = start_;
     } else {
       // 2015 code: always random, whatever the noise setting (docs/domains/mountain_car.md).
-      car_.p = rng_.uniform(kMinPos, 0.59);
-      car_.v = rng_.uniform(-kMaxVel, kMaxVel);
+      car_.p = rng_.uniform(physics_.min_position, std::min(0.59, physics_.goal_position - 0.01));
+      car_.v = rng_.uniform(-physics_.max_speed, physics_.max_speed);
     }
     clock_.start();
     write(observation);
@@ -131,8 +136,8 @@ class MountainCar : public tx::Env {
     if (seeds_ == "code") {
       for (int f : {-1, 0, 1}) {
         Car c;
-        c.p = rng.uniform(kMinPos, kMaxPos);
-        c.v = rng.uniform(-kMaxVel, kMaxVel);
+        c.p = rng.uniform(physics_.min_position, physics_.goal_position);
+        c.v = rng.uniform(-physics_.max_speed, physics_.max_speed);
         out.push_back(make_seed(c, index_of(f), rng));
       }
     }
@@ -154,12 +159,7 @@ class MountainCar : public tx::Env {
   // One step of docs/domains/mountain_car.md, in the code's order of operations.
   tx::StepResult apply(Car& c, double f, tx::Rng& rng) const {
     if (stochastic_) f += rng.uniform(-0.5, 0.5);
-    double v = std::clamp(c.v + 0.001 * f - 0.0025 * std::cos(3 * c.p), -kMaxVel, kMaxVel);
-    double p = c.p + (new_velocity_ ? v : c.v);
-    if (p < kMinPos && v < 0) v = 0;  // inelastic left wall
-    c.p = std::clamp(p, kMinPos, kMaxPos);
-    c.v = v;
-    return txenv::goal_step(c.p >= kMaxPos, 0, -1);
+    return txenv::goal_step(physics_.step(c.p, c.v, f), 0, -1);
   }
 
   tx::Experience make_seed(Car c, uint32_t action, tx::Rng& rng) const {
@@ -173,7 +173,9 @@ class MountainCar : public tx::Env {
     o[1] = car_.v;
   }
 
-  bool stochastic_, new_velocity_, code_order_;
+  bool stochastic_;
+  mountain_car::Physics physics_;
+  bool code_order_;
   std::string seeds_;
   uint64_t seed_;
   tx::EpisodeClock clock_;

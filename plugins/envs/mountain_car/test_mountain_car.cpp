@@ -228,6 +228,33 @@ TEST(MountainCar, Seeds) {
   EXPECT_TRUE(Env("mountain_car", "{seeds: none}").seeds().empty());
 }
 
+// The constants are parameters: a stronger engine climbs straight up the
+// hill, which the book's cannot, and the bounds follow the parameters.
+TEST(MountainCar, PhysicsAreParameters) {
+  auto steps_driving_right = [](const std::string& extra) {
+    Env env("mountain_car", start_yaml(-0.5, 0.0, extra));
+    env.reset(1);
+    for (int t = 1; t <= 300; ++t)
+      if (env.step(1).terminated) return t;  // RIGHT in the book's order
+    return 0;
+  };
+  EXPECT_EQ(steps_driving_right(""), 0) << "the book's car cannot drive straight up";
+  EXPECT_GT(steps_driving_right("force: 0.004"), 0);
+  Env variant("mountain_car", start_yaml(-0.5, 0.0, "force: 0.002, gravity: 0.003, min_position: -1.5, "
+                                                    "goal_position: 0.5, max_speed: 0.05"));
+  EXPECT_EQ(variant.spec.features[0].min, -1.5);
+  EXPECT_EQ(variant.spec.features[0].max, 0.5);
+  EXPECT_EQ(variant.spec.features[1].max, 0.05);
+  variant.reset(1);
+  variant.step(1);
+  const double v2 = 0.0 + 0.002 - 0.003 * std::cos(-1.5);
+  EXPECT_NEAR(variant.obs[1], v2, 1e-15);
+  EXPECT_NEAR(variant.obs[0], -0.5, 1e-15);  // old velocity: p' = p + v
+  txenv_test::expect_refused("mountain_car", "{goal_position: -1.3}", "goal_position");
+  txenv_test::expect_refused("mountain_car", "{max_speed: 0}", "max_speed");
+  txenv_test::expect_refused("mountain_car", "{max_speed: 0.05, start: [0, 0.06]}", "start");
+}
+
 TEST(MountainCar, BadParametersAreRefused) {
   txenv_test::expect_refused("mountain_car", "{start: [0.6, 0]}", "start");
   txenv_test::expect_refused("mountain_car", "{start: [-1.3, 0]}", "start");
