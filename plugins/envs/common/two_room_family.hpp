@@ -65,6 +65,89 @@ inline std::vector<std::string> action_names() { return {"NORTH", "SOUTH", "EAST
 
 enum class Goal { G, G2 };
 
+// The cells of the world: the book's Two Room (thin walls, as above), or a
+// grid drawn in YAML (`layout`: one string per row, north row first; '.'
+// floor, '#' wall cell, 'G' the goal, 'g' Multi-Goal's second goal, 'S' a
+// start cell; the start is uniform over the 'S' cells, or over every floor
+// cell when there are none).
+struct Layout {
+  bool book = true;
+  int rows = kRows, cols = kCols;
+  int goal_row = kGoalRow, goal_col = kGoalCol;
+  int goal2_row = kGoal2Row, goal2_col = kGoal2Col;
+  std::vector<uint8_t> wall;              // drawn layouts: row-major, ROW 0 = south
+  std::vector<std::pair<int, int>> starts;  // drawn layouts: the start cells
+
+  bool walkable(int r, int c) const {
+    if (book) return two_room::walkable(r, c);
+    return r >= 0 && r < rows && c >= 0 && c < cols && !wall[static_cast<size_t>(r * cols + c)];
+  }
+  grid::Walls walls() const {
+    if (book) return make_walls();
+    grid::Walls w(rows, cols);
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c)
+        if (wall[static_cast<size_t>(r * cols + c)]) w.block_cell(r, c);
+    return w;
+  }
+};
+
+inline tx::ParamDef layout_param() {
+  return tx::param::string_list(
+      "layout", "[]",
+      "The grid drawn as one string per row, north row first: '.' floor, '#' wall cell, 'G' the "
+      "goal, 'g' the second goal (multi_goal only), 'S' a start cell (the start is uniform over "
+      "them, or over every floor cell when there are none). Reported bounds: ROW [0, rows - 1], "
+      "COL [0, cols - 1]. Seeds on a drawn grid: only the goal seeds (from the first floor "
+      "neighbour of the goal, N, S, E, W, moving into it); the doorway seed needs the book's "
+      "grid. [] = the book's grid.");
+}
+
+// Reads `layout`; `multi_goal` members need a 'g' cell, the others refuse one.
+inline Layout read_layout(const tx::Params& p, bool multi_goal) {
+  Layout l;
+  const std::vector<std::string> rows = p.get_string_list("layout");
+  if (rows.empty()) return l;
+  l.book = false;
+  l.rows = static_cast<int>(rows.size());
+  l.cols = static_cast<int>(rows[0].size());
+  if (l.cols == 0) p.fail("layout", "row 0 is empty");
+  l.wall.assign(static_cast<size_t>(l.rows * l.cols), 0);
+  int goals = 0, goals2 = 0;
+  for (int i = 0; i < l.rows; ++i) {
+    const std::string& line = rows[static_cast<size_t>(i)];
+    if (static_cast<int>(line.size()) != l.cols)
+      p.fail("layout", "row " + std::to_string(i) + " has " + std::to_string(line.size()) +
+                           " cells, row 0 has " + std::to_string(l.cols) + " (every row needs as many)");
+    const int r = l.rows - 1 - i;  // the first string is the north row
+    for (int c = 0; c < l.cols; ++c) {
+      switch (line[static_cast<size_t>(c)]) {
+        case '.': break;
+        case '#': l.wall[static_cast<size_t>(r * l.cols + c)] = 1; break;
+        case 'G': l.goal_row = r, l.goal_col = c, ++goals; break;
+        case 'g': l.goal2_row = r, l.goal2_col = c, ++goals2; break;
+        case 'S': l.starts.push_back({r, c}); break;
+        default:
+          p.fail("layout", std::string("row ") + std::to_string(i) + ", column " + std::to_string(c) +
+                               ": unknown cell '" + line[static_cast<size_t>(c)] +
+                               "' (expected '.', '#', 'G', 'g' or 'S')");
+      }
+    }
+  }
+  if (goals != 1) p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(goals));
+  if (multi_goal && goals2 != 1)
+    p.fail("layout", "multi_goal needs exactly one second goal cell 'g', found " + std::to_string(goals2));
+  if (!multi_goal && goals2 != 0) p.fail("layout", "'g' (a second goal) is for multi_goal only");
+  if (l.starts.empty())
+    for (int r = 0; r < l.rows; ++r)
+      for (int c = 0; c < l.cols; ++c)
+        if (l.walkable(r, c) && !(r == l.goal_row && c == l.goal_col) &&
+            !(goals2 && r == l.goal2_row && c == l.goal2_col))
+          l.starts.push_back({r, c});
+  if (l.starts.empty()) p.fail("layout", "has no floor cell to start on");
+  return l;
+}
+
 struct Options {
   std::string name;
   bool stochastic = true;
@@ -75,18 +158,22 @@ struct Options {
   uint32_t max_steps = 1000;
   bool fixed_start = false;
   int start_row = 0, start_col = 0;
+  Layout layout;
 };
 
 // Reads `start: [ROW, COL]` (empty = uniform over the right room), refusing
 // cells no agent can stand on and the goal cells.
 inline void read_start(const tx::Params& p, Options& o) {
+  o.layout = read_layout(p, o.multi_goal);
+  const Layout& l = o.layout;
   const auto v = tx::read_int_start(p, 2, "expected [ROW, COL] (2 integers) or [] for the random start");
   if (v.empty()) return;
-  if (!walkable(static_cast<int>(v[0]), static_cast<int>(v[1])))
-    p.fail("start", "cell (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) +
-                        ") is not a walkable cell (rows 0..4, columns 0..10, column 5 only at "
-                        "the doorway (2, 5))");
-  if ((v[0] == kGoalRow && v[1] == kGoalCol) || (o.multi_goal && v[0] == kGoal2Row && v[1] == kGoal2Col))
+  if (!l.walkable(static_cast<int>(v[0]), static_cast<int>(v[1])))
+    p.fail("start", "cell (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ") is not a walkable cell" +
+                        (l.book ? " (rows 0..4, columns 0..10, column 5 only at the doorway (2, 5))"
+                                : " of the layout"));
+  if ((v[0] == l.goal_row && v[1] == l.goal_col) ||
+      (o.multi_goal && v[0] == l.goal2_row && v[1] == l.goal2_col))
     p.fail("start", "the start cell may not be a goal cell");
   o.fixed_start = true;
   o.start_row = static_cast<int>(v[0]);
@@ -94,8 +181,9 @@ inline void read_start(const tx::Params& p, Options& o) {
 }
 
 // The options every member reads the same way (name, stochastic,
-// max_steps). The member then sets its own and calls read_start last, since
-// the start is checked against the goals that member has.
+// max_steps). The member then sets its own and calls read_start last (it
+// reads the layout too), since the start is checked against the goals that
+// member has.
 inline Options common_options(const tx::Params& p, const char* name) {
   Options o;
   o.name = name;
@@ -124,12 +212,15 @@ inline tx::ParamDef max_steps_param() {
 
 class World {
  public:
-  explicit World(Options o) : o_(std::move(o)), walls_(make_walls()), clock_(o_.max_steps) {}
+  explicit World(Options o) : o_(std::move(o)), walls_(o_.layout.walls()), clock_(o_.max_steps) {}
 
   tx::EnvSpec spec() const {
     tx::EnvSpec s = tx::episodic_spec(clock_, o_.name);
     // Reported bounds as in the code: ROW max 5, one above the reachable 4.
-    s.features = {{"ROW", 0, 5, true}, {"COL", 0, 10, true}};
+    if (o_.layout.book) s.features = {{"ROW", 0, 5, true}, {"COL", 0, 10, true}};
+    else
+      s.features = {{"ROW", 0, static_cast<double>(o_.layout.rows - 1), true},
+                    {"COL", 0, static_cast<double>(o_.layout.cols - 1), true}};
     s.actions = action_names();
     s.reward_min = -1;
     s.reward_max = 0;
@@ -148,9 +239,13 @@ class World {
     if (o_.fixed_start) {
       row_ = o_.start_row;
       col_ = o_.start_col;
-    } else {
+    } else if (o_.layout.book) {
       row_ = static_cast<int>(rng_.uniform_int(0, kRows - 1));
       col_ = static_cast<int>(rng_.uniform_int(kWallCol + 1, kCols - 1));
+    } else {
+      const auto& cell = o_.layout.starts[rng_.index(static_cast<uint32_t>(o_.layout.starts.size()))];
+      row_ = cell.first;
+      col_ = cell.second;
     }
     // Section 5.3: the queue starts with d placeholders; pending actions of
     // the previous episode are discarded.
@@ -194,22 +289,44 @@ class World {
     int r = row, c = col;
     walls_.move(r, c, a);
     e.next_state = {static_cast<double>(r), static_cast<double>(c)};
-    const bool at_goal = goal == Goal::G ? (r == kGoalRow && c == kGoalCol)
-                                         : (r == kGoal2Row && c == kGoal2Col);
+    const Layout& l = o_.layout;
+    const bool at_goal = goal == Goal::G ? (r == l.goal_row && c == l.goal_col)
+                                         : (r == l.goal2_row && c == l.goal2_col);
     e.reward = at_goal ? 0 : -1;
     e.terminal = at_goal;
     return e;
   }
-  tx::Experience goal_seed() const { return seed(kGoalRow + 1, kGoalCol, grid::SOUTH, Goal::G); }
-  tx::Experience door_seed() const { return seed(kDoorRow, kWallCol + 1, grid::WEST, Goal::G); }
-  tx::Experience goal2_seed() const { return seed(kGoal2Row - 1, kGoal2Col, grid::NORTH, Goal::G2); }
+  tx::Experience goal_seed() const {
+    if (o_.layout.book) return seed(kGoalRow + 1, kGoalCol, grid::SOUTH, Goal::G);
+    return into(o_.layout.goal_row, o_.layout.goal_col, Goal::G);
+  }
+  tx::Experience goal2_seed() const {
+    if (o_.layout.book) return seed(kGoal2Row - 1, kGoal2Col, grid::NORTH, Goal::G2);
+    return into(o_.layout.goal2_row, o_.layout.goal2_col, Goal::G2);
+  }
+  // The doorway seed: the book's grid only (none on a drawn one).
+  std::vector<tx::Experience> door_seeds() const {
+    if (!o_.layout.book) return {};
+    return {seed(kDoorRow, kWallCol + 1, grid::WEST, Goal::G)};
+  }
 
   const Options& options() const { return o_; }
 
  private:
+  // From the goal's first floor neighbour (N, S, E, W) into the goal.
+  tx::Experience into(int goal_row, int goal_col, Goal goal) const {
+    for (grid::Dir d : {grid::NORTH, grid::SOUTH, grid::EAST, grid::WEST}) {
+      const int r = goal_row + grid::d_row(d), c = goal_col + grid::d_col(d);
+      const grid::Dir back = d == grid::NORTH ? grid::SOUTH : d == grid::SOUTH ? grid::NORTH
+                             : d == grid::EAST ? grid::WEST : grid::EAST;
+      if (o_.layout.walkable(r, c) && !walls_.blocked(r, c, back)) return seed(r, c, back, goal);
+    }
+    throw tx::InvalidArgument(o_.name + ": the layout's goal cell has no floor neighbour to seed from");
+  }
   bool at_active_goal() const {
-    if (goal_ == Goal::G2) return row_ == kGoal2Row && col_ == kGoal2Col;
-    return row_ == kGoalRow && col_ == kGoalCol;
+    const Layout& l = o_.layout;
+    if (goal_ == Goal::G2) return row_ == l.goal2_row && col_ == l.goal2_col;
+    return row_ == l.goal_row && col_ == l.goal_col;
   }
   void write(double* o) const {
     o[0] = row_;
@@ -221,7 +338,7 @@ class World {
   tx::Rng rng_;
   tx::EpisodeClock clock_;
   Goal goal_ = Goal::G;
-  int row_ = 0, col_ = kCols - 1;
+  int row_ = 0, col_ = 0;
   std::vector<int> pending_;
 };
 

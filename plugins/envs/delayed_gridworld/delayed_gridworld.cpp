@@ -57,12 +57,14 @@ class DelayedGridworld : public tr::WorldEnv<DelayedGridworld> {
                            "terminal; (2,6) WEST -> doorway (2,5), r = -1; intended outcomes, "
                            "history = d copies of the seed action. none = no seeds.")
              .one_of("book|code|none"),
-         tr::max_steps_param(), tr::start_param()}};
+         tr::max_steps_param(), tr::start_param(), tr::layout_param()}};
   }
 
   std::vector<tx::Experience> seed_experiences() override {
     if (seeds() == "none") return {};
-    return {world().goal_seed(), world().door_seed()};
+    std::vector<tx::Experience> seeds{world().goal_seed()};
+    for (tx::Experience& e : world().door_seeds()) seeds.push_back(std::move(e));
+    return seeds;
   }
 };
 

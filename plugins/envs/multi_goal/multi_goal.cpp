@@ -51,12 +51,14 @@ class MultiGoal : public tr::WorldEnv<MultiGoal> {
                            "(3,1) NORTH -> g2, r = 0, terminal (g2 active); (2,6) WEST -> doorway "
                            "(2,5), r = -1.")
              .one_of("book|code|none"),
-         tr::max_steps_param(), tr::start_param()}};
+         tr::max_steps_param(), tr::start_param(), tr::layout_param()}};
   }
 
   std::vector<tx::Experience> seed_experiences() override {
     if (seeds() != "code") return {};
-    return {world().goal_seed(), world().goal2_seed(), world().door_seed()};
+    std::vector<tx::Experience> seeds{world().goal_seed(), world().goal2_seed()};
+    for (tx::Experience& e : world().door_seeds()) seeds.push_back(std::move(e));
+    return seeds;
   }
 };
 

@@ -250,6 +250,77 @@ TEST(TwoRooms, SeedsNoneByDefaultCodeSeedsOnRequest) {
   EXPECT_FALSE(seeds[1].terminal);
 }
 
+// The book's grid drawn as a layout (column 5 as wall cells but the doorway)
+// is the same world: from one start and seed, the same observations,
+// rewards and episode ends under the same random actions.
+const char* kBookGridDrawn =
+    "layout: ['.....#.....', '.....#.....', '...........', '.G...#.....', '.....#.....']";
+
+TEST(TwoRooms, TheBooksGridDrawnAsALayoutIsTheSameWorld) {
+  Env book("two_rooms", "{start: [2, 8]}");
+  Env drawn("two_rooms", std::string("{start: [2, 8], ") + kBookGridDrawn + "}");
+  EXPECT_EQ(drawn.spec.features[0].max, 4);  // drawn grids report their own bounds
+  EXPECT_EQ(drawn.spec.features[1].max, 10);
+  tx::Rng actions(3);
+  book.reset(9);
+  drawn.reset(9);
+  int goals = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const uint32_t a = actions.index(4);
+    const tx::StepResult rb = book.step(a), rd = drawn.step(a);
+    ASSERT_EQ(book.obs, drawn.obs) << "step " << t;
+    ASSERT_EQ(rb.reward, rd.reward);
+    ASSERT_EQ(rb.terminated, rd.terminated);
+    if (rb.terminated || rb.truncated) {
+      goals += rb.terminated;
+      book.reset(100 + t);
+      drawn.reset(100 + t);
+    }
+  }
+  EXPECT_GT(goals, 0);
+}
+
+// A grid of one's own: walls, goal and start cells where drawn, the start
+// uniform over the 'S' cells, the goal seed entering the goal.
+TEST(TwoRooms, ADrawnLayoutHasItsWallsGoalAndStarts) {
+  Env env("two_rooms", "{stochastic: false, seeds: code, layout: ['G.#', '..#', 'S.S']}");
+  EXPECT_EQ(env.spec.features[0].max, 2);
+  EXPECT_EQ(env.spec.features[1].max, 2);
+  std::set<std::pair<int, int>> starts;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    env.reset(seed);
+    starts.insert({static_cast<int>(env.obs[0]), static_cast<int>(env.obs[1])});
+  }
+  EXPECT_EQ(starts, (std::set<std::pair<int, int>>{{0, 0}, {0, 2}}));
+  for (uint64_t seed = 0; env.reset(seed), env.obs[1] != 2; ++seed) {
+  }  // a start at (0, 2)
+  EXPECT_FALSE(env.step(2).terminated);               // EAST: the grid's edge
+  EXPECT_EQ(env.obs, (std::vector<double>{0, 2}));
+  env.step(0);                                        // NORTH: into (1, 2), a wall cell
+  EXPECT_EQ(env.obs, (std::vector<double>{0, 2}));
+  env.step(3);                                        // WEST to (0, 1)
+  env.step(0);                                        // NORTH to (1, 1)
+  env.step(0);                                        // NORTH to (2, 1)
+  const tx::StepResult r = env.step(3);               // WEST into the goal (2, 0)
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.reward, 0);
+  const auto seeds = env.seeds();
+  ASSERT_EQ(seeds.size(), 1u) << "a drawn grid has no doorway seed";
+  EXPECT_EQ(seeds[0].next_state, (std::vector<double>{2, 0}));
+  EXPECT_TRUE(seeds[0].terminal);
+}
+
+TEST(TwoRooms, BadLayoutsAreRefused) {
+  txenv_test::expect_refused("two_rooms", "{layout: ['G..', '..']}", "row 1 has 2 cells");
+  txenv_test::expect_refused("two_rooms", "{layout: ['G.x']}", "unknown cell 'x'");
+  txenv_test::expect_refused("two_rooms", "{layout: ['...']}", "exactly one goal");
+  txenv_test::expect_refused("two_rooms", "{layout: ['G.G']}", "exactly one goal");
+  txenv_test::expect_refused("two_rooms", "{layout: ['G.g']}", "multi_goal only");
+  txenv_test::expect_refused("two_rooms", "{layout: ['G##']}", "no floor cell");
+  txenv_test::expect_refused("two_rooms", "{layout: ['G.#'], start: [0, 2]}", "not a walkable cell");
+  txenv_test::expect_refused("multi_goal", "{layout: ['G..']}", "second goal");
+}
+
 TEST(TwoRooms, BadParametersAreRefused) {
   txenv_test::expect_refused("two_rooms", "{seeds: all}", "seeds");
   txenv_test::expect_refused("two_rooms", "{stochastic: maybe}", "stochastic");

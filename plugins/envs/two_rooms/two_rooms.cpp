@@ -41,12 +41,14 @@ class TwoRooms : public tr::WorldEnv<TwoRooms> {
                            "code's 2 seeds: (2,1) SOUTH -> (1,1) goal, r = 0, terminal, and (2,6) "
                            "WEST -> doorway (2,5), r = -1, both with the intended outcome.")
              .one_of("book|code|none"),
-         tr::max_steps_param(), tr::start_param()}};
+         tr::max_steps_param(), tr::start_param(), tr::layout_param()}};
   }
 
   std::vector<tx::Experience> seed_experiences() override {
     if (seeds() != "code") return {};
-    return {world().goal_seed(), world().door_seed()};
+    std::vector<tx::Experience> seeds{world().goal_seed()};
+    for (tx::Experience& e : world().door_seeds()) seeds.push_back(std::move(e));
+    return seeds;
   }
 };
 
