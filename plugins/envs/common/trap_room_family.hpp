@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "grid.hpp"
@@ -32,8 +33,59 @@ constexpr double kGoalReward = 0.0;
 constexpr int kDRow[4] = {-1, 0, 1, 0};
 constexpr int kDCol[4] = {0, 1, 0, -1};
 
+// Where things are: the book's room (the constants above) or a `layout`
+// drawn in YAML, one string per row, ROW 0 (the top row) first.
+struct Layout {
+  int rows = kRows, cols = kCols;
+  int start_row = kStartRow, start_col = kStartCol;
+  int goal_row = kGoalRow, goal_col = kGoalCol;
+  std::vector<std::pair<int, int>> traps = {{kTrapRows[0], kTrapCols[0]}, {kTrapRows[1], kTrapCols[1]}};
+  bool book = true;
+};
+
+inline Layout read_layout(const tx::Params& p, Variant variant) {
+  Layout l;
+  const std::vector<std::string> rows = p.get_string_list("layout");
+  if (rows.empty()) return l;
+  l.book = false;
+  l.traps.clear();
+  l.rows = static_cast<int>(rows.size());
+  l.cols = static_cast<int>(rows[0].size());
+  if (l.cols == 0) p.fail("layout", "row 0 is empty");
+  int starts = 0, goals = 0;
+  for (int r = 0; r < l.rows; ++r) {
+    const std::string& line = rows[static_cast<size_t>(r)];
+    if (static_cast<int>(line.size()) != l.cols)
+      p.fail("layout", "row " + std::to_string(r) + " has " + std::to_string(line.size()) +
+                           " cells, row 0 has " + std::to_string(l.cols) + " (every row needs as many)");
+    for (int c = 0; c < l.cols; ++c) {
+      switch (line[static_cast<size_t>(c)]) {
+        case '.': break;
+        case 'S': l.start_row = r, l.start_col = c, ++starts; break;
+        case 'G': l.goal_row = r, l.goal_col = c, ++goals; break;
+        case 'T':
+          if (variant == Variant::no_trap) p.fail("layout", "no_trap_room has no traps ('T')");
+          l.traps.push_back({r, c});
+          break;
+        default:
+          p.fail("layout", "row " + std::to_string(r) + ", column " + std::to_string(c) + ": unknown cell '" +
+                               line[static_cast<size_t>(c)] + "' (expected '.', 'S', 'G' or 'T'; the room has no walls)");
+      }
+    }
+  }
+  if (starts != 1) p.fail("layout", "needs exactly one start cell 'S', found " + std::to_string(starts));
+  if (goals != 1) p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(goals));
+  return l;
+}
+
 inline std::vector<tx::ParamDef> family_params(Variant variant) {
   std::vector<tx::ParamDef> params = {
+      tx::param::string_list(
+          "layout", "[]",
+          "The room drawn as one string per row, ROW 0 (the top row) first: '.' floor, 'S' the "
+          "start, 'G' the goal, 'T' a trap (not in no_trap_room). The seed enters the goal from "
+          "its west neighbour (EAST), or from the first of its north, east, south neighbours "
+          "inside the room. [] = the book's 7 x 9 room."),
       tx::param::boolean("stochastic", "true",
                          "Movement noise of the book: the intended move with probability 0.8, "
                          "otherwise a perpendicular (Trap/No Trap Room) or diagonal (Independent "
@@ -63,6 +115,7 @@ class Family : public tx::Env {
       : variant_(variant), name_(name),
         stochastic_(ctx.params().get_bool("stochastic")),
         give_seeds_(ctx.params().get_bool("seeds")),
+        layout_(read_layout(ctx.params(), variant)),
         clock_(tx::read_max_steps(ctx.params())) {
     if (variant_ != Variant::no_trap) penalty_on_leaving_ = ctx.params().get_string("trap_penalty") == "leaving";
     double obs[2];
@@ -71,7 +124,8 @@ class Family : public tx::Env {
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s = tx::episodic_spec(clock_, name_);
-    s.features = {{"ROW", 0, kRows - 1, true}, {"COL", 0, kCols - 1, true}};
+    s.features = {{"ROW", 0, static_cast<double>(layout_.rows - 1), true},
+                  {"COL", 0, static_cast<double>(layout_.cols - 1), true}};
     s.actions = {"NORTH", "EAST", "SOUTH", "WEST"};
     s.reward_min = variant_ == Variant::no_trap ? kStepReward : kTrapReward;
     s.reward_max = kGoalReward;
@@ -81,8 +135,8 @@ class Family : public tx::Env {
 
   void reset(uint64_t seed, double* observation) override {
     rng_ = tx::Rng(seed);
-    row_ = kStartRow;
-    col_ = kStartCol;
+    row_ = layout_.start_row;
+    col_ = layout_.start_col;
     clock_.start();
     write(observation);
   }
@@ -107,10 +161,10 @@ class Family : public tx::Env {
     }
     // The boundary blocks each coordinate separately (a diagonal slip along
     // a wall keeps its in-bounds part).
-    if (row_ + dr >= 0 && row_ + dr < kRows) row_ += dr;
-    if (col_ + dc >= 0 && col_ + dc < kCols) col_ += dc;
+    if (row_ + dr >= 0 && row_ + dr < layout_.rows) row_ += dr;
+    if (col_ + dc >= 0 && col_ + dc < layout_.cols) col_ += dc;
     tx::StepResult r;
-    if (row_ == kGoalRow && col_ == kGoalCol) {
+    if (row_ == layout_.goal_row && col_ == layout_.goal_col) {
       r.reward = kGoalReward;
       r.terminated = true;
     } else if (!penalty_on_leaving_ && is_trap(row_, col_)) {
@@ -126,20 +180,27 @@ class Family : public tx::Env {
 
   std::vector<tx::Experience> seed_experiences() override {
     if (!give_seeds_) return {};
-    // The book's one seed: reaching the goal (intended outcome, no slip).
-    tx::Experience e;
-    e.state = {static_cast<double>(kGoalRow), static_cast<double>(kGoalCol - 1)};
-    e.action = 1;  // EAST
-    e.next_state = {static_cast<double>(kGoalRow), static_cast<double>(kGoalCol)};
-    e.reward = kGoalReward;
-    e.terminal = true;
-    return {e};
+    // The book's one seed: reaching the goal (intended outcome, no slip),
+    // from the west; on a drawn room from the first neighbour inside it.
+    const int gr = layout_.goal_row, gc = layout_.goal_col;
+    for (uint32_t a : {1u, 2u, 3u, 0u}) {  // EAST (from the west), SOUTH, WEST, NORTH
+      const int r = gr - kDRow[a], c = gc - kDCol[a];
+      if (r < 0 || r >= layout_.rows || c < 0 || c >= layout_.cols) continue;
+      tx::Experience e;
+      e.state = {static_cast<double>(r), static_cast<double>(c)};
+      e.action = a;
+      e.next_state = {static_cast<double>(gr), static_cast<double>(gc)};
+      e.reward = kGoalReward;
+      e.terminal = true;
+      return {e};
+    }
+    return {};  // a one-cell room
   }
 
   bool is_trap(int r, int c) const {
     if (variant_ == Variant::no_trap) return false;
-    for (int i = 0; i < 2; ++i)
-      if (r == kTrapRows[i] && c == kTrapCols[i]) return true;
+    for (const auto& t : layout_.traps)
+      if (r == t.first && c == t.second) return true;
     return false;
   }
 
@@ -152,6 +213,7 @@ class Family : public tx::Env {
   Variant variant_;
   std::string name_;
   bool stochastic_, give_seeds_, penalty_on_leaving_ = false;
+  Layout layout_;
   tx::EpisodeClock clock_;
   tx::Rng rng_;
   int row_ = kStartRow, col_ = kStartCol;

@@ -171,6 +171,48 @@ TEST(TrapRoom, SeedingAndCopies) {
   txenv_test::expect_copy_continues_identically(e, 4, 37, 2000);
 }
 
+// The book's room drawn as a layout is the same world; a drawn room puts
+// its start, goal, traps and seed where drawn.
+TEST(TrapRoom, LayoutDrawsTheRoom) {
+  const char* book_drawn =
+      "{layout: ['S........', '.........', '....T....', '....G....', '.........', '...T.....', '.........']}";
+  Env book("trap_room"), drawn("trap_room", book_drawn);
+  tx::Rng actions(5);
+  book.reset(3);
+  drawn.reset(3);
+  for (int t = 0; t < 3000; ++t) {
+    const uint32_t a = actions.index(4);
+    const tx::StepResult rb = book.step(a), rd = drawn.step(a);
+    ASSERT_EQ(book.obs, drawn.obs) << "step " << t;
+    ASSERT_EQ(rb.reward, rd.reward);
+    ASSERT_EQ(rb.terminated, rd.terminated);
+    if (rb.terminated || rb.truncated) {
+      book.reset(50 + t);
+      drawn.reset(50 + t);
+    }
+  }
+  EXPECT_EQ(book.seeds()[0].state, drawn.seeds()[0].state);
+
+  Env small("trap_room", "{stochastic: false, layout: ['G.T', '..S']}");
+  EXPECT_EQ(small.spec.features[0].max, 1);
+  EXPECT_EQ(small.spec.features[1].max, 2);
+  small.reset(1);
+  EXPECT_EQ(small.obs, (std::vector<double>{1, 2}));
+  EXPECT_EQ(small.step(0).reward, -250);  // NORTH into the trap (0, 2)
+  small.step(3);                          // WEST to (0, 1)
+  const tx::StepResult r = small.step(3); // WEST into the goal (0, 0)
+  EXPECT_TRUE(r.terminated);
+  const auto seeds = small.seeds();
+  ASSERT_EQ(seeds.size(), 1u);
+  EXPECT_EQ(seeds[0].state, (std::vector<double>{0, 1}));  // no west or north neighbour: from the east
+  EXPECT_EQ(seeds[0].action, 3u);                          // WEST
+  txenv_test::expect_refused("trap_room", "{layout: ['G..', 'S.']}", "row 1 has 2 cells");
+  txenv_test::expect_refused("trap_room", "{layout: ['G.#S']}", "no walls");
+  txenv_test::expect_refused("trap_room", "{layout: ['G...']}", "exactly one start");
+  txenv_test::expect_refused("trap_room", "{layout: ['S...']}", "exactly one goal");
+  txenv_test::expect_refused("no_trap_room", "{layout: ['S.TG']}", "no traps");
+}
+
 TEST(TrapRoom, RefusesBadParameters) {
   txenv_test::expect_refused("trap_room", "{max_steps: -1}", "max_steps");
   txenv_test::expect_refused("trap_room", "{stochastic: sometimes}", "stochastic");
