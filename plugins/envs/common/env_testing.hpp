@@ -73,6 +73,31 @@ inline void expect_refused(const std::string& name, const std::string& yaml,
   }
 }
 
+// Two envs that should be the same world (e.g. a default layout and the
+// same layout drawn by parameters): equal observations, rewards and episode
+// ends under the same random actions over many episodes, each reset with
+// the same seed. Returns the episodes that reached a terminal state.
+inline int expect_same_world(Env& a, Env& b, uint64_t seed, int steps) {
+  tx::Rng pick(seed, 7);
+  a.reset(seed);
+  b.reset(seed);
+  int terminals = 0;
+  for (int t = 0; t < steps; ++t) {
+    const uint32_t act = pick.index(a.spec.num_actions());
+    const tx::StepResult ra = a.step(act), rb = b.step(act);
+    EXPECT_EQ(a.obs, b.obs) << "step " << t;
+    EXPECT_EQ(ra.reward, rb.reward) << "step " << t;
+    EXPECT_EQ(ra.terminated, rb.terminated) << "step " << t;
+    if (a.obs != b.obs || ra.terminated != rb.terminated) return terminals;
+    if (ra.terminated || ra.truncated) {
+      terminals += ra.terminated;
+      a.reset(seed + 1 + static_cast<uint64_t>(t));
+      b.reset(seed + 1 + static_cast<uint64_t>(t));
+    }
+  }
+  return terminals;
+}
+
 }  // namespace txenv_test
 
 namespace txenv_test {

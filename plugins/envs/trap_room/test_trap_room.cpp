@@ -177,20 +177,7 @@ TEST(TrapRoom, LayoutDrawsTheRoom) {
   const char* book_drawn =
       "{layout: ['S........', '.........', '....T....', '....G....', '.........', '...T.....', '.........']}";
   Env book("trap_room"), drawn("trap_room", book_drawn);
-  tx::Rng actions(5);
-  book.reset(3);
-  drawn.reset(3);
-  for (int t = 0; t < 3000; ++t) {
-    const uint32_t a = actions.index(4);
-    const tx::StepResult rb = book.step(a), rd = drawn.step(a);
-    ASSERT_EQ(book.obs, drawn.obs) << "step " << t;
-    ASSERT_EQ(rb.reward, rd.reward);
-    ASSERT_EQ(rb.terminated, rd.terminated);
-    if (rb.terminated || rb.truncated) {
-      book.reset(50 + t);
-      drawn.reset(50 + t);
-    }
-  }
+  EXPECT_GT(txenv_test::expect_same_world(book, drawn, 3, 3000), 0);
   EXPECT_EQ(book.seeds()[0].state, drawn.seeds()[0].state);
 
   Env small("trap_room", "{stochastic: false, layout: ['G.T', '..S']}");

@@ -261,23 +261,7 @@ TEST(TwoRooms, TheBooksGridDrawnAsALayoutIsTheSameWorld) {
   Env drawn("two_rooms", std::string("{start: [2, 8], ") + kBookGridDrawn + "}");
   EXPECT_EQ(drawn.spec.features[0].max, 4);  // drawn grids report their own bounds
   EXPECT_EQ(drawn.spec.features[1].max, 10);
-  tx::Rng actions(3);
-  book.reset(9);
-  drawn.reset(9);
-  int goals = 0;
-  for (int t = 0; t < 3000; ++t) {
-    const uint32_t a = actions.index(4);
-    const tx::StepResult rb = book.step(a), rd = drawn.step(a);
-    ASSERT_EQ(book.obs, drawn.obs) << "step " << t;
-    ASSERT_EQ(rb.reward, rd.reward);
-    ASSERT_EQ(rb.terminated, rd.terminated);
-    if (rb.terminated || rb.truncated) {
-      goals += rb.terminated;
-      book.reset(100 + t);
-      drawn.reset(100 + t);
-    }
-  }
-  EXPECT_GT(goals, 0);
+  EXPECT_GT(txenv_test::expect_same_world(book, drawn, 9, 3000), 0);
 }
 
 // A grid of one's own: walls, goal and start cells where drawn, the start
