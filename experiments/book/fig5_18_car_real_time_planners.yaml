@@ -13,7 +13,7 @@
 # nbins of fig5_1) and m = 5; Dyna and Q-learning use epsilon-greedy 0.1.
 # Sequential VI runs in the sequential architecture, planning (to
 # convergence, at most 10 s) before every action, as the book's does.
-# Not run yet. Run it on an otherwise idle machine (real time):
+# Run (docs/results.md has the result, 42 minutes with --jobs 2):
 #   texplore reproduce 5.18 --jobs 2
 name: fig5_18_car_real_time_planners
 description: "Fig. 5.18: car at 10 Hz, RTMBA vs RTDP, parallel VI, VI, Dyna, tile-coding Q"

@@ -19,3 +19,11 @@ if(COMMAND texplore_add_test)
   target_compile_definitions(test_mountain_car_dynamics PRIVATE
     TEXPLORE_STUDY_PLUGIN_DIR="${TEXPLORE_STUDY_PLUGIN_DIR}")
 endif()
+texplore_add_plugin(cart_pole_dynamics SOURCES cart_pole_dynamics/cart_pole_dynamics.cpp
+  OUTPUT_DIRECTORY ${TEXPLORE_STUDY_PLUGIN_DIR} FIXTURE)
+if(COMMAND texplore_add_test)
+  texplore_add_test(test_cart_pole_dynamics SOURCES cart_pole_dynamics/test_cart_pole_dynamics.cpp
+    DEPENDS cart_pole_dynamics)
+  target_compile_definitions(test_cart_pole_dynamics PRIVATE
+    TEXPLORE_STUDY_PLUGIN_DIR="${TEXPLORE_STUDY_PLUGIN_DIR}")
+endif()
