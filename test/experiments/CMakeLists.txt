@@ -15,7 +15,7 @@ texplore_add_test(test_experiments
   SOURCES test_sweep.cpp test_experiment.cpp test_faults.cpp test_safety.cpp test_plot.cpp test_summarize.cpp
           test_mpi.cpp test_isolation.cpp test_model_study.cpp
   DEPENDS texplore flaky_env nan_env bad_learner misbehaving_envs bad_action_explorer slow_model
-          mountain_car_dynamics
+          mountain_car_dynamics cart_pole_dynamics
   LIBRARIES yaml-cpp)  # test_experiment reads index.json
 target_compile_definitions(test_experiments PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"

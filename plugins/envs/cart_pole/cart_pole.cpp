@@ -6,28 +6,17 @@
 #include <vector>
 
 #include "../common/seed_experience.hpp"
+#include "cart_pole_physics.hpp"
 #include "texplore/sdk.hpp"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kThetaLimit = 12 * 0.01745329;      // 12 degrees, the code's constant
-constexpr double kXLimit = 2.4;
-constexpr double kMaxCartVel = 3.0;
-
-struct State {
-  double x = 0, x_dot = 0, theta = 0, theta_dot = 0;
-};
-
-// The book's constants, as parameters.
-struct Physics {
-  double gravity, cart_mass, pole_mass, half_length, force, tau;
-  double total_mass() const { return cart_mass + pole_mass; }
-  static Physics read(const tx::Params& p) {
-    return {p.get_real("gravity"), p.get_real("cart_mass"), p.get_real("pole_mass"),
-            p.get_real("pole_half_length"), p.get_real("force"), p.get_real("tau")};
-  }
-};
+using cart_pole::kMaxCartVel;
+using cart_pole::kPi;
+using cart_pole::kThetaLimit;
+using cart_pole::kXLimit;
+using cart_pole::Physics;
+using cart_pole::State;
 
 class CartPole : public tx::Env {
  public:
@@ -55,7 +44,7 @@ class CartPole : public tx::Env {
   }
 
   static tx::Info info() {
-    return {
+    tx::Info i{
         "cart_pole", "1.0.0",
         "Cart-Pole Balancing (book Section 5.2.2, Table 5.4/B.4; "
         "docs/domains/cart_pole.md): CART-POS, "
@@ -78,16 +67,6 @@ class CartPole : public tx::Env {
                             "Force noise 10 U[-0.5, 0.5) N added to the push and a random start "
                             "state (the code runner's default; the book mentions neither). "
                             "false = deterministic dynamics from the all-zero start."),
-         tx::param::real("gravity", "9.8", "Gravity in m/s^2 (the book's 9.8).").range(0, 1000),
-         tx::param::real("cart_mass", "1.0", "The cart's mass in kg (the book's 1.0).").range(1e-6, 1e6),
-         tx::param::real("pole_mass", "0.1", "The pole's mass in kg (the book's 0.1).").range(1e-6, 1e6),
-         tx::param::real("pole_half_length", "0.5",
-                         "Half the pole's length in m (the book's 0.5: a 1 m pole).")
-             .range(1e-6, 1e3),
-         tx::param::real("force", "10", "The push of LEFT / RIGHT in N (the book's 10).").range(0, 1e6),
-         tx::param::real("tau", "0.02",
-                         "The Euler step in s (the book's 0.02: 50 Hz); the env's action rate is 1 / tau.")
-             .range(1e-6, 10),
          tx::param::string("fail_reward", "book",
                            "Reward of the failing step: book = +1 (\"+1 each step until the "
                            "episode terminates\"); code = 0.")
@@ -104,6 +83,9 @@ class CartPole : public tx::Env {
          tx::real_start_param("Fixed start state [CART-POS (m), CART-VEL (m/s), POLE-POS (rad), "
                                  "POLE-VEL (rad/s)] (not failed: |x| <= 2.4, |theta| <= 12 deg) "
                                  "instead of the default start; [] = default.")}};
+    const std::vector<tx::ParamDef> physics = Physics::params();
+    i.params.insert(i.params.begin() + 1, physics.begin(), physics.end());
+    return i;
   }
 
   tx::EnvSpec spec() const override {
@@ -154,25 +136,11 @@ class CartPole : public tx::Env {
  private:
   // One Euler step of docs/domains/cart_pole.md.
   tx::StepResult apply(State& s, uint32_t action, tx::Rng& rng) const {
-    const Physics& ph = physics_;
-    const double total_mass = ph.total_mass();
-    double f = action == 1 ? ph.force : -ph.force;
-    if (stochastic_) f += ph.force * rng.uniform(-0.5, 0.5);
-    const double sin_t = std::sin(s.theta), cos_t = std::cos(s.theta);
-    const double tmp = (f + ph.pole_mass * ph.half_length * s.theta_dot * s.theta_dot * sin_t) / total_mass;
-    const double theta_acc = (ph.gravity * sin_t - cos_t * tmp) /
-                             (ph.half_length * (4.0 / 3.0 - ph.pole_mass * cos_t * cos_t / total_mass));
-    const double x_acc = tmp - ph.pole_mass * ph.half_length * theta_acc * cos_t / total_mass;
-    s.x += ph.tau * s.x_dot;
-    s.x_dot += ph.tau * x_acc;
-    s.theta += ph.tau * s.theta_dot;
-    s.theta_dot += ph.tau * theta_acc;
-    while (s.theta >= kPi) s.theta -= 2 * kPi;
-    while (s.theta < -kPi) s.theta += 2 * kPi;
-    s.x_dot = std::clamp(s.x_dot, -kMaxCartVel, kMaxCartVel);
-    s.theta_dot = std::clamp(s.theta_dot, -kPi, kPi);
+    double f = action == 1 ? physics_.force : -physics_.force;
+    if (stochastic_) f += physics_.force * rng.uniform(-0.5, 0.5);
+    const bool failed = physics_.step(s, f);
     tx::StepResult r;
-    r.terminated = std::fabs(s.theta) > kThetaLimit || std::fabs(s.x) > kXLimit;
+    r.terminated = failed;
     r.reward = r.terminated && code_fail_reward_ ? 0 : 1;
     return r;
   }
