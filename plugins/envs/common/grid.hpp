@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "texplore/sdk.hpp"
@@ -88,6 +89,70 @@ class Walls {
   int rows_, cols_;
   std::vector<uint8_t> ns_, ew_;
 };
+
+// A grid drawn in YAML (a `layout` parameter): one string per row, the north
+// row (the highest ROW) first; '.' floor, '#' wall cell, and each character
+// of `marks` a floor cell whose positions are collected (goals, starts).
+struct DrawnGrid {
+  int rows = 0, cols = 0;
+  std::vector<uint8_t> wall;                              // row-major, ROW 0 = south
+  std::vector<std::vector<std::pair<int, int>>> marked;  // per character of `marks`
+
+  bool walkable(int r, int c) const {
+    return r >= 0 && r < rows && c >= 0 && c < cols && !wall[static_cast<size_t>(r * cols + c)];
+  }
+  // Wall cells blocked on every side.
+  Walls walls() const {
+    Walls w(rows, cols);
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c)
+        if (wall[static_cast<size_t>(r * cols + c)]) w.block_cell(r, c);
+    return w;
+  }
+  // Every floor cell that carries none of the marks in `except`.
+  std::vector<std::pair<int, int>> floor_cells(const std::string& marks, const std::string& except) const {
+    std::vector<std::pair<int, int>> out;
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c) {
+        if (!walkable(r, c)) continue;
+        bool excluded = false;
+        for (char m : except)
+          for (const auto& cell : marked[marks.find(m)]) excluded = excluded || (cell.first == r && cell.second == c);
+        if (!excluded) out.push_back({r, c});
+      }
+    return out;
+  }
+};
+
+// Reads `key` (an empty list gives rows = 0: not drawn); refuses ragged rows
+// and unknown characters, naming the key, the row and the column.
+inline DrawnGrid read_drawn_grid(const tx::Params& p, const std::string& key, const std::string& marks) {
+  DrawnGrid g;
+  g.marked.resize(marks.size());
+  const std::vector<std::string> lines = p.get_string_list(key);
+  if (lines.empty()) return g;
+  g.rows = static_cast<int>(lines.size());
+  g.cols = static_cast<int>(lines[0].size());
+  if (g.cols == 0) p.fail(key, "row 0 is empty");
+  g.wall.assign(static_cast<size_t>(g.rows * g.cols), 0);
+  for (int i = 0; i < g.rows; ++i) {
+    const std::string& line = lines[static_cast<size_t>(i)];
+    if (static_cast<int>(line.size()) != g.cols)
+      p.fail(key, "row " + std::to_string(i) + " has " + std::to_string(line.size()) + " cells, row 0 has " +
+                      std::to_string(g.cols) + " (every row needs as many)");
+    const int r = g.rows - 1 - i;  // the first string is the north row
+    for (int c = 0; c < g.cols; ++c) {
+      const char ch = line[static_cast<size_t>(c)];
+      const size_t m = marks.find(ch);
+      if (ch == '#') g.wall[static_cast<size_t>(r * g.cols + c)] = 1;
+      else if (m != std::string::npos) g.marked[m].push_back({r, c});
+      else if (ch != '.')
+        p.fail(key, "row " + std::to_string(i) + ", column " + std::to_string(c) + ": unknown cell '" +
+                        std::string(1, ch) + "' (expected '.', '#' or one of '" + marks + "')");
+    }
+  }
+  return g;
+}
 
 // EpisodeClock lives in episode_clock.hpp (the continuous envs use it too);
 // this keeps the grid worlds' tx::EpisodeClock spelling working.

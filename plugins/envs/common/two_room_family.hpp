@@ -75,21 +75,11 @@ struct Layout {
   int rows = kRows, cols = kCols;
   int goal_row = kGoalRow, goal_col = kGoalCol;
   int goal2_row = kGoal2Row, goal2_col = kGoal2Col;
-  std::vector<uint8_t> wall;              // drawn layouts: row-major, ROW 0 = south
+  grid::DrawnGrid drawn;                    // drawn layouts: the cells
   std::vector<std::pair<int, int>> starts;  // drawn layouts: the start cells
 
-  bool walkable(int r, int c) const {
-    if (book) return two_room::walkable(r, c);
-    return r >= 0 && r < rows && c >= 0 && c < cols && !wall[static_cast<size_t>(r * cols + c)];
-  }
-  grid::Walls walls() const {
-    if (book) return make_walls();
-    grid::Walls w(rows, cols);
-    for (int r = 0; r < rows; ++r)
-      for (int c = 0; c < cols; ++c)
-        if (wall[static_cast<size_t>(r * cols + c)]) w.block_cell(r, c);
-    return w;
-  }
+  bool walkable(int r, int c) const { return book ? two_room::walkable(r, c) : drawn.walkable(r, c); }
+  grid::Walls walls() const { return book ? make_walls() : drawn.walls(); }
 };
 
 inline tx::ParamDef layout_param() {
@@ -106,44 +96,25 @@ inline tx::ParamDef layout_param() {
 // Reads `layout`; `multi_goal` members need a 'g' cell, the others refuse one.
 inline Layout read_layout(const tx::Params& p, bool multi_goal) {
   Layout l;
-  const std::vector<std::string> rows = p.get_string_list("layout");
-  if (rows.empty()) return l;
+  const grid::DrawnGrid g = grid::read_drawn_grid(p, "layout", "GgS");
+  if (g.rows == 0) return l;
   l.book = false;
-  l.rows = static_cast<int>(rows.size());
-  l.cols = static_cast<int>(rows[0].size());
-  if (l.cols == 0) p.fail("layout", "row 0 is empty");
-  l.wall.assign(static_cast<size_t>(l.rows * l.cols), 0);
-  int goals = 0, goals2 = 0;
-  for (int i = 0; i < l.rows; ++i) {
-    const std::string& line = rows[static_cast<size_t>(i)];
-    if (static_cast<int>(line.size()) != l.cols)
-      p.fail("layout", "row " + std::to_string(i) + " has " + std::to_string(line.size()) +
-                           " cells, row 0 has " + std::to_string(l.cols) + " (every row needs as many)");
-    const int r = l.rows - 1 - i;  // the first string is the north row
-    for (int c = 0; c < l.cols; ++c) {
-      switch (line[static_cast<size_t>(c)]) {
-        case '.': break;
-        case '#': l.wall[static_cast<size_t>(r * l.cols + c)] = 1; break;
-        case 'G': l.goal_row = r, l.goal_col = c, ++goals; break;
-        case 'g': l.goal2_row = r, l.goal2_col = c, ++goals2; break;
-        case 'S': l.starts.push_back({r, c}); break;
-        default:
-          p.fail("layout", std::string("row ") + std::to_string(i) + ", column " + std::to_string(c) +
-                               ": unknown cell '" + line[static_cast<size_t>(c)] +
-                               "' (expected '.', '#', 'G', 'g' or 'S')");
-      }
-    }
+  l.rows = g.rows;
+  l.cols = g.cols;
+  l.drawn = g;
+  const auto& goals = g.marked[0];
+  const auto& goals2 = g.marked[1];
+  if (goals.size() != 1) p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(goals.size()));
+  if (multi_goal && goals2.size() != 1)
+    p.fail("layout", "multi_goal needs exactly one second goal cell 'g', found " + std::to_string(goals2.size()));
+  if (!multi_goal && !goals2.empty()) p.fail("layout", "'g' (a second goal) is for multi_goal only");
+  l.goal_row = goals[0].first;
+  l.goal_col = goals[0].second;
+  if (!goals2.empty()) {
+    l.goal2_row = goals2[0].first;
+    l.goal2_col = goals2[0].second;
   }
-  if (goals != 1) p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(goals));
-  if (multi_goal && goals2 != 1)
-    p.fail("layout", "multi_goal needs exactly one second goal cell 'g', found " + std::to_string(goals2));
-  if (!multi_goal && goals2 != 0) p.fail("layout", "'g' (a second goal) is for multi_goal only");
-  if (l.starts.empty())
-    for (int r = 0; r < l.rows; ++r)
-      for (int c = 0; c < l.cols; ++c)
-        if (l.walkable(r, c) && !(r == l.goal_row && c == l.goal_col) &&
-            !(goals2 && r == l.goal2_row && c == l.goal2_col))
-          l.starts.push_back({r, c});
+  l.starts = g.marked[2].empty() ? g.floor_cells("GgS", "Gg") : g.marked[2];
   if (l.starts.empty()) p.fail("layout", "has no floor cell to start on");
   return l;
 }

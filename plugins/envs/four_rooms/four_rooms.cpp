@@ -32,9 +32,18 @@ grid::Walls four_rooms_walls() {
 class FourRooms : public tx::Env {
  public:
   explicit FourRooms(const tx::Context& ctx)
-      : walls_(four_rooms_walls()),
+      : drawn_(grid::read_drawn_grid(ctx.params(), "layout", "GS")),
+        walls_(drawn_.rows ? drawn_.walls() : four_rooms_walls()),
         stochastic_(ctx.params().get_bool("stochastic")),
         clock_(tx::read_max_steps(ctx.params())) {
+    if (drawn_.rows) {
+      const tx::Params& p = ctx.params();
+      if (drawn_.marked[0].size() != 1)
+        p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(drawn_.marked[0].size()));
+      goal_ = drawn_.marked[0][0];
+      starts_ = drawn_.marked[1].empty() ? drawn_.floor_cells("GS", "G") : drawn_.marked[1];
+      if (starts_.empty()) p.fail("layout", "has no floor cell to start on");
+    }
     double obs[2];
     reset(ctx.seed(), obs);
   }
@@ -57,12 +66,19 @@ class FourRooms : public tx::Env {
                                    "= every move as intended."),
                 tx::max_steps_param("1000",
                                        "Episode cap in steps; reaching it truncates. 0 = no cap."),
+                tx::param::string_list(
+                    "layout", "[]",
+                    "The grid drawn as one string per row, north row first: '.' floor, '#' wall "
+                    "cell, 'G' the goal, 'S' a start cell (the start is uniform over them, or "
+                    "over every floor cell when there are none). Reported bounds: ROW [0, rows - "
+                    "1], COL [0, cols - 1]. [] = the code's 11 x 11 map."),
             }};
   }
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s = tx::episodic_spec(clock_);
-    s.features = {{"ROW", 0, kSize - 1, true}, {"COL", 0, kSize - 1, true}};
+    const int rows = drawn_.rows ? drawn_.rows : kSize, cols = drawn_.rows ? drawn_.cols : kSize;
+    s.features = {{"ROW", 0, static_cast<double>(rows - 1), true}, {"COL", 0, static_cast<double>(cols - 1), true}};
     s.actions = {"NORTH", "SOUTH", "EAST", "WEST"};
     s.reward_min = -1;
     s.reward_max = 0;
@@ -72,8 +88,14 @@ class FourRooms : public tx::Env {
 
   void reset(uint64_t seed, double* observation) override {
     rng_ = tx::Rng(seed);
-    row_ = static_cast<int>(rng_.uniform_int(6, 10));
-    col_ = static_cast<int>(rng_.uniform_int(0, 4));
+    if (drawn_.rows) {
+      const auto& cell = starts_[rng_.index(static_cast<uint32_t>(starts_.size()))];
+      row_ = cell.first;
+      col_ = cell.second;
+    } else {
+      row_ = static_cast<int>(rng_.uniform_int(6, 10));
+      col_ = static_cast<int>(rng_.uniform_int(0, 4));
+    }
     clock_.start();
     write(observation);
   }
@@ -83,7 +105,7 @@ class FourRooms : public tx::Env {
     grid::Dir d = static_cast<grid::Dir>(action);
     if (stochastic_) d = grid::noisy(d, rng_);
     walls_.move(row_, col_, d);
-    tx::StepResult r = txenv::goal_step(row_ == kGoalRow && col_ == kGoalCol, 0, -1);
+    tx::StepResult r = txenv::goal_step(row_ == goal_.first && col_ == goal_.second, 0, -1);
     clock_.count(r);
     write(observation);
     return r;
@@ -95,7 +117,10 @@ class FourRooms : public tx::Env {
     o[1] = col_;
   }
 
+  grid::DrawnGrid drawn_;  // rows = 0: the code's map
   grid::Walls walls_;
+  std::pair<int, int> goal_{kGoalRow, kGoalCol};
+  std::vector<std::pair<int, int>> starts_;
   bool stochastic_;
   tx::EpisodeClock clock_;
   tx::Rng rng_;

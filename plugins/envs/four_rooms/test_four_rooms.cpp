@@ -21,6 +21,35 @@ bool open(int r, int c) {
   return (r == 1 && c == 5) || (r == 8 && c == 5) || (r == 5 && c == 1) || (r == 4 && c == 8);
 }
 
+// The code's map drawn as a layout is the same world: the same path from
+// the upper-left room's corner meets the same walls and doorways and ends in
+// the goal at the same step.
+TEST(FourRooms, TheCodesMapDrawnAsALayoutIsTheSameWorld) {
+  const std::string drawn_map =
+      "{stochastic: false, layout: ['S....#.....', '.....#.....', '...........', '.....#.....', "
+      "'.....#.....', '#.####.....', '.....###.##', '.....#.....', '.....#.....', '..........G', "
+      "'.....#.....']}";
+  txenv_test::Env book("four_rooms", "{stochastic: false}"), drawn("four_rooms", drawn_map);
+  for (uint64_t seed = 0; book.reset(seed), !(book.obs[0] == 10 && book.obs[1] == 0); ++seed) {
+  }
+  drawn.reset(1);
+  ASSERT_EQ(drawn.obs, (std::vector<double>{10, 0}));
+  const uint32_t N = 0, S = 1, E = 2;
+  (void)N;
+  const std::vector<uint32_t> path = {S, S, S, S, S, E, S, S, S, S, S, E, E, E, E, E, E, E, E, E};
+  for (size_t i = 0; i < path.size(); ++i) {
+    const tx::StepResult rb = book.step(path[i]), rd = drawn.step(path[i]);
+    ASSERT_EQ(book.obs, drawn.obs) << "step " << i;
+    ASSERT_EQ(rb.terminated, rd.terminated) << "step " << i;
+    if (i + 1 < path.size()) ASSERT_FALSE(rb.terminated) << "step " << i;
+    else EXPECT_TRUE(rb.terminated) << "the path ends in the goal";
+  }
+  EXPECT_EQ(book.obs, (std::vector<double>{1, 10}));
+  txenv_test::expect_refused("four_rooms", "{layout: ['S..']}", "exactly one goal");
+  txenv_test::expect_refused("four_rooms", "{layout: ['SGx']}", "unknown cell 'x'");
+  txenv_test::expect_refused("four_rooms", "{layout: ['G#', '#']}", "row 1 has 1 cells");
+}
+
 }  // namespace
 
 TEST(FourRooms, Spec) {
