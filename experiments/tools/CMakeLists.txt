@@ -9,21 +9,15 @@ target_link_libraries(penalty_kick_scoring PRIVATE texplore_warnings)
 
 # Study plugins: tools for experiments, built into their own folder so that
 # the host loads them only when asked (--plugin-path build/lib/texplore/study-plugins).
+# FIXTURE: not part of the built-in set and not installed. Each NAME lives in
+# NAME/NAME.cpp with its test in NAME/test_NAME.cpp.
 set(TEXPLORE_STUDY_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/texplore/study-plugins)
-# FIXTURE: not part of the built-in set and not installed.
-texplore_add_plugin(mountain_car_dynamics SOURCES mountain_car_dynamics/mountain_car_dynamics.cpp
-  OUTPUT_DIRECTORY ${TEXPLORE_STUDY_PLUGIN_DIR} FIXTURE)
-if(COMMAND texplore_add_test)
-  texplore_add_test(test_mountain_car_dynamics SOURCES mountain_car_dynamics/test_mountain_car_dynamics.cpp
-    DEPENDS mountain_car_dynamics)
-  target_compile_definitions(test_mountain_car_dynamics PRIVATE
-    TEXPLORE_STUDY_PLUGIN_DIR="${TEXPLORE_STUDY_PLUGIN_DIR}")
-endif()
-texplore_add_plugin(cart_pole_dynamics SOURCES cart_pole_dynamics/cart_pole_dynamics.cpp
-  OUTPUT_DIRECTORY ${TEXPLORE_STUDY_PLUGIN_DIR} FIXTURE)
-if(COMMAND texplore_add_test)
-  texplore_add_test(test_cart_pole_dynamics SOURCES cart_pole_dynamics/test_cart_pole_dynamics.cpp
-    DEPENDS cart_pole_dynamics)
-  target_compile_definitions(test_cart_pole_dynamics PRIVATE
-    TEXPLORE_STUDY_PLUGIN_DIR="${TEXPLORE_STUDY_PLUGIN_DIR}")
-endif()
+function(texplore_add_study_plugin NAME)
+  texplore_add_plugin(${NAME} SOURCES ${NAME}/${NAME}.cpp OUTPUT_DIRECTORY ${TEXPLORE_STUDY_PLUGIN_DIR} FIXTURE)
+  if(COMMAND texplore_add_test)
+    texplore_add_test(test_${NAME} SOURCES ${NAME}/test_${NAME}.cpp DEPENDS ${NAME})
+    target_compile_definitions(test_${NAME} PRIVATE TEXPLORE_STUDY_PLUGIN_DIR="${TEXPLORE_STUDY_PLUGIN_DIR}")
+  endif()
+endfunction()
+texplore_add_study_plugin(mountain_car_dynamics)
+texplore_add_study_plugin(cart_pole_dynamics)
