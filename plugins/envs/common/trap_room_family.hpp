@@ -5,9 +5,11 @@
 // the three plugin folders instantiates one variant.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -45,36 +47,25 @@ struct Layout {
 
 inline Layout read_layout(const tx::Params& p, Variant variant) {
   Layout l;
-  const std::vector<std::string> rows = p.get_string_list("layout");
-  if (rows.empty()) return l;
+  const grid::DrawnGrid g = grid::read_drawn_grid(p, "layout", "SGT");
+  if (g.rows == 0) return l;
+  if (std::find(g.wall.begin(), g.wall.end(), 1) != g.wall.end())
+    p.fail("layout", "'#': the room has no walls (its boundary alone blocks)");
+  const auto& starts = g.marked[0];
+  const auto& goals = g.marked[1];
+  if (starts.size() != 1) p.fail("layout", "needs exactly one start cell 'S', found " + std::to_string(starts.size()));
+  if (goals.size() != 1) p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(goals.size()));
+  if (variant == Variant::no_trap && !g.marked[2].empty()) p.fail("layout", "no_trap_room has no traps ('T')");
+  // The drawn grid's ROW 0 is the south (last) row; this family's ROW 0 is
+  // the top (first) one.
+  auto top_down = [&](const std::pair<int, int>& cell) { return std::make_pair(g.rows - 1 - cell.first, cell.second); };
   l.book = false;
+  l.rows = g.rows;
+  l.cols = g.cols;
+  std::tie(l.start_row, l.start_col) = top_down(starts[0]);
+  std::tie(l.goal_row, l.goal_col) = top_down(goals[0]);
   l.traps.clear();
-  l.rows = static_cast<int>(rows.size());
-  l.cols = static_cast<int>(rows[0].size());
-  if (l.cols == 0) p.fail("layout", "row 0 is empty");
-  int starts = 0, goals = 0;
-  for (int r = 0; r < l.rows; ++r) {
-    const std::string& line = rows[static_cast<size_t>(r)];
-    if (static_cast<int>(line.size()) != l.cols)
-      p.fail("layout", "row " + std::to_string(r) + " has " + std::to_string(line.size()) +
-                           " cells, row 0 has " + std::to_string(l.cols) + " (every row needs as many)");
-    for (int c = 0; c < l.cols; ++c) {
-      switch (line[static_cast<size_t>(c)]) {
-        case '.': break;
-        case 'S': l.start_row = r, l.start_col = c, ++starts; break;
-        case 'G': l.goal_row = r, l.goal_col = c, ++goals; break;
-        case 'T':
-          if (variant == Variant::no_trap) p.fail("layout", "no_trap_room has no traps ('T')");
-          l.traps.push_back({r, c});
-          break;
-        default:
-          p.fail("layout", "row " + std::to_string(r) + ", column " + std::to_string(c) + ": unknown cell '" +
-                               line[static_cast<size_t>(c)] + "' (expected '.', 'S', 'G' or 'T'; the room has no walls)");
-      }
-    }
-  }
-  if (starts != 1) p.fail("layout", "needs exactly one start cell 'S', found " + std::to_string(starts));
-  if (goals != 1) p.fail("layout", "needs exactly one goal cell 'G', found " + std::to_string(goals));
+  for (const auto& t : g.marked[2]) l.traps.push_back(top_down(t));
   return l;
 }
 
