@@ -87,6 +87,31 @@ TEST_P(BuiltInPlugin, PassesItsKindsSuite) {
   }
 }
 
+// The YAML map of `given` (a "{k: v, ...}" of required_params(), or "")
+// plus every other parameter written out with its default, as
+// config.resolved.yaml writes a run's parameters: a plugin must not read a
+// default written out as a different request (docs/plugin-guide.md,
+// "Parameters"; e.g. the continuing Light World refused its own max_steps).
+std::string with_every_default(const texplore::PluginInfo& p, const std::string& given) {
+  std::string body = given.empty() ? "" : given.substr(1, given.size() - 2);
+  for (const tx::ParamDef& d : p.params) {
+    if (d.required || given.find(d.name + ":") != std::string::npos) continue;
+    body += (body.empty() ? "" : ", ") + d.name + ": " + (d.default_value.empty() ? "\"\"" : d.default_value);
+  }
+  return "{" + body + "}";
+}
+
+TEST_P(BuiltInPlugin, PassesItsKindsSuiteWithEveryDefaultWrittenOut) {
+  const texplore::PluginInfo& p = GetParam();
+  tc::Subject s;
+  s.name = p.name;
+  const auto it = required_params().find(p.name);
+  s.params = with_every_default(p, it == required_params().end() ? "" : it->second);
+  const std::vector<tc::CheckResult> results = tc::run_suite(p.kind, s);
+  for (const auto& r : results)
+    for (const auto& f : r.failures) ADD_FAILURE() << r.name << " with " << s.params.yaml << ": " << f.message;
+}
+
 // Guards against an empty enumeration passing vacuously.
 TEST(BuiltInPlugins, EveryKindIsPresent) {
   std::map<tx_kind, int> kinds;

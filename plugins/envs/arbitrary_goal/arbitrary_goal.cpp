@@ -12,7 +12,7 @@ class ArbitraryGoal : public txenv::goal_grid::Family {
             "Arbitrary Goal of the book's Section 6.3.2 (Table B.12), a haystack domain: the grid "
             "of sensor_goal (11 x 11, -1 per step, +2 and terminal on entering the goal, 0.8/0.1/"
             "0.1 moves) with state X, Y, GOAL-ID. Each episode draws GOAL-ID uniformly from "
-            "0..120 and puts the goal at pi(GOAL-ID), where pi is a fixed random one-to-one map "
+            "0..120 (0..n - 1 for the n goal cells of a `layout`) and puts the goal at pi(GOAL-ID), where pi is a fixed random one-to-one map "
             "from ids to cells drawn once at construction (from mapping_seed, or the object's "
             "seed), so the id says which version of the task this is but nothing about where its "
             "goal lies until it has been found. Start uniform over the other cells. Not in the "

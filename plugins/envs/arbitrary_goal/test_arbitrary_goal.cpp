@@ -121,6 +121,41 @@ TEST(ArbitraryGoal, RewardsAndSlips) {
   EXPECT_EQ(total, 2 - (steps - 1));
 }
 
+TEST(ArbitraryGoal, AnOpenLayoutIsTheDefaultWorld) {
+  std::string rows = "[";
+  for (int r = 0; r < 11; ++r) rows += r ? ", '...........'" : "'...........'";
+  Env book("arbitrary_goal", "{}", 3), drawn("arbitrary_goal", "{layout: " + rows + "]}", 3);
+  txenv_test::expect_same_spec(book, drawn);
+  EXPECT_GT(txenv_test::expect_same_world(book, drawn, 5, 4000), 0);
+}
+
+// GOAL-ID names the 'G' cells only: three ids, three distinct goals.
+TEST(ArbitraryGoal, ALayoutsGoalCellsAreTheIds) {
+  Env e("arbitrary_goal", "{stochastic: false, layout: ['G.G', '.#.', '..G']}", 8);
+  ASSERT_EQ(e.spec.features[2].max, 2);
+  std::map<int, std::pair<int, int>> goal_of;
+  for (uint64_t s = 0; s < 60; ++s) {
+    e.reset(s);
+    ASSERT_FALSE(e.obs[0] == 1 && e.obs[1] == 1) << "started on the wall";
+    // A sweep of the 3 x 3 ring: W, W, S, S, then E, E, N, N, W, W.
+    std::pair<int, int> found{-1, -1};
+    for (uint32_t a : {W, W, S, S, E, E, N, N, W, W}) {
+      if (e.step(a).terminated) {
+        found = {int(e.obs[0]), int(e.obs[1])};
+        break;
+      }
+    }
+    ASSERT_NE(found.first, -1) << "goal not reached";
+    const auto it = goal_of.emplace(int(e.obs[2]), found).first;
+    EXPECT_EQ(it->second, found);
+  }
+  ASSERT_EQ(goal_of.size(), 3u);
+  std::set<std::pair<int, int>> cells;
+  for (const auto& kv : goal_of) cells.insert(kv.second);
+  EXPECT_EQ(cells, (std::set<std::pair<int, int>>{{0, 2}, {2, 2}, {2, 0}}));
+  txenv_test::expect_refused("arbitrary_goal", "{layout: ['G.'], height: 4}", "disagrees with the layout's 1 rows");
+}
+
 TEST(ArbitraryGoal, SeedingAndCopies) {
   txenv_test::expect_reset_deterministic("arbitrary_goal", "{}", 9, 500, /*same_object_seed=*/true);
   txenv_test::expect_reset_deterministic("arbitrary_goal", "{mapping_seed: 4}", 9, 500);

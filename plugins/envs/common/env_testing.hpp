@@ -73,6 +73,19 @@ inline void expect_refused(const std::string& name, const std::string& yaml,
   }
 }
 
+// Equal features (names, bounds, integrality) and actions.
+inline void expect_same_spec(const Env& a, const Env& b) {
+  ASSERT_EQ(a.spec.features.size(), b.spec.features.size());
+  for (size_t i = 0; i < a.spec.features.size(); ++i) {
+    const tx::Feature &fa = a.spec.features[i], &fb = b.spec.features[i];
+    EXPECT_EQ(fa.name, fb.name);
+    EXPECT_EQ(fa.min, fb.min) << fa.name;
+    EXPECT_EQ(fa.max, fb.max) << fa.name;
+    EXPECT_EQ(fa.is_integer, fb.is_integer) << fa.name;
+  }
+  EXPECT_EQ(a.spec.actions, b.spec.actions);
+}
+
 // Two envs that should be the same world (e.g. a default layout and the
 // same layout drawn by parameters): equal observations, rewards and episode
 // ends under the same random actions over many episodes, each reset with

@@ -38,6 +38,13 @@ inline std::vector<tx::ParamDef> family_params(Variant v) {
       tx::max_steps_param("1000",
                       "Episode cap in steps; reaching it truncates. 0 = no cap. Table 6.5 "
                       "values near -976 suggest 1000 [CHOICE]."),
+      tx::param::string_list(
+          "layout", "[]",
+          "The grid drawn as one string per row, north row (the highest Y) first: '.' floor, "
+          "'#' wall cell, 'G' a floor cell the goal may be drawn on (the goal is uniform over "
+          "them, or over every floor cell when there are none); the start is uniform over the "
+          "floor cells other than the goal. Sets the grid's size (do not give width or height "
+          "with it). [] = width x height without walls."),
   };
   if (v == Variant::arbitrary)
     p.push_back(tx::param::integer("mapping_seed", "-1",
@@ -57,12 +64,13 @@ class Family : public tx::Env {
         stochastic_(ctx.params().get_bool("stochastic")),
         clock_(tx::read_max_steps(ctx.params())),
         walls_(height_, width_) {
+    read_layout(ctx.params());
     if (v == Variant::arbitrary) {
       // The fixed map pi: GOAL-ID -> cell (a Fisher-Yates shuffle), so the id
       // names the task without telling where its goal is.
       const long long ms = ctx.params().get_int("mapping_seed");
       tx::Rng m(ms < 0 ? ctx.seed() : static_cast<uint64_t>(ms), 2);
-      const int n = width_ * height_;
+      const int n = static_cast<int>(goal_cells_.size());
       pi_.resize(static_cast<size_t>(n));
       for (int i = 0; i < n; ++i) pi_[static_cast<size_t>(i)] = i;
       for (int i = n - 1; i > 0; --i)
@@ -81,7 +89,7 @@ class Family : public tx::Env {
       s.features.push_back({"SENSE-S", 0, double(height_ - 1), true});
       s.features.push_back({"SENSE-W", 0, double(width_ - 1), true});
     } else {
-      s.features.push_back({"GOAL-ID", 0, double(width_ * height_ - 1), true});
+      s.features.push_back({"GOAL-ID", 0, double(goal_cells_.size() - 1), true});
     }
     s.actions = {"EAST", "WEST", "NORTH", "SOUTH"};
     s.reward_min = kStepReward;
@@ -92,20 +100,21 @@ class Family : public tx::Env {
 
   void reset(uint64_t seed, double* observation) override {
     rng_ = tx::Rng(seed);
-    const int n = width_ * height_;
-    int goal;
+    const int goals = static_cast<int>(goal_cells_.size());
+    int goal;  // index into floor_
     if (variant_ == Variant::arbitrary) {
-      goal_id_ = static_cast<int>(rng_.uniform_int(0, n - 1));
-      goal = pi_[static_cast<size_t>(goal_id_)];
+      goal_id_ = static_cast<int>(rng_.uniform_int(0, goals - 1));
+      goal = goal_cells_[static_cast<size_t>(pi_[static_cast<size_t>(goal_id_)])];
     } else {
-      goal = static_cast<int>(rng_.uniform_int(0, n - 1));
+      goal = goal_cells_[static_cast<size_t>(rng_.uniform_int(0, goals - 1))];
     }
-    gy_ = goal / width_;
-    gx_ = goal % width_;
-    int start = static_cast<int>(rng_.uniform_int(0, n - 2));  // uniform over the other cells
+    gy_ = floor_[static_cast<size_t>(goal)].first;
+    gx_ = floor_[static_cast<size_t>(goal)].second;
+    // Uniform over the other floor cells.
+    int start = static_cast<int>(rng_.uniform_int(0, static_cast<long long>(floor_.size()) - 2));
     if (start >= goal) ++start;
-    y_ = start / width_;
-    x_ = start % width_;
+    y_ = floor_[static_cast<size_t>(start)].first;
+    x_ = floor_[static_cast<size_t>(start)].second;
     clock_.start();
     write(observation);
   }
@@ -122,6 +131,37 @@ class Family : public tx::Env {
   }
 
  private:
+  // floor_ lists the walkable cells (Y, X), south row first and west to east
+  // in a row, so the open grid's cell i is (i / width, i % width) and its
+  // draws are those of the grid without a layout.
+  void read_layout(const tx::Params& p) {
+    const grid::DrawnGrid drawn = grid::read_drawn_grid(p, "layout", "G");
+    if (drawn.rows == 0) {
+      for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x) floor_.push_back({y, x});
+      for (int i = 0; i < width_ * height_; ++i) goal_cells_.push_back(i);
+      return;
+    }
+    // Value-based, not has(): a resolved configuration writes every default out.
+    const int book_size = 11;
+    if (width_ != book_size && width_ != drawn.cols)
+      p.fail("width", std::to_string(width_) + " disagrees with the layout's " + std::to_string(drawn.cols) +
+                          " columns (the layout sets the size)");
+    if (height_ != book_size && height_ != drawn.rows)
+      p.fail("height", std::to_string(height_) + " disagrees with the layout's " + std::to_string(drawn.rows) +
+                           " rows (the layout sets the size)");
+    height_ = drawn.rows;
+    width_ = drawn.cols;
+    walls_ = drawn.walls();
+    floor_ = drawn.floor_cells("G", "");
+    if (floor_.size() < 2) p.fail("layout", "needs at least two floor cells (a goal and a start)");
+    for (size_t i = 0; i < floor_.size(); ++i) {
+      bool marked = false;
+      for (const auto& g : drawn.marked[0]) marked = marked || g == floor_[i];
+      if (marked || drawn.marked[0].empty()) goal_cells_.push_back(static_cast<int>(i));
+    }
+  }
+
   void write(double* o) const {
     o[0] = x_;
     o[1] = y_;
@@ -142,7 +182,9 @@ class Family : public tx::Env {
   bool stochastic_;
   tx::EpisodeClock clock_;
   grid::Walls walls_;
-  std::vector<int> pi_;
+  std::vector<std::pair<int, int>> floor_;  // (Y, X)
+  std::vector<int> goal_cells_;              // indices into floor_
+  std::vector<int> pi_;                      // GOAL-ID -> index into goal_cells_
   tx::Rng rng_;
   int x_ = 0, y_ = 0, gx_ = 0, gy_ = 0, goal_id_ = 0;
 };

@@ -10,9 +10,7 @@
 
 namespace {
 
-constexpr int kMaxRow = 20, kMaxCol = 30, kMaxFuel = 60;
-constexpr int kGoalRow = 11, kGoalCol = 24;
-constexpr int kRefuel = 20;
+constexpr int kMaxRow = 20, kMaxCol = 30;
 constexpr double kDeathReward = -400;
 
 // Internal directions, clockwise from north (the code's action order), so
@@ -41,15 +39,18 @@ class FuelWorld : public tx::Env {
         seed_(ctx.seed()),
         clock_(tx::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
+    read_world(p);
     const auto s = tx::read_int_start(p, 3, "expected [ROW, COL, FUEL] or [] for the random start");
     if (!s.empty()) {
       if (s[0] < 0 || s[0] > kMaxRow || s[1] < 0 || s[1] > kMaxCol)
         p.fail("start", "ROW must lie in 0..20 and COL in 0..30");
-      if (s[0] == kGoalRow && s[1] == kGoalCol) p.fail("start", "the start may not be the goal (11, 24)");
+      if (s[0] == goal_row_ && s[1] == goal_col_)
+        p.fail("start", "the start may not be the goal (" + std::to_string(goal_row_) + ", " +
+                            std::to_string(goal_col_) + ")");
       const long long min_fuel = code_tank_ ? 0 : 1;
-      if (s[2] < min_fuel || s[2] > kMaxFuel)
-        p.fail("start", "FUEL must lie in " + std::to_string(min_fuel) +
-                            "..60 (below is the out-of-fuel terminal state)");
+      if (s[2] < min_fuel || s[2] > max_fuel_)
+        p.fail("start", "FUEL must lie in " + std::to_string(min_fuel) + ".." + std::to_string(max_fuel_) +
+                            " (below is the out-of-fuel terminal state)");
       fixed_start_ = true;
       start_ = {static_cast<int>(s[0]), static_cast<int>(s[1]), static_cast<int>(s[2])};
     }
@@ -119,15 +120,30 @@ class FuelWorld : public tx::Env {
                                 "Episode cap in steps (the code's MAXSTEPS; the book states none); "
                                 "reaching it truncates the episode. 0 = no cap."),
          tx::int_start_param("Fixed start [ROW, COL, FUEL] instead of the random start (not the "
-                                "goal; FUEL 1..60, or 0..60 with empty_tank: code); default [] = "
-                                "random.")}};
+                                "goal; FUEL 1..max_fuel, or 0..max_fuel with empty_tank: code); "
+                                "default [] = random."),
+         tx::param::real_list("station_costs", "[]",
+                              "The station costs of Equation 18 as numbers instead of "
+                              "`variation`: [ROW 0 base, ROW 20 base, a], so acting from COL x "
+                              "of a station row pays base - (x mod 5) a. [] = from variation "
+                              "(low: [-21, -18, 1]; high: [-13, -10, 5])."),
+         tx::param::int_list("goal", "[]",
+                             "The goal cell [ROW, COL] (not on a station row). [] = the book's "
+                             "(11, 24)."),
+         tx::param::int32("max_fuel", "60",
+                          "The tank's capacity: FUEL's upper bound and the refuelling cap (book "
+                          "60). At least 18, the random start's highest level.")
+             .range(18, 100000),
+         tx::param::int32("refuel", "20",
+                          "Fuel added by acting from a station row, before the cap (book 20).")
+             .range(0, 100000)}};
   }
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s = tx::episodic_spec(clock_);
     s.features = {{"ROW", 0, kMaxRow, true},
                   {"COL", 0, kMaxCol, true},
-                  {"FUEL", code_tank_ ? -1.0 : 0.0, kMaxFuel, true}};
+                  {"FUEL", code_tank_ ? -1.0 : 0.0, double(max_fuel_), true}};
     for (int a = 0; a < 8; ++a) s.actions.emplace_back(kDirNames[order_[a]]);
     s.reward_min = kDeathReward;
     s.reward_max = 0;
@@ -166,11 +182,12 @@ class FuelWorld : public tx::Env {
     const int rounds = seeds_ == "code" ? 1 : 2;
     for (int i = 0; i < rounds; ++i) {
       const int last_fuel = code_tank_ ? 0 : 1;  // one step from running out
-      out.push_back(make_seed({kGoalRow, kGoalCol, static_cast<int>(rng.uniform_int(2, 40))}, rng));
+      const int seed_fuel_max = std::min(40, max_fuel_);  // the code's 40, inside a smaller tank
+      out.push_back(make_seed({goal_row_, goal_col_, static_cast<int>(rng.uniform_int(2, seed_fuel_max))}, rng));
       out.push_back(make_seed({0, static_cast<int>(rng.uniform_int(1, 29)),
-                               static_cast<int>(rng.uniform_int(2, 40))}, rng));
+                               static_cast<int>(rng.uniform_int(2, seed_fuel_max))}, rng));
       out.push_back(make_seed({kMaxRow, static_cast<int>(rng.uniform_int(1, 29)),
-                               static_cast<int>(rng.uniform_int(2, 40))}, rng));
+                               static_cast<int>(rng.uniform_int(2, seed_fuel_max))}, rng));
       out.push_back(make_seed({static_cast<int>(rng.uniform_int(1, 19)),
                                static_cast<int>(rng.uniform_int(1, 22)), last_fuel}, rng));
     }
@@ -178,15 +195,37 @@ class FuelWorld : public tx::Env {
   }
 
  private:
+  void read_world(const tx::Params& p) {
+    const std::vector<double> costs = p.get_real_list("station_costs");
+    if (costs.empty()) {
+      station_base_row0_ = high_ ? -13 : -21;
+      station_base_top_ = high_ ? -10 : -18;
+      station_slope_ = high_ ? 5 : 1;
+    } else {
+      if (costs.size() != 3) p.fail("station_costs", "expected [ROW 0 base, ROW 20 base, a] or []");
+      if (high_) p.fail("variation", "'high' conflicts with station_costs (give one or the other)");
+      station_base_row0_ = costs[0];
+      station_base_top_ = costs[1];
+      station_slope_ = costs[2];
+    }
+    const std::vector<long long> goal = p.get_int_list("goal");
+    if (!goal.empty()) {
+      if (goal.size() != 2) p.fail("goal", "expected [ROW, COL] or []");
+      if (goal[0] < 1 || goal[0] > kMaxRow - 1 || goal[1] < 0 || goal[1] > kMaxCol)
+        p.fail("goal", "ROW must lie in 1..19 (off the station rows) and COL in 0..30");
+      goal_row_ = static_cast<int>(goal[0]);
+      goal_col_ = static_cast<int>(goal[1]);
+    }
+    max_fuel_ = p.get<int32_t>("max_fuel");
+    refuel_ = p.get<int32_t>("refuel");
+  }
   bool dead(int fuel) const { return code_tank_ ? fuel < 0 : fuel <= 0; }
   bool terminal(const Cell& c) const {
-    return (c.row == kGoalRow && c.col == kGoalCol) || dead(c.fuel);
+    return (c.row == goal_row_ && c.col == goal_col_) || dead(c.fuel);
   }
   // Equation 18; ROW 20 is the book's "bottom" row, ROW 0 its "top" row.
   double station_cost(int row, int col) const {
-    const double base = row == kMaxRow ? (high_ ? -10 : -18) : (high_ ? -13 : -21);
-    const double a = high_ ? 5 : 1;
-    return base - (col % 5) * a;
+    return (row == kMaxRow ? station_base_top_ : station_base_row0_) - (col % 5) * station_slope_;
   }
 
   // One step of docs/domains/fuel_world.md, in the code's order of operations.
@@ -198,8 +237,8 @@ class FuelWorld : public tx::Env {
     }
     const bool station = c.row == 0 || c.row == kMaxRow;
     c.fuel -= 1;
-    if (station) c.fuel += kRefuel;
-    c.fuel = std::min(c.fuel, kMaxFuel);
+    if (station) c.fuel += refuel_;
+    c.fuel = std::min(c.fuel, max_fuel_);
     if (stochastic_ && rng.bernoulli(0.2)) dir = (dir + (rng.bernoulli(0.5) ? 1 : 7)) % 8;
     const double move_cost = dir % 2 == 0 ? -1.0 : -1.4;
     if (dead(c.fuel)) r.reward = kDeathReward;
@@ -236,6 +275,10 @@ class FuelWorld : public tx::Env {
   tx::EpisodeClock clock_;
   bool fixed_start_ = false;
   Cell start_;
+  // Equation 18's constants, the goal and the tank (the book's by default).
+  double station_base_row0_ = -21, station_base_top_ = -18, station_slope_ = 1;
+  int goal_row_ = 11, goal_col_ = 24;
+  int max_fuel_ = 60, refuel_ = 20;
   tx::Rng rng_;
   Cell c_;
 };

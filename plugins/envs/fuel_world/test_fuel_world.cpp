@@ -88,6 +88,41 @@ TEST(FuelWorld, StationCostsByColumnAndRow) {
   EXPECT_EQ(step_from(0, 4, 30, "EAST", "variation: high").second.reward, -33);
 }
 
+// The station costs, the goal and the tank without recompiling; the book's
+// numbers written out are the book's world.
+TEST(FuelWorld, StationCostsGoalAndTankAreParameters) {
+  Env low("fuel_world"), low_drawn("fuel_world", "{station_costs: [-21, -18, 1]}");
+  EXPECT_GT(txenv_test::expect_same_world(low, low_drawn, 3, 20000), 0);
+  Env high("fuel_world", "{variation: high}"), high_drawn("fuel_world", "{station_costs: [-13, -10, 5]}");
+  EXPECT_GT(txenv_test::expect_same_world(high, high_drawn, 3, 20000), 0);
+  EXPECT_EQ(step_from(0, 3, 30, "EAST", "station_costs: [-7, -2, 0.5]").second.reward, -8.5);
+  EXPECT_EQ(step_from(20, 4, 30, "EAST", "station_costs: [-7, -2, 0.5]").second.reward, -4);
+  // A goal two steps east of the start.
+  Env goal("fuel_world", yaml(5, 1, 30, "goal: [5, 3]"));
+  goal.reset(1);
+  EXPECT_FALSE(goal.step(goal.action("EAST")).terminated);
+  const tx::StepResult at_goal = goal.step(goal.action("EAST"));
+  EXPECT_TRUE(at_goal.terminated);
+  EXPECT_EQ(at_goal.reward, -1);
+  EXPECT_FALSE(step_from(11, 23, 30, "EAST", "goal: [5, 3]").second.terminated) << "(11, 24) is no goal now";
+  // A smaller tank and refuel.
+  const std::string tank = "max_fuel: 30, refuel: 5";
+  EXPECT_EQ(Env("fuel_world", "{" + tank + "}").spec.features[2].max, 30);
+  EXPECT_EQ(step_from(0, 0, 28, "EAST", tank).first[2], 30);
+  EXPECT_EQ(step_from(0, 0, 20, "EAST", tank).first[2], 24);
+  for (const tx::Experience& seed : Env("fuel_world", "{" + tank + "}").seeds()) {
+    EXPECT_LE(seed.state[2], 30) << "seeds stay inside the tank";
+    EXPECT_LE(seed.next_state[2], 30);
+  }
+  txenv_test::expect_refused("fuel_world", "{station_costs: [1, 2]}", "expected [ROW 0 base, ROW 20 base, a]");
+  txenv_test::expect_refused("fuel_world", "{variation: high, station_costs: [1, 2, 3]}", "'high' conflicts with station_costs");
+  txenv_test::expect_refused("fuel_world", "{goal: [0, 5]}", "off the station rows");
+  txenv_test::expect_refused("fuel_world", "{goal: [5]}", "expected [ROW, COL]");
+  txenv_test::expect_refused("fuel_world", "{goal: [5, 3], start: [5, 3, 20]}", "may not be the goal (5, 3)");
+  txenv_test::expect_refused("fuel_world", "{max_fuel: 10}", "max_fuel");
+  txenv_test::expect_refused("fuel_world", "{max_fuel: 30, start: [5, 3, 40]}", "FUEL must lie in 1..30");
+}
+
 TEST(FuelWorld, VerifiedCodeExamples) {
   // Checked on the code: (0, 26, 32) NORTH: r = -22, FUEL 51 (an NE slip gave (1, 27)).
   auto [o1, r1] = step_from(0, 26, 32, "NORTH");

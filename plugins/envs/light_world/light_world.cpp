@@ -24,13 +24,90 @@ struct Room {
   grid::Dir exit;         // direction that leaves through the open door
   int entry_y, entry_x;   // where the agent appears in the NEXT room
 };
-constexpr int kRooms = 4;
-const Room kRoom[kRooms] = {
+const std::vector<Room> kBookRooms = {
     {8, 7, true, 2, 6, 5, 6, grid::EAST, 3, 0},   // room 0 -> room 1 at (3,0)
     {6, 5, true, 0, 3, 0, 1, grid::SOUTH, 7, 1},  // room 1 -> room 2 at (7,1)
     {8, 5, false, 3, 4, 3, 0, grid::WEST, 3, 6},  // room 2 -> room 3 at (3,6)
     {6, 7, true, 0, 4, 5, 2, grid::NORTH, 0, 2},  // room 3 -> room 0 at (0,2)
 };
+
+// Rooms drawn in YAML (`rooms`): each room one string per row, north row
+// first, rooms separated by an empty string. '#' wall, '.' interior, and on
+// the wall ring (not a corner) 'L' the lock, 'D' the door (its side gives
+// the exit direction), 'E' where the agent appears on entering the room
+// from the previous one (room 0 is entered from the last). The interior is
+// everything inside the ring and must be all '.'.
+std::vector<Room> read_rooms(const tx::Params& p) {
+  const std::vector<std::string> lines = p.get_string_list("rooms");
+  const std::vector<long long> keyless = p.get_int_list("keyless_rooms");
+  if (lines.empty()) {
+    if (!keyless.empty()) p.fail("keyless_rooms", "applies only to drawn rooms (give rooms too)");
+    return kBookRooms;
+  }
+  std::vector<std::vector<std::string>> drawings(1);
+  for (const std::string& line : lines) {
+    if (line.empty()) drawings.emplace_back();
+    else drawings.back().push_back(line);
+  }
+  std::vector<Room> rooms;
+  std::vector<std::pair<int, int>> entries;
+  for (size_t k = 0; k < drawings.size(); ++k) {
+    const std::vector<std::string>& d = drawings[k];
+    const std::string where = "room " + std::to_string(k);
+    if (d.size() < 3 || d[0].size() < 3)
+      p.fail("rooms", where + " is smaller than 3 x 3 (a wall ring around at least one interior cell)");
+    Room r{};
+    r.h = static_cast<int>(d.size());
+    r.w = static_cast<int>(d[0].size());
+    r.has_key = true;
+    int locks = 0, doors = 0, entry_count = 0;
+    std::pair<int, int> entry{0, 0};
+    for (int i = 0; i < r.h; ++i) {
+      const std::string& row = d[static_cast<size_t>(i)];
+      if (static_cast<int>(row.size()) != r.w)
+        p.fail("rooms", where + ", row " + std::to_string(i) + " has " + std::to_string(row.size()) +
+                            " cells, row 0 has " + std::to_string(r.w) + " (every row needs as many)");
+      const int y = r.h - 1 - i;
+      for (int x = 0; x < r.w; ++x) {
+        const char ch = row[static_cast<size_t>(x)];
+        const bool ring = y == 0 || y == r.h - 1 || x == 0 || x == r.w - 1;
+        const bool corner = (y == 0 || y == r.h - 1) && (x == 0 || x == r.w - 1);
+        const std::string cell = where + ", row " + std::to_string(i) + ", column " + std::to_string(x);
+        if (!ring) {
+          if (ch != '.') p.fail("rooms", cell + ": '" + std::string(1, ch) + "' inside the room (the interior is all '.')");
+          continue;
+        }
+        if (ch == '#') continue;
+        if (ch != 'L' && ch != 'D' && ch != 'E')
+          p.fail("rooms", cell + ": unknown wall cell '" + std::string(1, ch) + "' (expected '#', 'L', 'D' or 'E')");
+        if (corner) p.fail("rooms", cell + ": '" + std::string(1, ch) + "' on a corner (it must touch the interior)");
+        if (ch == 'L') ++locks, r.lock_y = y, r.lock_x = x;
+        if (ch == 'E') ++entry_count, entry = {y, x};
+        if (ch == 'D') {
+          ++doors;
+          r.door_y = y;
+          r.door_x = x;
+          r.exit = x == r.w - 1 ? grid::EAST : x == 0 ? grid::WEST : y == r.h - 1 ? grid::NORTH : grid::SOUTH;
+        }
+      }
+    }
+    if (locks != 1 || doors != 1 || entry_count != 1)
+      p.fail("rooms", where + " needs exactly one 'L', one 'D' and one 'E' on its wall, found " + std::to_string(locks) +
+                          ", " + std::to_string(doors) + " and " + std::to_string(entry_count));
+    rooms.push_back(r);
+    entries.push_back(entry);
+  }
+  for (size_t k = 0; k < rooms.size(); ++k) {
+    rooms[k].entry_y = entries[(k + 1) % rooms.size()].first;
+    rooms[k].entry_x = entries[(k + 1) % rooms.size()].second;
+  }
+  for (long long k : keyless) {
+    if (k < 0 || k >= static_cast<long long>(rooms.size()))
+      p.fail("keyless_rooms", "room " + std::to_string(k) + " is not drawn (rooms 0.." + std::to_string(rooms.size() - 1) + ")");
+    rooms[static_cast<size_t>(k)].has_key = false;
+  }
+  return rooms;
+}
 
 // Internal action codes. Moves use grid::Dir values.
 enum Act { A_NORTH = grid::NORTH, A_SOUTH = grid::SOUTH, A_EAST = grid::EAST,
@@ -41,18 +118,23 @@ constexpr Act kCodeActions[6] = {A_NORTH, A_EAST, A_WEST, A_SOUTH, A_PICKUP, A_P
 constexpr Act kBookActions[6] = {A_EAST, A_WEST, A_NORTH, A_SOUTH, A_PRESS, A_PICKUP};
 
 constexpr double kLeaveReward = 10.0;
+constexpr long long kEpisodicCap = 2000;  // [CHOICE], Section 6.3.2's LEO task
+constexpr const char* kEpisodicCapText = "2000";
 constexpr double kMoveSuccess = 0.9;    // 0.05 to either side
 constexpr double kObjectSuccess = 0.9;  // PICKUP / PRESS
 
 class LightWorld : public tx::Env {
  public:
   explicit LightWorld(const tx::Context& ctx)
-      : episodic_(ctx.params().get_string("variant") == "episodic"),
+      : rooms_(read_rooms(ctx.params())),
+        rooms_drawn_(!ctx.params().get_string_list("rooms").empty()),
+        episodic_(ctx.params().get_string("variant") == "episodic"),
         book_order_(ctx.params().get_string("ordering") == "book"),
         book_sensors_(ctx.params().get_string("sensors") == "book"),
         stochastic_(ctx.params().get_bool("stochastic")),
         clock_(episodic_ ? tx::read_max_steps(ctx.params()) : 0) {
-    if (!episodic_ && ctx.params().has("max_steps"))
+    // Value-based, not has(): a resolved configuration writes every default out.
+    if (!episodic_ && ctx.params().get_int("max_steps") != kEpisodicCap)
       ctx.params().fail("max_steps",
                         "applies only to variant: episodic (the continuing Light World has no "
                         "episodes; the runner's step budget limits it)");
@@ -103,27 +185,45 @@ class LightWorld : public tx::Env {
             tx::param::boolean("stochastic", "true",
                                "Noise: moves 0.9 intended / 0.05 each side; PICKUP and PRESS "
                                "succeed with probability 0.9. false = always as intended."),
-            tx::max_steps_param("2000",
+            tx::max_steps_param(kEpisodicCapText,
                                    "Episode cap in steps of variant: episodic (reaching it "
-                                   "truncates; 0 = no cap). Not allowed with variant: continuing."),
+                                   "truncates; 0 = no cap). variant: continuing has no episodes: "
+                                   "any value but the default is refused there."),
+            tx::param::string_list(
+                "rooms", "[]",
+                "The rooms drawn as YAML strings, north row first, rooms separated by an empty "
+                "string ''; visited in order, cyclically. '#' wall and '.' interior (inside the "
+                "wall ring, all '.'); on the ring, not on a corner: 'L' the lock, 'D' the door "
+                "(leaving through its side), 'E' where the agent appears on entering from the "
+                "previous room. X, Y are reported in [0, widest - 1] x [0, tallest - 1], ID in "
+                "[0, rooms - 1]. [] = the code's four rooms."),
+            tx::param::int_list("keyless_rooms", "[]",
+                                "Drawn rooms without a key (their door opens with PRESS on the "
+                                "lock alone, like the code's room 2). Only with rooms."),
         }};
   }
 
   tx::EnvSpec spec() const override {
     tx::EnvSpec s;
     s.name = "light_world";
+    const double rooms = static_cast<double>(rooms_.size());
+    double max_x = 8, max_y = 8;  // the code's reported bounds for its rooms
+    if (rooms_drawn_) {
+      max_x = max_y = 0;
+      for (const Room& r : rooms_) max_x = std::max(max_x, r.w - 1.0), max_y = std::max(max_y, r.h - 1.0);
+    }
     const double smax = book_sensors_ ? 1.0 : 10.0;
     const bool sint = !book_sensors_;
     if (book_order_) {
-      s.features = {{"ID", 0, kRooms - 1, true}, {"X", 0, 8, true},      {"Y", 0, 8, true},
+      s.features = {{"ID", 0, rooms - 1, true}, {"X", 0, max_x, true},   {"Y", 0, max_y, true},
                     {"KEY", 0, 1, true},         {"LOCKED", 0, 1, true}};
       for (const char* colour : {"RED", "GREEN", "BLUE"})
         for (const char* dir : {"E", "W", "N", "S"})
           s.features.push_back({std::string(colour) + "-" + dir, 0, smax, sint});
       s.actions = {"EAST", "WEST", "NORTH", "SOUTH", "PRESS", "PICKUP"};
     } else {
-      s.features = {{"Y", 0, 8, true},         {"X", 0, 8, true}, {"HAVE-KEY", 0, 1, true},
-                    {"DOOR-OPEN", 0, 1, true}, {"ROOM-ID", 0, kRooms - 1, true}};
+      s.features = {{"Y", 0, max_y, true},     {"X", 0, max_x, true}, {"HAVE-KEY", 0, 1, true},
+                    {"DOOR-OPEN", 0, 1, true}, {"ROOM-ID", 0, rooms - 1, true}};
       for (const char* object : {"KEY", "LOCK", "DOOR"})
         for (const char* dir : {"N", "E", "W", "S"})
           s.features.push_back({std::string(object) + "-" + dir, 0, smax, sint});
@@ -141,8 +241,8 @@ class LightWorld : public tx::Env {
   void reset(uint64_t seed, double* observation) override {
     rng_ = tx::Rng(seed);
     room_ = 0;
-    y_ = static_cast<int>(rng_.uniform_int(1, kRoom[0].h - 2));
-    x_ = static_cast<int>(rng_.uniform_int(1, kRoom[0].w - 2));
+    y_ = static_cast<int>(rng_.uniform_int(1, rooms_[0].h - 2));
+    x_ = static_cast<int>(rng_.uniform_int(1, rooms_[0].w - 2));
     have_key_ = false;
     door_open_ = false;
     place_key();
@@ -155,7 +255,7 @@ class LightWorld : public tx::Env {
     const Act a = (book_order_ ? kBookActions : kCodeActions)[action];
     tx::StepResult r;
     r.reward = episodic_ ? -1.0 : 0.0;
-    const Room& room = kRoom[room_];
+    const Room& room = rooms_[static_cast<size_t>(room_)];
     if (a == A_PICKUP || a == A_PRESS) {
       const bool works = !stochastic_ || rng_.bernoulli(kObjectSuccess);
       if (works && a == A_PICKUP && !have_key_ && y_ == key_y_ && x_ == key_x_) have_key_ = true;
@@ -179,11 +279,11 @@ class LightWorld : public tx::Env {
 
  private:
   bool interior(int y, int x) const {
-    const Room& r = kRoom[room_];
+    const Room& r = rooms_[static_cast<size_t>(room_)];
     return y >= 1 && y <= r.h - 2 && x >= 1 && x <= r.w - 2;
   }
   bool lock_or_door(int y, int x) const {
-    const Room& r = kRoom[room_];
+    const Room& r = rooms_[static_cast<size_t>(room_)];
     return (y == r.lock_y && x == r.lock_x) || (y == r.door_y && x == r.door_x);
   }
   void move(grid::Dir d) {
@@ -195,16 +295,16 @@ class LightWorld : public tx::Env {
     if (ok) y_ = ty, x_ = tx;
   }
   void enter_next_room() {
-    const Room& from = kRoom[room_];
+    const Room& from = rooms_[static_cast<size_t>(room_)];
     y_ = from.entry_y;
     x_ = from.entry_x;
-    room_ = (room_ + 1) % kRooms;
-    have_key_ = !kRoom[room_].has_key;  // room 2 has no key: as if held
+    room_ = (room_ + 1) % static_cast<int>(rooms_.size());
+    have_key_ = !rooms_[static_cast<size_t>(room_)].has_key;  // room 2 has no key: as if held
     door_open_ = false;
     place_key();
   }
   void place_key() {
-    const Room& r = kRoom[room_];
+    const Room& r = rooms_[static_cast<size_t>(room_)];
     if (!r.has_key || have_key_) return;
     key_y_ = static_cast<int>(rng_.uniform_int(1, r.h - 2));
     key_x_ = static_cast<int>(rng_.uniform_int(1, r.w - 2));
@@ -224,7 +324,7 @@ class LightWorld : public tx::Env {
     return std::max(0, 10 - dist);                              // the code's 10 - d
   }
   void write(double* o) const {
-    const Room& r = kRoom[room_];
+    const Room& r = rooms_[static_cast<size_t>(room_)];
     const bool key_visible = r.has_key && !have_key_;
     struct Light { bool visible; int y, x; };
     const Light lights[3] = {{key_visible, key_y_, key_x_},
@@ -252,6 +352,8 @@ class LightWorld : public tx::Env {
     }
   }
 
+  std::vector<Room> rooms_;
+  bool rooms_drawn_;
   bool episodic_, book_order_, book_sensors_, stochastic_;
   tx::EpisodeClock clock_;
   tx::Rng rng_;

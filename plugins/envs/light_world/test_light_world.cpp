@@ -306,6 +306,77 @@ TEST(LightWorld, PickupWorksWithProbabilityPointNine) {
   EXPECT_NEAR(worked / 3000.0, 0.9, 0.02);
 }
 
+namespace {
+// The code's four rooms drawn with `rooms` (north row first).
+const std::string kBookRoomsDrawn =
+    "rooms: ['#######', '#.....#', '#.....D', '#.....#', '#.....#', '#.....L', '#.....#', '##E####', '', "
+    "'#####', '#...#', 'E...#', '#...#', '#...#', '#D#L#', '', "
+    "'#E###', '#...#', '#...#', '#...#', 'D...L', '#...#', '#...#', '#####', '', "
+    "'##D####', '#.....#', '#.....E', '#.....#', '#.....#', '####L##'], keyless_rooms: [2]";
+}  // namespace
+
+// Drawn, the code's rooms are the same world: the test's own room table
+// solves them lap after lap, and random walks match the built-in rooms.
+TEST(LightWorld, TheCodesRoomsDrawnAreTheSameWorld) {
+  Env drawn("light_world", "{stochastic: false, " + kBookRoomsDrawn + "}");
+  drawn.reset(21);
+  Driver d{drawn};
+  for (int lap = 0; lap < 8; ++lap) EXPECT_EQ(d.solve_room(), 10);
+  EXPECT_EQ(drawn.spec.features[X].max, 6);  // the widest room, not the code's reported 8
+  EXPECT_EQ(drawn.spec.features[Y].max, 7);
+  Env book("light_world", "{variant: episodic}"), noisy("light_world", "{variant: episodic, " + kBookRoomsDrawn + "}");
+  EXPECT_GT(txenv_test::expect_same_world(book, noisy, 6, 60000), 0);
+}
+
+// Two rooms of our own: room 0 (3 x 4, the door north) and a keyless room 1
+// (4 x 3, the door south), visited in turn.
+TEST(LightWorld, DrawnRoomsAreVisitedInTurn) {
+  Env e("light_world",
+        "{stochastic: false, rooms: ['#D##', 'E..L', '####', '', '#E#', '#.#', 'L.#', '#D#'], keyless_rooms: [1]}");
+  EXPECT_EQ(e.spec.features[ID].max, 1);
+  EXPECT_EQ(e.spec.features[X].max, 3);
+  EXPECT_EQ(e.spec.features[Y].max, 3);
+  for (uint64_t seed = 0; seed < 6; ++seed) {
+    e.reset(seed);
+    Driver d{e};
+    ASSERT_EQ(ix(e, Y), 1);
+    if (ix(e, X) == 2) d.go(W);
+    d.go(W);  // blocked: the entry cell is not the lock or the door
+    ASSERT_EQ(ix(e, X), 1);
+    d.go(PICKUP);
+    if (e.obs[KEY] == 0) d.go(E), d.go(PICKUP);
+    ASSERT_EQ(e.obs[KEY], 1);
+    while (ix(e, X) < 3) d.go(E);  // onto the lock (1, 3)
+    d.go(PRESS);
+    ASSERT_EQ(e.obs[LOCKED], 0);
+    d.go(W), d.go(W), d.go(N);  // onto the door (2, 1)
+    EXPECT_EQ(d.go(N).reward, 10);
+    EXPECT_EQ(ix(e, ID), 1);
+    EXPECT_EQ(ix(e, Y), 3);  // room 1's 'E'
+    EXPECT_EQ(ix(e, X), 1);
+    EXPECT_EQ(e.obs[KEY], 1) << "a keyless room is entered as if holding its key";
+    d.go(S), d.go(S), d.go(W);  // onto the lock (1, 0)
+    d.go(PRESS);
+    ASSERT_EQ(e.obs[LOCKED], 0);
+    d.go(E), d.go(S);  // onto the door (0, 1)
+    EXPECT_EQ(d.go(S).reward, 10);
+    EXPECT_EQ(ix(e, ID), 0);
+    EXPECT_EQ(ix(e, Y), 1);  // room 0's 'E'
+    EXPECT_EQ(ix(e, X), 0);
+    EXPECT_EQ(d.total, 20);
+  }
+  const std::string two = "'', '#E#', '#.#', 'L.#', '#D#'";
+  txenv_test::expect_refused("light_world", "{rooms: ['#D##', 'E#.L', '####', " + two + "]}", "inside the room");
+  txenv_test::expect_refused("light_world", "{rooms: ['#D##', '#..L', '####', " + two + "]}", "exactly one 'L', one 'D' and one 'E'");
+  txenv_test::expect_refused("light_world", "{rooms: ['LD##', 'E...', '####', " + two + "]}", "on a corner");
+  txenv_test::expect_refused("light_world", "{rooms: ['#D##', 'E..L', '###', " + two + "]}", "row 2 has 3 cells");
+  txenv_test::expect_refused("light_world", "{rooms: ['#D##', 'E..X', '####', " + two + "]}", "unknown wall cell 'X'");
+  txenv_test::expect_refused("light_world", "{rooms: ['#D#', 'E.L']}", "smaller than 3 x 3");
+  txenv_test::expect_refused("light_world", "{rooms: ['#D##', 'E..L', '####', " + two + "], keyless_rooms: [2]}",
+                             "room 2 is not drawn");
+  txenv_test::expect_refused("light_world", "{keyless_rooms: [1]}", "applies only to drawn rooms");
+}
+
 TEST(LightWorld, SeedingAndCopies) {
   txenv_test::expect_reset_deterministic("light_world", "{}", 9, 800);
   Env e("light_world");
@@ -316,6 +387,8 @@ TEST(LightWorld, RefusesBadParameters) {
   txenv_test::expect_refused("light_world", "{variant: forever}", "variant");
   txenv_test::expect_refused("light_world", "{sensors: lidar}", "sensors");
   txenv_test::expect_refused("light_world", "{max_steps: 100}", "max_steps");  // continuing
+  // The default written out (as config.resolved.yaml does) is no request for episodes.
+  EXPECT_EQ(Env("light_world", "{max_steps: 2000}").spec.max_steps, 0u);
   txenv_test::expect_refused("light_world", "{variant: episodic, max_steps: -2}", "max_steps");
 }
 

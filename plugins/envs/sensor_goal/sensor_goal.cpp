@@ -10,7 +10,7 @@ class SensorGoal : public txenv::goal_grid::Family {
   static tx::Info info() {
     return {"sensor_goal", "1.0.0",
             "Sensor Goal of the book's Section 6.3.2 (Table B.11), an informative domain: an 11 x "
-            "11 grid (X, Y = 0..10, Y = 0 south, no interior walls) whose goal is a new uniformly "
+            "11 grid (X, Y = 0..10, Y = 0 south, no interior walls; `layout` draws others) whose goal is a new uniformly "
             "random cell every episode; the start is uniform over the other cells. -1 per step, "
             "+2 on entering the goal (terminal). Moves 0.8 intended, 0.1 each perpendicular; the "
             "boundary blocks. State X, Y, SENSE-N, SENSE-E, SENSE-S, SENSE-W: the goal offset "

@@ -96,6 +96,51 @@ TEST(SensorGoal, OtherSizes) {
   txenv_test::expect_refused("sensor_goal", "{height: big}", "height");
 }
 
+namespace {
+std::string open_grid(int rows, int cols) {
+  std::string yaml = "[";
+  for (int r = 0; r < rows; ++r) yaml += (r ? ", '" : "'") + std::string(static_cast<size_t>(cols), '.') + "'";
+  return yaml + "]";
+}
+}  // namespace
+
+TEST(SensorGoal, AnOpenLayoutIsTheDefaultWorld) {
+  Env book("sensor_goal"), drawn("sensor_goal", "{layout: " + open_grid(11, 11) + "}");
+  txenv_test::expect_same_spec(book, drawn);
+  EXPECT_GT(txenv_test::expect_same_world(book, drawn, 5, 4000), 0);
+}
+
+// Walls block, the goal is drawn on the 'G' cells only and the start never
+// on a wall.
+TEST(SensorGoal, ALayoutDrawsWallsAndGoalCells) {
+  Env e("sensor_goal", "{stochastic: false, layout: ['G#', '..']}");
+  EXPECT_EQ(e.spec.features[X].max, 1);
+  EXPECT_EQ(e.spec.features[Y].max, 1);
+  std::set<std::pair<int, int>> starts;
+  for (uint64_t s = 0; s < 50; ++s) {
+    e.reset(s);
+    starts.insert({int(e.obs[X]), int(e.obs[Y])});
+    ASSERT_EQ(e.obs[Y], 0) << "starts only on the south row's floor";
+    EXPECT_EQ(e.obs[SN], 1);  // the goal (0, 1) is always north-west or north
+    EXPECT_EQ(e.obs[SW], e.obs[X]);
+    if (e.obs[X] == 1) {
+      const tx::StepResult blocked = e.step(N);  // into the wall cell
+      EXPECT_EQ(e.obs[X], 1);
+      EXPECT_EQ(e.obs[Y], 0);
+      EXPECT_EQ(blocked.reward, -1);
+      EXPECT_FALSE(blocked.terminated);
+      e.step(W);
+    }
+    const tx::StepResult r = e.step(N);
+    EXPECT_TRUE(r.terminated);
+    EXPECT_EQ(r.reward, 2);
+  }
+  EXPECT_EQ(starts.size(), 2u);
+  txenv_test::expect_refused("sensor_goal", "{layout: ['G.'], width: 3}", "disagrees with the layout's 2 columns");
+  txenv_test::expect_refused("sensor_goal", "{layout: ['G#']}", "at least two floor cells");
+  txenv_test::expect_refused("sensor_goal", "{layout: ['G.', 'x.']}", "unknown cell 'x'");
+}
+
 TEST(SensorGoal, SeedingAndCopies) {
   txenv_test::expect_reset_deterministic("sensor_goal", "{}", 9, 500);
   Env e("sensor_goal");

@@ -296,6 +296,70 @@ TEST(Taxi, LandmarkSeeds) {
   for (size_t i = 0; i < seeds.size(); ++i) EXPECT_EQ(seeds[i].state, again[i].state);
 }
 
+TEST(Taxi, DietterichsMapDrawnAsALayoutIsTheSameWorld) {
+  const std::string drawn_map =
+      "layout: ['R: | : :G', ' : | : : ', ' : : : : ', ' | : | : ', 'Y| : |B: ']";
+  Env book("taxi", "{stochastic: true, seeds: landmarks}", 4),
+      drawn("taxi", "{stochastic: true, seeds: landmarks, " + drawn_map + "}", 4);
+  txenv_test::expect_same_spec(book, drawn);
+  EXPECT_GT(txenv_test::expect_same_world(book, drawn, 2, 20000), 0);
+  const auto a = book.seeds(), b = drawn.seeds();
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].state, b[i].state);
+}
+
+// A 3 x 3 map with three landmarks, a '|' wall and a '-' wall: the spec,
+// the landmarks' indices (B first as in the code, then A, C), the walls.
+TEST(Taxi, ADrawnMapSetsWallsAndLandmarks) {
+  const std::string map = "{seeds: landmarks, layout: ['A: :B', '-    ', ' | : ', 'C: : ']}";
+  Env e("taxi", map);
+  EXPECT_EQ(e.spec.features[0].max, 2);
+  EXPECT_EQ(e.spec.features[1].max, 2);
+  EXPECT_EQ(e.spec.features[2].max, 3);  // PASSENGER 3 = in the taxi
+  EXPECT_EQ(e.spec.features[3].max, 2);
+  const auto seeds = e.seeds();
+  ASSERT_EQ(seeds.size(), 6u);
+  const std::vector<std::vector<double>> drop_states = {{2, 2, 3, 0}, {0, 2, 3, 1}, {0, 0, 3, 2}};
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(seeds[2 * i].state, drop_states[i]) << "landmark " << i;
+  std::set<int> passengers;
+  bool at_wall_corner = false;
+  for (uint64_t s = 0; s < 300; ++s) {
+    e.reset(s);
+    passengers.insert(int(e.obs[2]));
+    ASSERT_NE(e.obs[2], e.obs[3]);
+    if (e.obs[0] != 0 || e.obs[1] != 1 || at_wall_corner) continue;
+    at_wall_corner = true;  // (X 0, Y 1): walled north ('-') and east ('|')
+    e.step(N);
+    e.step(E);
+    EXPECT_EQ(e.obs[0], 0);
+    EXPECT_EQ(e.obs[1], 1);
+    e.step(S);
+    EXPECT_EQ(e.obs[1], 0);
+    e.step(E);
+    e.step(N);
+    e.step(N);
+    EXPECT_EQ(e.obs[0], 1);
+    EXPECT_EQ(e.obs[1], 2);
+    e.step(W);  // (X 0, Y 2) is A: entered from the east, not from the south
+    EXPECT_EQ(e.obs[0], 0);
+    e.step(S);
+    EXPECT_EQ(e.obs[1], 2) << "the '-' wall blocks the way south";
+  }
+  EXPECT_TRUE(at_wall_corner);
+  EXPECT_EQ(passengers, (std::set<int>{0, 1, 2}));
+}
+
+TEST(Taxi, RefusesBadLayouts) {
+  txenv_test::expect_refused("taxi", "{layout: ['R: : ']}", "at least two landmarks");
+  txenv_test::expect_refused("taxi", "{layout: ['R: :R']}", "drawn twice");
+  txenv_test::expect_refused("taxi", "{layout: ['R: :G', 'Y: ']}", "cell row 1 has 3 characters");
+  txenv_test::expect_refused("taxi", "{layout: ['R:x:G']}", "unknown cell 'x'");
+  txenv_test::expect_refused("taxi", "{layout: ['R/ :G']}", "unknown separator '/'");
+  txenv_test::expect_refused("taxi", "{layout: ['- - -', 'R: :G']}", "does not lie between two cell rows");
+  txenv_test::expect_refused("taxi", "{layout: ['R: :G', '- - -']}", "does not lie between two cell rows");
+  txenv_test::expect_refused("taxi", "{layout: ['R::G']}", "2n - 1");
+}
+
 TEST(Taxi, SeedingAndCopies) {
   txenv_test::expect_reset_deterministic("taxi", "{stochastic: true}", 9, 500);
   Env e("taxi", "{stochastic: true}");

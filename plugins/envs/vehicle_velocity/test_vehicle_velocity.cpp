@@ -28,11 +28,12 @@ constexpr int DES = 0, CUR = 1, BRK = 2, ACC = 3;
 struct Sim {
   double vstar, v, T, B, theta, beta = 0, u = 0;
   bool lag;
+  double lag_rate = 0.3, lag_gain = 3.0;  // 0.7 u + 0.9 (B - beta) by default
   double step(uint32_t a) {
     const double r = -10 * std::fabs(v - vstar);
     if (lag) {
       const double db = u / 10;
-      u = 0.7 * u + 0.9 * (B - beta);
+      u = (1 - lag_rate) * u + lag_rate * lag_gain * (B - beta);
       beta = std::min(1.0, std::max(0.0, beta + db));
     } else {
       beta = B;
@@ -292,6 +293,44 @@ TEST(VehicleVelocity, CopyContinuesIdentically) {
     ASSERT_EQ(r1.reward, r2.reward);
     ASSERT_EQ(r1.truncated, r2.truncated);
   }
+}
+
+// A fixed task and a different brake actuator, without recompiling: the
+// plugin's brake (inferred from the velocity) follows the model's lag with
+// the same rate and gain.
+TEST(VehicleVelocity, VelocitiesAndBrakeLagAreParameters) {
+  Env fixed("vehicle_velocity", "{velocities: [3, 9]}");
+  for (uint64_t seed : {1, 2, 3}) {
+    fixed.reset(seed);
+    EXPECT_EQ(fixed.obs[CUR], 3);
+    EXPECT_EQ(fixed.obs[DES], 9);
+  }
+  Env env("vehicle_velocity", "{velocities: [9, 2], brake_lag_rate: 0.1, brake_lag_gain: 5}");
+  Sim sim = sim_from(env.reset(4), true);
+  sim.lag_rate = 0.1;
+  sim.lag_gain = 5;
+  Sim book = sim;
+  book.lag_rate = 0.3;
+  book.lag_gain = 3;
+  double theta = env.obs[ACC];
+  for (int t = 0; t < 6; ++t) {
+    const double v0 = env.obs[CUR];
+    sim.step(BRAKE_UP);
+    book.step(BRAKE_UP);
+    env.step(BRAKE_UP);
+    const double v1 = env.obs[CUR];
+    ASSERT_GT(v1, 0);
+    const double beta = theta - (10 * (v1 - v0) - 0.01 * (3.1 * 3.1 - v0 * v0)) / 9.81;
+    EXPECT_NEAR(beta, sim.beta, 1e-9) << t;
+    if (t >= 3) {
+      EXPECT_LT(beta, book.beta - 1e-3) << "the slower actuator trails the book's";
+    }
+    theta = 0;
+  }
+  txenv_test::expect_refused("vehicle_velocity", "{velocities: [3]}", "expected [start CURR-VEL, DES-VEL]");
+  txenv_test::expect_refused("vehicle_velocity", "{velocities: [13, 2]}", "[0, 12]");
+  txenv_test::expect_refused("vehicle_velocity", "{targets: 2to5, velocities: [1, 2]}", "'2to5' conflicts with velocities");
+  txenv_test::expect_refused("vehicle_velocity", "{brake_lag_rate: 2}", "brake_lag_rate");
 }
 
 TEST(VehicleVelocity, BadParametersAreRefused) {

@@ -32,7 +32,9 @@ struct Car {
 
 struct Config {
   std::string targets;
+  std::vector<double> velocities;  // [start CURR-VEL, DES-VEL], or empty: from `targets`
   bool brake_lag = true;
+  double lag_rate = 0.3, lag_gain = 3.0;
   bool book_order = true;  // observation: BRAKE before ACCELERATOR
   bool code_pedals = false;
   std::string seeds;
@@ -46,7 +48,17 @@ class VehicleVelocity : public tx::Env {
       : seed_(ctx.seed()), clock_(tx::read_max_steps(ctx.params())) {
     const tx::Params& p = ctx.params();
     cfg_.targets = p.get_string("targets");
+    cfg_.velocities = p.get_real_list("velocities");
+    if (!cfg_.velocities.empty()) {
+      if (cfg_.velocities.size() != 2) p.fail("velocities", "expected [start CURR-VEL, DES-VEL] or []");
+      for (double v : cfg_.velocities)
+        if (!(v >= 0 && v <= kMaxVel)) p.fail("velocities", "velocities must lie in [0, 12] m/s");
+      if (cfg_.targets != "random")
+        p.fail("targets", "'" + cfg_.targets + "' conflicts with velocities (give one or the other)");
+    }
     cfg_.brake_lag = p.get_bool("brake_lag");
+    cfg_.lag_rate = p.get_real("brake_lag_rate");
+    cfg_.lag_gain = p.get_real("brake_lag_gain");
     cfg_.book_order = p.get_string("feature_order") == "book";
     cfg_.code_pedals = p.get_string("pedal_step") == "code";
     cfg_.seeds = p.get_string("seeds");
@@ -110,10 +122,20 @@ class VehicleVelocity : public tx::Env {
                            "[CHOICE]); 2to5 = from 2 to 5 m/s (the book's physical car, Section "
                            "5.6, Table B.7); 2to7 and 7to2 = the code's car2to7 / car7to2.")
              .one_of("random|2to5|2to7|7to2"),
+         tx::param::real_list("velocities", "[]",
+                              "A fixed task instead of `targets`: [start CURR-VEL, DES-VEL] in m/s, "
+                              "each in [0, 12], e.g. [3, 9]. [] = from `targets`."),
          tx::param::boolean("brake_lag", "true",
                             "Model the brake actuator's second-order lag (the book's "
                             "experiments; the code's --lag). false = the brake reaches its "
                             "target at once."),
+         tx::param::real("brake_lag_rate", "0.3",
+                         "The lag's rate r in u <- u + r (g (B - beta) - u) (the code's 0.3); "
+                         "smaller = a more sluggish brake.")
+             .range(0.0, 1.0),
+         tx::param::real("brake_lag_gain", "3.0",
+                         "The lag's gain g in u <- u + r (g (B - beta) - u) (the code's 3.0).")
+             .range(0.0, 100.0),
          tx::param::string("feature_order", "book",
                            "book: DES-VEL, CURR-VEL, BRAKE, ACCELERATOR (Table B.1); code: "
                            "DES-VEL, CURR-VEL, ACCELERATOR, BRAKE.")
@@ -167,7 +189,10 @@ class VehicleVelocity : public tx::Env {
     refuse_while_running(lock, "reset");
     rng_ = tx::Rng(seed);
     Car c;
-    if (cfg_.targets == "random") {
+    if (!cfg_.velocities.empty()) {
+      c.vel = cfg_.velocities[0];
+      c.target_vel = cfg_.velocities[1];
+    } else if (cfg_.targets == "random") {
       c.target_vel = static_cast<double>(rng_.uniform_int(0, 11));
       c.vel = static_cast<double>(rng_.uniform_int(0, 11));
     } else if (cfg_.targets == "2to5") {
@@ -309,7 +334,7 @@ class VehicleVelocity : public tx::Env {
     const double reward = -10.0 * std::fabs(c.vel - c.target_vel);
     if (cfg_.brake_lag) {
       const double d_brake = c.brake_rate / 10.0;  // old u
-      c.brake_rate += 0.3 * (3.0 * (c.brake_target - c.brake) - c.brake_rate);  // old beta
+      c.brake_rate += cfg_.lag_rate * (cfg_.lag_gain * (c.brake_target - c.brake) - c.brake_rate);  // old beta
       c.brake = std::clamp(c.brake + d_brake, 0.0, kMaxBrake);
     } else {
       c.brake = c.brake_target;

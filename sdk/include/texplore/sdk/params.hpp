@@ -233,7 +233,10 @@ class Params {
          const std::vector<ParamDef>* schema)
       : api_(api), node_(node), schema_(schema) {}
 
-  // True when the YAML gave the key explicitly.
+  // True when the YAML gave the key explicitly. A resolved configuration
+  // (config.resolved.yaml, which trials and --resume run from) writes every
+  // default out, so decide nothing by has() that a default written out would
+  // change: compare values instead.
   bool has(const std::string& key) const { return raw(key) != nullptr; }
 
   long long get_int(const std::string& key) const {
