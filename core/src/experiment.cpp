@@ -394,6 +394,10 @@ class Store {
                                         " of " + std::to_string(old.trials()) +
                                         " trials saved); continue it with 'texplore run --resume " + root +
                                         "', or remove the folder to start again");
+    // Replacing a finished experiment is allowed, but never silently.
+    error_lines(o)("texplore: replacing the finished experiment in " + root + " (" + std::to_string(old.saved()) +
+                   " saved trials of " + std::to_string(old.runs.size()) + (old.runs.size() == 1 ? " run" : " runs") +
+                   " are removed; give --output another folder to keep them)");
   }
 
   void refuse_if_foreign() const {

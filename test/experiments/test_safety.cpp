@@ -138,6 +138,11 @@ TEST_F(DataLoss, AFinishedExperimentIsStillReplaced) {
   const CliRun again = cli("run " + f + " " + kFixtures + " --quiet --trials 1");
   EXPECT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(trial_files(dir_ / "out" / "trials"), 1u);
+  // ... but not silently: one line says what is removed.
+  EXPECT_NE(again.output.find("texplore: replacing the finished experiment in " + (dir_ / "out").string() +
+                              " (2 saved trials of 1 run are removed"),
+            std::string::npos)
+      << again.output;
 }
 
 TEST_F(DataLoss, AnEmptyOutputFolderIsAUsageOrConfigurationError) {
