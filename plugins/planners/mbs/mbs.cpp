@@ -15,7 +15,9 @@ namespace {
 class Mbs final : public tx::Planner {
  public:
   explicit Mbs(const tx::Context& ctx)
-      : inner_(ctx.create_plugin(TX_KIND_PLANNER, "planner", tx::derive_seed(ctx.seed(), 1))),
+      // The inner planner only ever sees the state ahead with no history, so
+      // it plans (and sizes its tables) without one.
+      : inner_(ctx.create_plugin_seeing_history(TX_KIND_PLANNER, "planner", tx::derive_seed(ctx.seed(), 1), 0)),
         n_(ctx.env().num_features()),
         delay_(ctx.params().get<uint32_t>("delay")) {
     const uint32_t k = ctx.history_length();

@@ -4,6 +4,7 @@
 // than the agent's history is refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,8 @@ TEST(Mbs, ValuesAreThoseOfTheStateThePendingActionsLeadTo) {
   tx::ModelRef(model).update(xs);
 
   const tx::Object mbs = w.make(TX_KIND_PLANNER, "mbs", "{delay: 2, planner: {name: value_iteration, params: {nbins: [0]}}}", 2);
-  const tx::Object vi = w.make(TX_KIND_PLANNER, "value_iteration", "{nbins: [0]}", 2);
+  // The reference: value iteration without history, as mbs creates its own.
+  const tx::Object vi = w.make(TX_KIND_PLANNER, "value_iteration", "{nbins: [0]}", 0);
   // From (3, 8) the pending actions are h[1] = WEST (executed next), then
   // h[0] = WEST: the agent's new action takes effect at (3, 6).
   const std::vector<double> at = {3, 8};
@@ -84,6 +86,24 @@ TEST(Mbs, ValuesAreThoseOfTheStateThePendingActionsLeadTo) {
   tx::PlannerRef(vi).action_values(at.data(), nullptr, 0, qhere.data());
   EXPECT_EQ(qm, qv);
   EXPECT_NE(qm, qhere) << "values of the state ahead, not of the state seen";
+}
+
+// The wrapped planner only ever plans at the state ahead without history,
+// so it is created without one: value iteration under a 12-step delay sizes
+// its table for the 55 cells, not for 5^12 histories of them (which it
+// refuses, more than max_states).
+TEST(Mbs, TheWrappedPlannerPlansWithoutHistory) {
+  World w;
+  EXPECT_THROW(w.make(TX_KIND_PLANNER, "value_iteration", "{nbins: [0]}", 12), tx::Error);
+  const tx::Object model = w.make(TX_KIND_MODEL, "tabular_model", "{action_delay: 12, nbins: [0]}", 12);
+  const tx::Object mbs = w.make(TX_KIND_PLANNER, "mbs", "{delay: 12, planner: {name: value_iteration, params: {nbins: [0]}}}", 12);
+  const std::vector<double> at = {3, 8};
+  const std::vector<uint32_t> h(12, 3);
+  tx::Rng r(5);
+  tx::PlannerRef(mbs).plan(model.c(), nullptr, at.data(), h.data(), 12, 10, 0, r);
+  std::vector<double> q(4);
+  tx::PlannerRef(mbs).action_values(at.data(), h.data(), 12, q.data());
+  for (double v : q) EXPECT_TRUE(std::isfinite(v));
 }
 
 TEST(Mbs, ADelayLongerThanTheAgentsHistoryIsRefused) {

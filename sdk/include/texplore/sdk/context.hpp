@@ -100,6 +100,19 @@ class Context {
   Object create_plugin(tx_kind kind, const std::string& key, uint64_t seed,
                        const std::vector<Feature>& inputs = {},
                        const std::vector<std::string>& overrides = {}) const {
+    return create_plugin_seeing_history(kind, key, seed, history_length(), inputs, overrides);
+  }
+
+  // As create_plugin, for a model, planner or explorer that is only ever
+  // called with the last `history` actions (at most this object's), e.g. a
+  // planner wrapped to plan on an MDP without history (mbs passes 0): it
+  // then sizes its work for that history, not this object's.
+  Object create_plugin_seeing_history(tx_kind kind, const std::string& key, uint64_t seed, uint32_t history,
+                                      const std::vector<Feature>& inputs = {},
+                                      const std::vector<std::string>& overrides = {}) const {
+    if (history > history_length())
+      throw InvalidArgument(instance_name() + ": create_plugin_seeing_history: history " + std::to_string(history) +
+                            " is longer than this object's " + std::to_string(history_length()));
     const tx_params_api* api = host_.params_api();
     const tx_param_node* n = params_.node(key);
     PluginChoiceText choice;
@@ -107,7 +120,7 @@ class Context {
     else choice = parse_plugin_choice(api, n);
     // Named by the choice's YAML path, so messages and the resolved
     // configuration point at the place the user wrote it.
-    return create_chosen(kind, choice, n, params_.path_of(key), params_.where(key), seed, inputs, overrides);
+    return create_chosen(kind, choice, n, params_.path_of(key), params_.where(key), seed, inputs, overrides, history);
   }
 
   // Creates the object a plugin choice written at `node` names (any node of
@@ -118,7 +131,8 @@ class Context {
     const tx_params_api* api = host_.params_api();
     if (!api || !node) throw InvalidArgument(instance_name() + ": create_plugin_at: no plugin choice given");
     const PluginChoiceText choice = parse_plugin_choice(api, node);
-    return create_chosen(kind, choice, node, api->path(node), node_where(api, node), seed, inputs, overrides);
+    return create_chosen(kind, choice, node, api->path(node), node_where(api, node), seed, inputs, overrides,
+                         history_length());
   }
 
   // Creates plugin `name` with its default parameters, named `instance`
@@ -127,13 +141,14 @@ class Context {
                       const std::vector<Feature>& inputs = {}) const {
     PluginChoiceText choice;
     choice.name = name;
-    return create_chosen(kind, choice, nullptr, instance, instance, seed, inputs, {});
+    return create_chosen(kind, choice, nullptr, instance, instance, seed, inputs, {}, history_length());
   }
 
  private:
   Object create_chosen(tx_kind kind, const PluginChoiceText& choice, const tx_param_node* n,
                        const std::string& instance, const std::string& where, uint64_t seed,
-                       const std::vector<Feature>& inputs, const std::vector<std::string>& overrides) const {
+                       const std::vector<Feature>& inputs, const std::vector<std::string>& overrides,
+                       uint32_t history) const {
     const tx_params_api* api = host_.params_api();
     if (!choice.file.empty()) {
       std::string file = choice.file;
@@ -155,7 +170,7 @@ class Context {
     a.seed = seed;
     a.instance_name = instance.c_str();
     a.env = kind == TX_KIND_ENV ? nullptr : env_c();
-    a.history_length = history_length();
+    a.history_length = history;
     a.num_inputs = static_cast<uint32_t>(c_inputs.size());
     a.inputs = c_inputs.data();
     a.input_stride = sizeof(tx_feature_spec);
