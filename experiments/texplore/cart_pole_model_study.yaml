@@ -27,3 +27,7 @@ sweep:
     # One M5 tree per feature: no draw of a forest member at every simulated step.
     - name: single_tree
       set: {agent.model.params.learner: {name: m5_tree, params: {split_recheck: 0.1}}}
+    # M5 pruning by the training error itself, as the book words §4.1.1
+    # (m5_tree's default is Quinlan's estimate; docs/results.md, Mountain Car).
+    - name: book_pruning
+      set: {agent.model.params.learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2, tree: {name: m5_tree, params: {split_recheck: 0.1, prune_error: training}}}}}

@@ -12,8 +12,8 @@
 #   prune: false        answers from the grown tree's leaves (no M5 pruning)
 #   relative: false     the model predicts the next state itself instead of
 #                       its change from the current one
-#   single_tree         one M5 tree (no bagging, no feature drop), as the
-#                       factored model's learner
+#   single_tree         one M5 tree (no bagging, no feature drop)
+#   book_pruning        prune_error: training (the book's wording of M5 pruning)
 # Run: texplore sweep experiments/texplore/mountain_car_study_model.yaml --jobs 2
 #      texplore summarize results/mountain_car_study_model --episodes 4-10
 name: mountain_car_study_model
@@ -40,9 +40,12 @@ sweep:
       set: {agent.model.params.relative: false}
     - name: single_tree
       set: {agent.model.params.learner: m5_tree}
-    # The one change that helped (pruning off), with the budget that brought
-    # the planner on the true dynamics to the target (mountain_car_true_model.yaml).
-    - name: no_pruning_rollouts_1000
+    # Pruning by the training error itself, as the book words §4.1.1, instead
+    # of Quinlan's estimate for unseen cases (m5_tree's default).
+    - name: book_pruning
       set:
-        agent.model.params.learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2, tree: {name: m5_tree, params: {prune: false}}}}
+        agent.model.params.learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2, tree: {name: m5_tree, params: {prune_error: training}}}}
+    - name: book_pruning_rollouts_1000
+      set:
+        agent.model.params.learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2, tree: {name: m5_tree, params: {prune_error: training}}}}
         architecture.rollouts_per_step: 1000

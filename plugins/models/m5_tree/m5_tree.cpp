@@ -25,8 +25,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr uint32_t kNoModel = std::numeric_limits<uint32_t>::max();
 
 struct M5Extra {
-  double lm_est = 0;           // estimated error of the node's linear model
-  double est = 0;              // estimated error of the node as pruned
+  double lm_est = 0;           // pruning error of the node's linear model (see PruneError)
+  double est = 0;              // pruning error of the node as pruned
   uint32_t model = kNoModel;   // its model's slot in hot_coef_ when queries reach it
   uint32_t fresh = 0;          // its model's slot among this round's refits
   uint32_t fitted_n = 0;       // examples at its last fit (0: never fitted)
@@ -34,11 +34,17 @@ struct M5Extra {
   bool stop = false;           // queries stop here: a leaf, or a subtree pruned to its model
 };
 
+// The error pruning compares: Quinlan's estimate for unseen cases, or the
+// training error itself, as the book's §4.1.1 words it ("smaller prediction
+// error on the training set than the sub-tree").
+enum class PruneError { estimated, training };
+
 struct M5Options {
   txtree::Settings tree;
   double ridge = 1e-9;
   bool all_inputs = false;
   bool prune = true;
+  PruneError prune_error = PruneError::estimated;
 };
 
 // Work memory for the fits, not copied with the tree; the design matrix
@@ -375,7 +381,8 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
   // Least squares on standardised inputs with a small ridge, over the node's
   // examples in range order (canonical). M5's restriction: only inputs
   // tested somewhere in the subtree, unless all_inputs. Returns the mean
-  // absolute training error; writes w0..wp at `w`.
+  // absolute training error (times M5's (n + v) / (n - v) with
+  // prune_error: estimated); writes w0..wp at `w`.
   double fit(uint32_t i, const uint64_t* refs, double* w) {
     const uint32_t* ex = examples_of(i);
     const uint32_t n = nodes_[i].count();
@@ -440,6 +447,7 @@ class M5Core : public txtree::TreeBase<M5Core, M5Extra> {
     }
     mae /= dn;
     if (mae <= kExactFit * (ymax - ymin)) mae = 0.0;
+    if (opt_.prune_error == PruneError::training) return mae;
     // M5's estimate of the error on unseen cases: (n + v) / (n - v) times
     // the training error, v = parameters of the model; with n <= v the
     // model is unsupported by data and its estimate is infinite.
@@ -557,6 +565,7 @@ M5Options options_from(const tx::Context& ctx) {
   o.ridge = p.get_real("ridge");
   o.all_inputs = p.get_string("model_inputs") == "all";
   o.prune = p.get_bool("prune");
+  o.prune_error = p.get_string("prune_error") == "training" ? PruneError::training : PruneError::estimated;
   return o;
 }
 
@@ -574,7 +583,8 @@ class M5Tree final : public tx::Learner {
         "pruning then goes up from the leaves and replaces a subtree by its node's model where "
         "that model's estimated error, the mean absolute training error times (n + v) / (n - v) "
         "with n examples and v parameters (infinite when n <= v), is no larger than the "
-        "subtree's (its children's estimates weighted by their examples). Predicts one value with "
+        "subtree's (its children's estimates weighted by their examples); prune_error: training "
+        "compares the training errors themselves, as the book words it. Predicts one value with "
         "probability 1. Incremental like c45_tree: a node whose best split changes is rebuilt "
         "from there down, and only the changed nodes' models are refitted, so the result equals "
         "a batch build on the same examples. Departures: no M5 smoothing and no greedy dropping "
@@ -608,6 +618,14 @@ class M5Tree final : public tx::Learner {
         tx::param::boolean("prune", "true",
                            "Apply M5 pruning (book §4.1.1). false answers from the grown tree's "
                            "leaves, for comparison."),
+        tx::param::string("prune_error", "estimated",
+                          "The errors pruning compares: 'estimated' = Quinlan's estimate for "
+                          "unseen cases, the mean absolute training error times (n + v) / (n - v) "
+                          "(M5, Weka's M5P) [CHOICE]; 'training' = the mean absolute training "
+                          "error itself, as the book's §4.1.1 words it (\"if the regression model "
+                          "has smaller prediction error on the training set than the sub-tree\"), "
+                          "which prunes far less on young trees (docs/results.md, Mountain Car).")
+            .one_of("estimated|training"),
     };
     return i;
   }

@@ -142,6 +142,41 @@ TEST(M5Tree, PruningCollapsesLinearFunctionToOneModel) {
   EXPECT_GT(max_grown_gap, 1e-3) << "without pruning the tree should not be one model";
 }
 
+// prune_error: training prunes where a node's model fits its training data
+// at least as well as its subtree (the book's §4.1.1 wording), so the tree
+// it keeps has the lowest training error of all prunings of the grown tree:
+// no more than Quinlan's estimated-error pruning's, nor the grown tree's.
+// A noise-free linear function still collapses to one exact model.
+TEST(M5Tree, TrainingErrorPruningKeepsTheBestFitOfAllPrunings) {
+  const Data d = noisy_linear_data(0.05);
+  tx::Object training = make("{model_inputs: all, prune_error: training}", 3),
+             estimated = make("{model_inputs: all}", 3), grown = make("{model_inputs: all, prune: false}", 3);
+  for (const tx::Object* t : {&training, &estimated, &grown}) train(*t, d);
+  auto training_mae = [&](const tx::Object& t) {
+    double e = 0;
+    for (uint32_t i = 0; i < d.size(); ++i)
+      e += std::fabs(value(t, std::vector<double>(d.x.begin() + i * d.n, d.x.begin() + (i + 1) * d.n)) - d.y[i]);
+    return e / d.size();
+  };
+  const double e_training = training_mae(training), e_estimated = training_mae(estimated), e_grown = training_mae(grown);
+  EXPECT_LT(e_training, e_estimated) << "the estimate prunes the noisy tree to one model; the training error does not";
+  EXPECT_LE(e_training, e_grown + 1e-6);  // fits within 1e-7 of the range count as exact
+  const Data exact = noisy_linear_data(0.0);
+  tx::Object t = make("{prune_error: training}", 3);
+  train(t, exact);
+  const Eigen::VectorXd w = ols(exact);
+  tx::Rng rng(2);
+  for (int i = 0; i < 100; ++i) {
+    const std::vector<double> x = {rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5)};
+    EXPECT_NEAR(value(t, x), w(0) + w(1) * x[0] + w(2) * x[1] + w(3) * x[2], 1e-6);
+  }
+  tx::Object bad = make("{}", 3);
+  texplore::CreateRequest req;
+  req.params_yaml = "{prune_error: validation}";
+  req.inputs.push_back({"x0", -1, 1, false});
+  EXPECT_THROW(runtime().create(TX_KIND_LEARNER, "m5_tree", req), tx::Error);
+}
+
 TEST(M5Tree, NoiseFreeLinearFunctionIsExactEverywhere) {
   const Data d = noisy_linear_data(0.0);
   tx::Object t = make("{}", 3);
@@ -189,6 +224,8 @@ TEST(M5Tree, IncrementalEqualsBatchWithFeatureDrop) {
 }
 TEST(M5Tree, IncrementalEqualsBatchWithoutPruning) {
   incremental_equals_batch("{prune: false, min_examples_to_split: 8}");
+  incremental_equals_batch("{prune_error: training}");
+  incremental_equals_batch("{prune_error: training, model_inputs: all}");
 }
 
 // split_recheck > 0 (lazy, see c45_tree's tests): exact while every node
