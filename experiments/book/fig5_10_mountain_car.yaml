@@ -36,6 +36,11 @@ plot:
 sweep:
   variants:
     - name: continuous-texplore
+    # M5 pruned by the training error, as the book words §4.1.1 (m5_tree's
+    # default is Quinlan's estimate; docs/results.md's Mountain Car study).
+    - name: continuous-texplore-book-pruning
+      set:
+        agent.model.params.learner: {name: random_forest, params: {trees: 5, sample_prob: 0.6, feature_drop: 0.2, tree: {name: m5_tree, params: {prune_error: training}}}}
     - name: discrete-texplore
       set:
         env: {name: discretized_env, params: {env: mountain_car, nbins: [50]}}
