@@ -23,6 +23,7 @@ enum class Variant { sensor, arbitrary };
 // Book action order (Tables B.11/B.12): EAST, WEST, NORTH, SOUTH.
 constexpr grid::Dir kActions[4] = {grid::EAST, grid::WEST, grid::NORTH, grid::SOUTH};
 constexpr double kStepReward = -1.0, kGoalReward = 2.0;
+constexpr int kDefaultSize = 11;  // width and height's schema default ("11" below)
 
 inline std::vector<tx::ParamDef> family_params(Variant v) {
   std::vector<tx::ParamDef> p = {
@@ -43,8 +44,8 @@ inline std::vector<tx::ParamDef> family_params(Variant v) {
           "The grid drawn as one string per row, north row (the highest Y) first: '.' floor, "
           "'#' wall cell, 'G' a floor cell the goal may be drawn on (the goal is uniform over "
           "them, or over every floor cell when there are none); the start is uniform over the "
-          "floor cells other than the goal. Sets the grid's size (do not give width or height "
-          "with it). [] = width x height without walls."),
+          "floor cells other than the goal. Sets the grid's size (width and height, if given, "
+          "must agree with it). [] = width x height without walls."),
   };
   if (v == Variant::arbitrary)
     p.push_back(tx::param::integer("mapping_seed", "-1",
@@ -143,11 +144,10 @@ class Family : public tx::Env {
       return;
     }
     // Value-based, not has(): a resolved configuration writes every default out.
-    const int book_size = 11;
-    if (width_ != book_size && width_ != drawn.cols)
+    if (width_ != kDefaultSize && width_ != drawn.cols)
       p.fail("width", std::to_string(width_) + " disagrees with the layout's " + std::to_string(drawn.cols) +
                           " columns (the layout sets the size)");
-    if (height_ != book_size && height_ != drawn.rows)
+    if (height_ != kDefaultSize && height_ != drawn.rows)
       p.fail("height", std::to_string(height_) + " disagrees with the layout's " + std::to_string(drawn.rows) +
                            " rows (the layout sets the size)");
     height_ = drawn.rows;

@@ -11,6 +11,7 @@
 namespace {
 
 constexpr int kMaxRow = 20, kMaxCol = 30;
+constexpr int kBookGoalRow = 11, kBookGoalCol = 24;
 constexpr double kDeathReward = -400;
 
 // Internal directions, clockwise from north (the code's action order), so
@@ -275,10 +276,10 @@ class FuelWorld : public tx::Env {
   tx::EpisodeClock clock_;
   bool fixed_start_ = false;
   Cell start_;
-  // Equation 18's constants, the goal and the tank (the book's by default).
-  double station_base_row0_ = -21, station_base_top_ = -18, station_slope_ = 1;
-  int goal_row_ = 11, goal_col_ = 24;
-  int max_fuel_ = 60, refuel_ = 20;
+  // Equation 18's constants, the goal and the tank, set by read_world.
+  double station_base_row0_ = 0, station_base_top_ = 0, station_slope_ = 0;
+  int goal_row_ = kBookGoalRow, goal_col_ = kBookGoalCol;
+  int max_fuel_ = 0, refuel_ = 0;
   tx::Rng rng_;
   Cell c_;
 };

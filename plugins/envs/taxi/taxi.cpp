@@ -34,7 +34,6 @@ const std::vector<std::string> kDietterichMap = {"R: | : :G", " : | : : ", " : :
 struct TaxiMap {
   grid::Walls walls{1, 1};
   std::vector<std::pair<int, int>> landmarks;  // (ROW, COL) by index
-  std::string letters;                         // the landmarks' letters by index
 };
 
 // Reads a map drawn in Dietterich's style: cell rows "R: | : :G" (cells at
@@ -97,10 +96,7 @@ TaxiMap read_taxi_map(const std::vector<std::string>& lines, const tx::Params& p
     return code ? static_cast<int>(code - kCodeLandmarkOrder) : 4 + (ch - 'A');
   };
   std::sort(found.begin(), found.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
-  for (const auto& f : found) {
-    m.letters += f.first;
-    m.landmarks.push_back(f.second);
-  }
+  for (const auto& f : found) m.landmarks.push_back(f.second);
   return m;
 }
 
