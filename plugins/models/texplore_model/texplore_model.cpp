@@ -24,6 +24,13 @@ std::string bytes_of(const double* v, size_t n) {
   return std::string(reinterpret_cast<const char*>(v), n * sizeof(double));
 }
 
+bool same_outcomes(const std::vector<tx_outcome>& p, const std::vector<tx_outcome>& q) {
+  if (p.size() != q.size()) return false;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p[i].value != q[i].value || p[i].probability != q[i].probability) return false;
+  return true;
+}
+
 // Distributions merged on a common support, then smoothed: KL(P || Q) (Eq. 19).
 double kl_divergence(const std::vector<tx_outcome>& p, const std::vector<tx_outcome>& q) {
   thread_local std::vector<double> values, pp, qq;
@@ -397,6 +404,8 @@ class TexploreModel final : public tx::Model {
     thread_local std::vector<tx_outcome> agg;
     thread_local std::vector<std::vector<tx_outcome>> member;
     thread_local std::vector<double> means;
+    thread_local std::vector<uint32_t> same_as;
+    thread_local std::vector<double> kl_of;
     in.resize(width_ + n_);
     fill_base(state, history, history_length, action, in.data());
     st.members = n_ > 0 ? feature_learner(0).members() : reward_learner().members();
@@ -425,10 +434,29 @@ class TexploreModel final : public tx::Model {
         for (double x : means) var += (x - mu) * (x - mu);
         st.variance += var / static_cast<double>(means.size());
       }
-      for (uint32_t j = 0; j < m; ++j)  // Eq. 19, all ordered pairs
-        for (uint32_t q = 0; q < m; ++q)
-          if (j != q && !member[j].empty() && !member[q].empty())
-            st.disagreement += kl_divergence(member[j], member[q]);
+      // Eq. 19, all ordered pairs, summed in that order. Members often answer
+      // alike (trees that learned the same rule), so each is mapped to the
+      // first member with the same outcomes: a pair within one class adds
+      // exactly 0 (equal merged distributions), and the KL of two classes is
+      // computed once, the same number every pair of theirs would give.
+      same_as.resize(m);
+      for (uint32_t j = 0; j < m; ++j) {
+        same_as[j] = j;
+        for (uint32_t r = 0; r < j; ++r)
+          if (same_as[r] == r && same_outcomes(member[j], member[r])) {
+            same_as[j] = r;
+            break;
+          }
+      }
+      kl_of.assign(static_cast<size_t>(m) * m, -1.0);
+      for (uint32_t j = 0; j < m; ++j)
+        for (uint32_t q = 0; q < m; ++q) {
+          const uint32_t u = same_as[j], w = same_as[q];
+          if (u == w || member[u].empty() || member[w].empty()) continue;
+          double& kl = kl_of[static_cast<size_t>(u) * m + w];
+          if (kl < 0) kl = kl_divergence(member[u], member[w]);
+          st.disagreement += kl;
+        }
       if (synchronic_) {
         L.predict(in.data(), agg);
         in[width_ + i] = agg.empty() ? 0.0 : mode_of(agg);
