@@ -1,5 +1,7 @@
 #include "texplore/core/config.hpp"
 
+#include "cpu_pinning.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -194,7 +196,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   ArchitectureConfig& a = cfg.architecture;
   if (const ParamNode* arch = child(r, "architecture")) {
     allow_keys(*arch, {"type", "deterministic", "rollouts_per_step", "objective_rollouts", "planning_time",
-                       "action_rate_hz", "planning_threads", "planning_slice"});
+                       "action_rate_hz", "planning_threads", "planning_slice", "cpus"});
     const std::string type = get_string(*arch, "type", "sequential");
     if (type == "sequential") a.type = ArchitectureType::sequential;
     else if (type == "rtmba") a.type = ArchitectureType::rtmba;
@@ -211,6 +213,13 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
     a.action_rate_hz = get_real(*arch, "action_rate_hz", a.action_rate_hz, 0, 10000);
     a.planning_threads = get_uint<uint32_t>(*arch, "planning_threads", a.planning_threads, 1, 256);
     a.planning_slice = get_real(*arch, "planning_slice", a.planning_slice, 1e-5, 1.0);
+    a.cpus = get_uint<uint32_t>(*arch, "cpus", a.cpus, 0, 1024);
+    if (a.cpus > 0) {
+      const size_t allowed = detail::allowed_cpus().size();
+      if (a.cpus > allowed)
+        fail(*child(*arch, "cpus"), std::to_string(a.cpus) + " CPUs asked for, but this process may use " +
+                                        std::to_string(allowed));
+    }
   }
 
   if (const ParamNode* ms = child(r, "model_study"); ms && ms->type != TX_NODE_NULL) {
@@ -522,7 +531,7 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
      << "\n  rollouts_per_step: " << a.rollouts_per_step
      << "\n  objective_rollouts: " << (a.share_objective_rollouts ? "shared" : "each") << "\n  planning_time: " << exact_real(a.planning_time)
      << "\n  action_rate_hz: " << exact_real(a.action_rate_hz) << "\n  planning_threads: " << a.planning_threads
-     << "\n  planning_slice: " << exact_real(a.planning_slice) << "\n";
+     << "\n  planning_slice: " << exact_real(a.planning_slice) << "\n  cpus: " << a.cpus << "\n";
   const auto& x = c.experiment;
   os << "experiment:\n  trials: " << x.trials << "\n  episodes: " << x.episodes
      << "\n  max_steps: " << x.max_steps << "\n  seed: " << x.seed << "\n  output: " << yaml_string(x.output)

@@ -18,6 +18,7 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 #include <oneapi/tbb/task_group.h>
+#include <oneapi/tbb/task_scheduler_observer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,9 +28,9 @@
 #include <thread>
 
 #include "cost_meter.hpp"
+#include "cpu_pinning.hpp"
 #include "planning_gate.hpp"
 #include "shared_model.hpp"
-#include "cost_meter.hpp"
 #include "trial_context.hpp"
 
 namespace texplore::detail {
@@ -126,6 +127,33 @@ struct Background {
     }
     request_stop();
   }
+};
+
+// architecture.cpus for the planning arena: TBB's workers are shared by
+// every arena of the process, so each is confined to the trial's CPUs while
+// it works in this arena and gets its own mask back when it leaves.
+class ArenaPinning : public tbb::task_scheduler_observer {
+ public:
+  ArenaPinning(tbb::task_arena& arena, const std::vector<int>& cpus) : tbb::task_scheduler_observer(arena), cpus_(cpus) {
+    if (!cpus_.empty()) observe(true);
+  }
+  ~ArenaPinning() override { observe(false); }
+  void on_scheduler_entry(bool) override {
+    try {
+      pin() = std::make_unique<ScopedThreadPin>(cpus_);
+    } catch (const std::exception&) {
+      // Only a kernel refusing a subset of the process's own CPUs gets here;
+      // the worker then plans unconfined rather than stopping the trial.
+    }
+  }
+  void on_scheduler_exit(bool) override { pin().reset(); }
+
+ private:
+  static std::unique_ptr<ScopedThreadPin>& pin() {
+    thread_local std::unique_ptr<ScopedThreadPin> p;
+    return p;
+  }
+  std::vector<int> cpus_;
 };
 
 // The planner as SharedModel::replace tells it, watched.
@@ -261,6 +289,8 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   // One slot is reserved for this thread, which only joins to start and stop
   // the slices; `threads` workers run them.
   tbb::task_arena arena(threads + 1, 1);
+  arena.initialize();
+  ArenaPinning pinning(arena, trial_cpus(ctx.config.architecture.cpus, ctx.trial));
   tbb::task_group slices;
   const uint64_t slice_ns = static_cast<uint64_t>(arch.planning_slice * 1e9);
   // Slice chains still alive. Each chain's last slice releases it; the final

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "cpu_pinning.hpp"
 #include "trial_context.hpp"
 
 namespace texplore {
@@ -29,6 +30,9 @@ TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
   result.trial = trial;
   result.seed = trial_seed(config, trial);
   try {
+    // architecture.cpus: this thread and the threads it starts (RTMBA's model
+    // thread) stay on the trial's CPUs; RTMBA pins its planning workers.
+    const detail::ScopedThreadPin pin(detail::trial_cpus(config.architecture.cpus, trial));
     const std::unique_ptr<Session> session = runtime.new_session();
     session->use_virtual_clock(config.architecture.deterministic);
     std::unique_ptr<detail::TrialContext> ctx;

@@ -131,6 +131,12 @@ TEST(Config, WrongArchitectureType) {
   EXPECT_NE(e.find("architecture.type: expected sequential or rtmba, got 'parallel'"), std::string::npos) << e;
 }
 
+TEST(Config, MoreCpusThanTheProcessMayUse) {
+  const std::string e = error_of(std::string(kValid) + "architecture: {type: rtmba, cpus: 1024}\n");
+  EXPECT_NE(e.find("architecture.cpus: 1024 CPUs asked for, but this process may use"), std::string::npos) << e;
+  EXPECT_EQ(error_of(std::string(kValid) + "architecture: {type: rtmba, cpus: 1}\n"), "");
+}
+
 TEST(Config, DuplicateKey) {
   const std::string e = error_of(std::string(kValid) + "env: mountain_car\n");
   EXPECT_NE(e.find("duplicate key"), std::string::npos) << e;

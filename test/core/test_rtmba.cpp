@@ -12,6 +12,9 @@
 #include <thread>
 #include <vector>
 
+#include <sched.h>
+
+#include "cpu_pinning.hpp"
 #include "planning_gate.hpp"
 #include "shared_model.hpp"
 #include "texplore/core/config.hpp"
@@ -112,6 +115,53 @@ TEST(Rtmba, RealTimeEpisodesRecordTheModelLagAndTheirCpuTime) {
   }
   EXPECT_GE(lag, 20.0);
   EXPECT_LT(lag, 60000.0);
+}
+
+// architecture.cpus: trials take consecutive CPUs of the process's set, so
+// trials run side by side get their own; asking for more than it has fails.
+TEST(RtmbaCpus, TrialsTakeConsecutiveCpusOfTheAllowedSet) {
+  const std::vector<int> all = detail::allowed_cpus();
+  ASSERT_FALSE(all.empty());
+  EXPECT_TRUE(detail::trial_cpus(0, 3).empty());
+  for (uint32_t t = 0; t < 4; ++t)
+    EXPECT_EQ(detail::trial_cpus(1, t), std::vector<int>{all[t % all.size()]}) << "trial " << t;
+  EXPECT_EQ(detail::trial_cpus(static_cast<uint32_t>(all.size()), 1).size(), all.size());
+  EXPECT_THROW(detail::trial_cpus(static_cast<uint32_t>(all.size()) + 1, 0), std::runtime_error);
+}
+
+TEST(RtmbaCpus, APinLastsItsScopeAndGivesTheThreadItsMaskBack) {
+  const std::vector<int> all = detail::allowed_cpus();
+  const int last = all.back();
+  {
+    const detail::ScopedThreadPin pin({last});
+    EXPECT_EQ(detail::allowed_cpus(), std::vector<int>{last});
+    std::thread child([&] { EXPECT_EQ(detail::allowed_cpus(), std::vector<int>{last}) << "threads it starts inherit it"; });
+    child.join();
+  }
+  EXPECT_EQ(detail::allowed_cpus(), all);
+}
+
+// A real-time trial confined to one CPU, with the act thread, the model
+// thread and two planning threads that never idle, cannot have used more CPU
+// time than wall time (unconfined on two idle cores it uses about twice).
+TEST(RtmbaCpus, AConfinedTrialUsesAtMostItsCpus) {
+  Runtime::Options o;
+  o.extra_paths = {TEXPLORE_CORE_FIXTURE_DIR};
+  Runtime rt(o);
+  const Config cfg = parse_config(
+      "env: two_rooms\nagent:\n  model: tabular_model\n  planner: {name: value_iteration, params: {max_sweeps: 1}}\n"
+      "  explorer: greedy\narchitecture: {type: rtmba, deterministic: false, action_rate_hz: 1000,\n"
+      "               planning_threads: 2, planning_slice: 0.001, cpus: 1}\n"
+      "experiment: {episodes: 10, max_steps: 200, seed: 4}\n",
+      "exp.yaml");
+  const std::vector<int> before = detail::allowed_cpus();
+  const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  double cpu = 0, wall = 0;
+  for (const auto& e : r.episodes) cpu += e.cpu_time_s, wall += e.wall_time_s;
+  EXPECT_GT(wall, 0.2);
+  EXPECT_LE(cpu, 1.1 * wall + 0.01) << cpu << " s of CPU in " << wall << " s";
+  EXPECT_EQ(detail::allowed_cpus(), before) << "the trial's thread is unpinned afterwards";
 }
 
 // Records which model is current each time it is told the model changed.

@@ -42,6 +42,7 @@ struct ArchitectureConfig {
   double action_rate_hz = 0;          // rtmba; 0 = the env's natural rate (or 10)
   uint32_t planning_threads = 1;      // rtmba: threads on the planning arena
   double planning_slice = 0.002;      // rtmba: seconds per planning task
+  uint32_t cpus = 0;                  // CPUs a trial's threads may use; 0 = any
 };
 
 // The ranges experiment.trials, episodes and seed accept, in a file and as
