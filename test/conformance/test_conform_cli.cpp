@@ -72,7 +72,7 @@ TEST_F(Conform, PassesABuiltInPluginByName) {
                             "Documented"})
     EXPECT_TRUE(has_line_starting(r.output, std::string("PASS ") + check)) << check << "\n" << r.output;
   EXPECT_EQ(r.output.find("FAIL"), std::string::npos) << r.output;
-  EXPECT_TRUE(has_line_starting(r.output, "two_rooms: 17 checks: 17 passed, 0 failed, 0 skipped")) << r.output;
+  EXPECT_TRUE(has_line_starting(r.output, "two_rooms: 18 checks: 17 passed, 0 failed, 1 skipped")) << r.output;
 }
 
 TEST_F(Conform, ChecksAnExplorerInTheEnvironmentGiven) {

@@ -44,6 +44,11 @@
  * which a model-free learner (Q-learning, SARSA, Dyna's direct update) sees
  * the real experience; a 1.2 host never offers it experiences, and a 1.2
  * planner never offers the extension.
+ * 1.4 (additive): the env extension TX_ENV_EXT_TRUE_MODEL (the domain's own
+ * transition distribution at states it draws) and the model extension
+ * TX_MODEL_EXT_PROBABILITY (the probability a model gives to one next
+ * state), with which a host measures a learned model against the domain
+ * (the book's Fig. 6.8); a 1.3 host never asks for them.
  * test/abi keeps a frozen copy of the 1.0 header and loads binaries built
  * from it.
  *
@@ -60,7 +65,7 @@ extern "C" {
 #endif
 
 #define TX_ABI_MAJOR 1
-#define TX_ABI_MINOR 3
+#define TX_ABI_MINOR 4
 #define TX_ENTRY_SYMBOL "texplore_plugin_entry"
 #define TX_ERROR_CAPACITY 1024
 
@@ -743,6 +748,53 @@ typedef struct tx_planner_observer_ext {
    * when it was cut by a step limit, which no experience marks). */
   void (*episode_end)(void* self);
 } tx_planner_observer_ext;
+
+/* ------------------------------------------------------------------ */
+/* Measuring a model against the domain (1.4)                          */
+/* ------------------------------------------------------------------ */
+
+/* Env extension TX_ENV_EXT_TRUE_MODEL: the domain's own dynamics, offered by
+ * a simulated env so that a host can score a learned model against them
+ * (the book's Fig. 6.8: the variational distance between the model's and
+ * the domain's next-state distributions at randomly sampled state-actions).
+ * Both functions leave the env's episode alone. */
+#define TX_ENV_EXT_TRUE_MODEL "org.texplore.env.true_model"
+typedef struct tx_env_true_model_ext {
+  uint32_t struct_size;
+  /* [const] The most outcomes sample_transitions writes; fixed for the
+   * object's life, >= 1. */
+  uint32_t (*max_outcomes)(const void* self);
+  /* [const] Draws a state of the domain with `rng`, by the env's own
+   * measure (the states an episode can be in, e.g. uniform over a grid's
+   * free cells and its objects' configurations), writes its observation to
+   * `state` (num_features doubles) and the true distribution of the next
+   * observation after `action` from it to `outcomes`: (num_features + 3)
+   * doubles per outcome as tx_model_vtable.distribution (probability,
+   * reward, terminal 0/1, s'), at most max_outcomes of them, *count set;
+   * outcomes with equal observations may repeat (a reader sums them). */
+  tx_status (*sample_transitions)(const void* self, tx_rng* rng,
+                                  uint32_t action, double* state,
+                                  double* outcomes, uint32_t* count,
+                                  tx_error* err);
+} tx_env_true_model_ext;
+
+/* Model extension TX_MODEL_EXT_PROBABILITY: the probability the model gives
+ * to one next state, which a model whose full distribution is too large to
+ * list (a product over many features) can still compute. */
+#define TX_MODEL_EXT_PROBABILITY "org.texplore.model.probability"
+typedef struct tx_model_probability_ext {
+  uint32_t struct_size;
+  /* [const] The probability that (s, h, a) leads to `next_state`
+   * (num_features doubles; each feature equal within 1e-9 of an outcome's),
+   * whatever the reward and terminal flag. *known = 0 (and nothing else
+   * written) when the model has no prediction for (s, h, a). */
+  tx_status (*next_state_probability)(const void* self, const double* state,
+                                      const uint32_t* history,
+                                      uint32_t history_length, uint32_t action,
+                                      const double* next_state,
+                                      double* probability, uint8_t* known,
+                                      tx_error* err);
+} tx_model_probability_ext;
 
 /* ------------------------------------------------------------------ */
 /* Library descriptor and entry point                                  */

@@ -195,6 +195,55 @@ inline void write_step(tx_step_result* r, const StepResult& s) {
 }
 
 template <class T>
+constexpr bool env_has_true_model() {
+  constexpr bool count = TX_OVERRIDES(T, Env, true_model_outcomes);
+  constexpr bool sample = TX_OVERRIDES(T, Env, sample_transitions);
+  static_assert(count == sample, "an env with a true model overrides true_model_outcomes and sample_transitions together");
+  return count;
+}
+
+// The SDK's own env extension (abi.h), then the class's.
+template <class T>
+const void* env_extension(const void* self, const char* id) noexcept {
+  if (!self || !id) return nullptr;
+  if constexpr (env_has_true_model<T>()) {
+    if (std::strcmp(id, TX_ENV_EXT_TRUE_MODEL) == 0) {
+      static const tx_env_true_model_ext ext = [] {
+        tx_env_true_model_ext e{};
+        e.struct_size = sizeof(e);
+        e.max_outcomes = [](const void* instance) -> uint32_t {
+          const auto* h = static_cast<const EnvHolder*>(instance);
+          uint32_t n = 1;
+          guarded_void(h, "max_outcomes", [&] { n = std::max<uint32_t>(1, h->impl->true_model_outcomes()); });
+          return n;
+        };
+        e.sample_transitions = [](const void* instance, tx_rng* rng, uint32_t action, double* state,
+                                  double* outcomes, uint32_t* count, tx_error* err) {
+          return guarded(err, [&] {
+            const auto* h = static_cast<const EnvHolder*>(instance);
+            check_action(action, h->spec.spec().num_actions(), h->name);
+            thread_local std::vector<double> out;
+            out.clear();
+            h->impl->sample_transitions(Rng::from(rng), action, state, out);
+            const size_t width = h->spec.spec().num_features() + 3;
+            const size_t n = out.size() / width;
+            if (out.size() % width != 0 || n == 0 || n > h->impl->true_model_outcomes())
+              throw Error(TX_ERR_INTERNAL, h->name + ": sample_transitions wrote " + std::to_string(out.size()) +
+                                  " doubles, not 1.." + std::to_string(h->impl->true_model_outcomes()) +
+                                  " outcomes of " + std::to_string(width));
+            std::copy(out.begin(), out.end(), outcomes);
+            *count = static_cast<uint32_t>(n);
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  return holder_extension<EnvHolder>(self, id);
+}
+
+template <class T>
 constexpr bool env_has_realtime() {
   constexpr bool start = TX_OVERRIDES(T, Env, realtime_start);
   constexpr bool submit = TX_OVERRIDES(T, Env, realtime_submit);
@@ -277,7 +326,7 @@ const tx_env_vtable* env_vtable() {
         guarded_void(h, "realtime_stop", [&] { h->impl->realtime_stop(); });
       };
     }
-    v.get_extension = holder_extension<EnvHolder>;
+    v.get_extension = env_extension<T>;
     return v;
   }();
   return &vt;
@@ -427,6 +476,28 @@ const void* model_extension(const void* self, const char* id) noexcept {
               if (TX_HAS_FIELD(out, tx_model_sample, reward)) out->reward = r;
               if (TX_HAS_FIELD(out, tx_model_sample, terminal)) out->terminal = term;
             }
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
+  if constexpr (TX_OVERRIDES(T, Model, next_state_probability)) {
+    if (std::strcmp(id, TX_MODEL_EXT_PROBABILITY) == 0) {
+      static const tx_model_probability_ext ext = [] {
+        tx_model_probability_ext e{};
+        e.struct_size = sizeof(e);
+        e.next_state_probability = [](const void* instance, const double* s, const uint32_t* hist, uint32_t hl,
+                                      uint32_t a, const double* next, double* p, uint8_t* known, tx_error* err) {
+          return guarded(err, [&] {
+            const auto* h = static_cast<const ModelHolder*>(instance);
+            check_action(a, h->num_actions, h->name);
+            check_history(hl, h->history_length);
+            double q = 0;
+            const bool ok = h->impl->next_state_probability(s, hist, hl, a, next, q);
+            *known = ok ? 1 : 0;
+            if (ok) *p = q;
           });
         };
         return e;

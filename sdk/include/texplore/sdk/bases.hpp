@@ -44,6 +44,18 @@ class Env {
     throw Unsupported("this environment has no real-time mode");
   }
   virtual void realtime_stop() {}
+  // Optional, together (TX_ENV_EXT_TRUE_MODEL): the domain's own dynamics.
+  // true_model_outcomes(): the most outcomes sample_transitions appends;
+  // fixed. sample_transitions: draw a state of the domain with `rng` (by the
+  // env's own measure, not touching the episode), write its observation to
+  // `state` and append (num_features + 3) doubles per outcome (probability,
+  // reward, terminal, s'...) of the next observation after `action` to
+  // `outcomes`. `action` is already checked.
+  virtual uint32_t true_model_outcomes() const { return 0; }
+  virtual void sample_transitions(Rng& /*rng*/, uint32_t /*action*/, double* /*state*/,
+                                  std::vector<double>& /*outcomes*/) const {
+    throw Unsupported("this environment offers no true model");
+  }
   virtual const void* extension(const char* /*id*/) const { return nullptr; }
 };
 
@@ -112,6 +124,14 @@ class Model {
                              uint32_t /*history_length*/, uint32_t /*action*/, Rng& /*rng*/,
                              double* /*next_state*/, double& /*reward*/, bool& /*terminal*/) const {
     throw Unsupported("this model offers no members");
+  }
+  // Optional (TX_MODEL_EXT_PROBABILITY): the probability of the next state
+  // `next_state` for (s, h, a), whatever the reward and terminal flag;
+  // false when the model cannot predict (s, h, a) yet.
+  virtual bool next_state_probability(const double* /*state*/, const uint32_t* /*history*/,
+                                      uint32_t /*history_length*/, uint32_t /*action*/,
+                                      const double* /*next_state*/, double& /*probability*/) const {
+    throw Unsupported("this model offers no next-state probabilities");
   }
   virtual const void* extension(const char* /*id*/) const { return nullptr; }
 };

@@ -364,6 +364,30 @@ class ModelRef {
     terminal = out.terminal != 0;
     return true;
   }
+  // The probability of one next state (TX_MODEL_EXT_PROBABILITY), NULL
+  // when the model does not offer it.
+  const tx_model_probability_ext* probability() const {
+    const auto* ext =
+        static_cast<const tx_model_probability_ext*>(object_extension(obj_, TX_MODEL_EXT_PROBABILITY));
+    if (!ext || !TX_VT_HAS(ext, tx_model_probability_ext, next_state_probability)) return nullptr;
+    return ext;
+  }
+  // The probability that (s, h, a) leads to `next_state`; false when the
+  // model cannot predict (s, h, a). The model must offer it.
+  bool next_state_probability(const double* state, const uint32_t* history, uint32_t history_length,
+                              uint32_t action, const double* next_state, double& p) const {
+    const tx_model_probability_ext* ext = probability();
+    if (!ext)
+      throw Unsupported("model next_state_probability: the model offers none (" TX_MODEL_EXT_PROBABILITY ")");
+    tx_error err;
+    uint8_t known = 0;
+    check(ext->next_state_probability(self_, state, history, history_length, action, next_state, &p, &known, &err),
+          err, "model next_state_probability");
+    return known != 0;
+  }
+  // Whether the model offers distribution() at all (a query may still be
+  // refused, e.g. for too many outcomes).
+  bool has_distribution() const { return TX_VT_HAS(vt_, tx_model_vtable, distribution); }
   // Full outcome distribution, (num_features + 3) doubles per outcome (see
   // abi.h). Returns false when the model does not offer it.
   bool distribution(const double* state, const uint32_t* history, uint32_t history_length,
@@ -679,7 +703,7 @@ class EnvRef {
  public:
   EnvRef() = default;
   explicit EnvRef(const tx_object* o)
-      : vt_(static_cast<const tx_env_vtable*>(o->vtable)), self_(o->instance) {}
+      : obj_(o), vt_(static_cast<const tx_env_vtable*>(o->vtable)), self_(o->instance) {}
   explicit EnvRef(const Object& o) : EnvRef(o.c()) {}
 
   const tx_env_spec* spec_c() const { return vt_->spec(self_); }
@@ -740,6 +764,28 @@ class EnvRef {
   void realtime_stop() const {
     if (TX_VT_HAS(vt_, tx_env_vtable, realtime_stop)) vt_->realtime_stop(self_);
   }
+  // The domain's own dynamics (TX_ENV_EXT_TRUE_MODEL), NULL when the env
+  // does not offer them.
+  const tx_env_true_model_ext* true_model() const {
+    const auto* ext = static_cast<const tx_env_true_model_ext*>(object_extension(obj_, TX_ENV_EXT_TRUE_MODEL));
+    if (!ext || !TX_VT_HAS(ext, tx_env_true_model_ext, max_outcomes) ||
+        !TX_VT_HAS(ext, tx_env_true_model_ext, sample_transitions))
+      return nullptr;
+    return ext;
+  }
+  // Draws a state of the domain into `state` and the true distribution of
+  // the next observation after `action` from it into `outcomes`
+  // ((num_features + 3) doubles per outcome, `count` of them).
+  void sample_transitions(Rng& rng, uint32_t action, uint32_t num_features, double* state,
+                          std::vector<double>& outcomes, uint32_t& count) const {
+    const tx_env_true_model_ext* ext = true_model();
+    if (!ext) throw Unsupported("env sample_transitions: the env offers no true model (" TX_ENV_EXT_TRUE_MODEL ")");
+    outcomes.resize(static_cast<size_t>(ext->max_outcomes(self_)) * (num_features + 3));
+    tx_error err;
+    check(ext->sample_transitions(self_, rng.c(), action, state, outcomes.data(), &count, &err), err,
+          "env sample_transitions");
+    outcomes.resize(static_cast<size_t>(count) * (num_features + 3));
+  }
 
  private:
   void require_realtime(const char* fn) const {
@@ -748,6 +794,7 @@ class EnvRef {
                          TX_VT_HAS(vt_, tx_env_vtable, realtime_wait);
     if (!offered) throw Unsupported(std::string(fn) + ": this environment has no real-time mode");
   }
+  const tx_object* obj_ = nullptr;
   const tx_env_vtable* vt_ = nullptr;
   void* self_ = nullptr;
 };

@@ -77,6 +77,7 @@
   X(SeedExperiencesWellFormed, ::texplore::conformance::env::seed_experiences_well_formed, __VA_ARGS__) \
   X(StepBeforeResetRefused, ::texplore::conformance::env::step_before_reset_refused, __VA_ARGS__)     \
   X(StepAfterEpisodeEndRefused, ::texplore::conformance::env::step_after_episode_end_refused, __VA_ARGS__) \
+  X(TrueModelWellFormed, ::texplore::conformance::env::true_model_well_formed, __VA_ARGS__)          \
   TEXPLORE_CONFORMANCE_PARAMETER_CHECKS_(X, TX_KIND_ENV, __VA_ARGS__)
 
 #define TEXPLORE_LEARNER_CHECKS_(X, ...)                                                                 \

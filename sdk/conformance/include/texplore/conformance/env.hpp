@@ -404,6 +404,84 @@ inline void step_after_episode_end_refused(Report& report, const Subject& subjec
   }
 }
 
+// TX_ENV_EXT_TRUE_MODEL, when offered: every draw is a distribution over
+// observations the spec allows, repeats for the same stream, and leaves the
+// env's episode alone.
+inline void true_model_well_formed(Report& report, const Subject& subject) {
+  EnvHandle h = make(report, subject);
+  const tx::EnvSpec& s = h.spec;
+  tx::EnvRef e(h.object);
+  const tx_env_true_model_ext* ext = e.true_model();
+  if (!ext) TEXPLORE_SKIP(report) << "offers no true model (" TX_ENV_EXT_TRUE_MODEL ")";
+  const uint32_t nf = s.num_features(), width = nf + 3;
+  const uint32_t most = ext->max_outcomes(h.object.c()->instance);
+  if (most < 1) TEXPLORE_FAIL(report) << "max_outcomes is 0";
+  std::vector<double> obs(nf), before(nf), after(nf), state(nf), again(nf), out, out_again;
+  e.reset(5, obs.data());
+  e.step(0, before.data());
+  tx::Object twin = h.object;  // continues as the env would without the draws
+  const double slack = 1e-9 * (1.0 + std::fabs(s.reward_min) + std::fabs(s.reward_max));
+  int failures = 0;
+  auto valid = [&](const double* x, const char* what, uint32_t draw) {
+    for (uint32_t i = 0; i < nf && failures < 10; ++i) {
+      const tx::Feature& f = s.features[i];
+      const bool ok = std::isfinite(x[i]) && (!f.is_integer || (x[i] == std::floor(x[i]) && x[i] >= f.min && x[i] <= f.max));
+      if (!ok) {
+        ++failures;
+        TEXPLORE_FAIL(report) << "draw " << draw << ": " << what << " feature " << f.name << " = " << x[i]
+                              << " is not allowed by the spec";
+      }
+    }
+  };
+  const uint32_t draws = subject.workload.count(300, 50);
+  for (uint32_t d = 0; d < draws && failures < 10; ++d) {
+    const uint32_t a = d % s.num_actions();
+    tx::Rng rng(23, d), rng_again(23, d);
+    uint32_t count = 0, count_again = 0;
+    e.sample_transitions(rng, a, nf, state.data(), out, count);
+    e.sample_transitions(rng_again, a, nf, again.data(), out_again, count_again);
+    if (count < 1 || count > most) {
+      ++failures;
+      TEXPLORE_FAIL(report) << "draw " << d << ": " << count << " outcomes, max_outcomes is " << most;
+      continue;
+    }
+    if (count != count_again || state != again || out != out_again) {
+      ++failures;
+      TEXPLORE_FAIL(report) << "draw " << d << ": the same stream drew another state or distribution";
+    }
+    valid(state.data(), "state", d);
+    double total = 0;
+    for (uint32_t k = 0; k < count; ++k) {
+      const double* o = &out[static_cast<size_t>(k) * width];
+      if (!(o[0] > 0 && o[0] <= 1 + 1e-12)) {
+        ++failures;
+        TEXPLORE_FAIL(report) << "draw " << d << ": outcome " << k << " has probability " << o[0];
+      }
+      total += o[0];
+      if (!(o[1] >= s.reward_min - slack && o[1] <= s.reward_max + slack)) {
+        ++failures;
+        TEXPLORE_FAIL(report) << "draw " << d << ": outcome " << k << " has reward " << o[1] << " outside the spec's ["
+                              << s.reward_min << ", " << s.reward_max << "]";
+      }
+      if (o[2] != 0.0 && (o[2] != 1.0 || !s.episodic)) {
+        ++failures;
+        TEXPLORE_FAIL(report) << "draw " << d << ": outcome " << k << " has terminal " << o[2]
+                              << (s.episodic ? " (not 0 or 1)" : " in a continuing task");
+      }
+      valid(o + 3, "next state", d);
+    }
+    if (std::fabs(total - 1.0) > 1e-9) {
+      ++failures;
+      TEXPLORE_FAIL(report) << "draw " << d << ": the probabilities sum to " << total;
+    }
+  }
+  const uint32_t next = s.num_actions() > 1 ? 1 : 0;
+  e.step(next, after.data());
+  std::vector<double> twin_after(nf);
+  tx::EnvRef(twin).step(next, twin_after.data());
+  if (after != twin_after) TEXPLORE_FAIL(report) << "drawing from the true model changed the env's episode";
+}
+
 }  // namespace env
 }  // namespace conformance
 }  // namespace texplore
