@@ -122,6 +122,7 @@ constexpr long long kEpisodicCap = 2000;  // [CHOICE], Section 6.3.2's LEO task
 constexpr const char* kEpisodicCapText = "2000";
 constexpr double kMoveSuccess = 0.9;    // 0.05 to either side
 constexpr double kObjectSuccess = 0.9;  // PICKUP / PRESS
+constexpr size_t kNumFeatures = 17;     // ID, X, Y, KEY, LOCKED and 12 light sensors
 
 class LightWorld : public tx::Env {
  public:
@@ -166,7 +167,11 @@ class LightWorld : public tx::Env {
         "ROOM-ID, KEY-N/E/W/S, LOCK-..., DOOR-... and NORTH, EAST, WEST, SOUTH, PICKUP, PRESS]. "
         "Reported bounds as the code's: X, Y [0, 8]; ROOM-ID [0, 3] (the code's HEAD; the 2015 "
         "code's 2 was a bug). Action rate 2.5 Hz (Section 6.2.2). No seeds. Discount 0.99 (not "
-        "stated; the code's default).",
+        "stated; the code's default). True model (org.texplore.env.true_model, for "
+        "experiment.model_accuracy, the book's Fig. 6.8): step()'s rules with their chances; "
+        "states drawn as a room, an object configuration an episode reaches (key lying, key held, "
+        "door open), the key uniformly in the interior when it lies, and the agent uniformly on "
+        "the interior, lock and door cells, and on the entry only as just entered [CHOICE].",
         {
             tx::param::string("variant", "continuing",
                               "'continuing': Section 6.2.2 (0 per step, +10 per room left, never "
@@ -243,7 +248,7 @@ class LightWorld : public tx::Env {
     room_ = 0;
     y_ = static_cast<int>(rng_.uniform_int(1, rooms_[0].h - 2));
     x_ = static_cast<int>(rng_.uniform_int(1, rooms_[0].w - 2));
-    have_key_ = false;
+    have_key_ = !rooms_[0].has_key;  // a keyless first room: as if held, as on entering it
     door_open_ = false;
     place_key();
     clock_.start();
@@ -277,6 +282,65 @@ class LightWorld : public tx::Env {
     return r;
   }
 
+  // TX_ENV_EXT_TRUE_MODEL (the book's Fig. 6.8 scores models against it):
+  // step()'s rules with their chances enumerated instead of drawn. A move
+  // out through the open door has an outcome per cell the next room's key
+  // may be redrawn on.
+  uint32_t true_model_outcomes() const override { return static_cast<uint32_t>(3 * largest_interior() + 2); }
+  void sample_transitions(tx::Rng& rng, uint32_t action, double* state, std::vector<double>& outcomes) const override {
+    LightWorld w(*this);
+    w.draw_state(rng);
+    w.write(state);
+    const size_t n = kNumFeatures;
+    std::vector<double> obs(n);
+    const double base_reward = episodic_ ? -1.0 : 0.0;
+    auto emit = [&](const LightWorld& x, double p, double reward, bool terminal) {
+      x.write(obs.data());
+      outcomes.push_back(p);
+      outcomes.push_back(reward);
+      outcomes.push_back(terminal ? 1.0 : 0.0);
+      outcomes.insert(outcomes.end(), obs.begin(), obs.end());
+    };
+    const Act a = (book_order_ ? kBookActions : kCodeActions)[action];
+    const Room& room = w.rooms_[static_cast<size_t>(w.room_)];
+    if (a == A_PICKUP || a == A_PRESS) {
+      const double works = stochastic_ ? kObjectSuccess : 1.0;
+      LightWorld done(w);
+      if (a == A_PICKUP && !w.have_key_ && w.y_ == w.key_y_ && w.x_ == w.key_x_) done.have_key_ = true;
+      if (a == A_PRESS && w.have_key_ && w.y_ == room.lock_y && w.x_ == room.lock_x) done.door_open_ = true;
+      emit(done, works, base_reward, false);
+      if (works < 1.0) emit(w, 1.0 - works, base_reward, false);
+      return;
+    }
+    const grid::Dir intended = static_cast<grid::Dir>(a);
+    const double slip = stochastic_ ? 1.0 - kMoveSuccess : 0.0;
+    const std::pair<grid::Dir, double> moves[3] = {{intended, 1.0 - slip},
+                                                   {grid::perpendicular(intended, false), slip / 2},
+                                                   {grid::perpendicular(intended, true), slip / 2}};
+    for (const auto& [d, p] : moves) {
+      if (p <= 0) continue;
+      LightWorld next(w);
+      if (w.door_open_ && w.y_ == room.door_y && w.x_ == room.door_x && d == room.exit) {
+        next.move_to_next_room();
+        const Room& r = next.rooms_[static_cast<size_t>(next.room_)];
+        if (next.have_key_) {
+          emit(next, p, kLeaveReward, episodic_);
+          continue;
+        }
+        const double cells = static_cast<double>((r.h - 2) * (r.w - 2));
+        for (int ky = 1; ky <= r.h - 2; ++ky)
+          for (int kx = 1; kx <= r.w - 2; ++kx) {
+            next.key_y_ = ky;
+            next.key_x_ = kx;
+            emit(next, p / cells, kLeaveReward, episodic_);
+          }
+      } else {
+        next.move(d);
+        emit(next, p, base_reward, false);
+      }
+    }
+  }
+
  private:
   bool interior(int y, int x) const {
     const Room& r = rooms_[static_cast<size_t>(room_)];
@@ -295,13 +359,54 @@ class LightWorld : public tx::Env {
     if (ok) y_ = ty, x_ = tx;
   }
   void enter_next_room() {
+    move_to_next_room();
+    place_key();
+  }
+  void move_to_next_room() {
     const Room& from = rooms_[static_cast<size_t>(room_)];
     y_ = from.entry_y;
     x_ = from.entry_x;
     room_ = (room_ + 1) % static_cast<int>(rooms_.size());
     have_key_ = !rooms_[static_cast<size_t>(room_)].has_key;  // room 2 has no key: as if held
     door_open_ = false;
-    place_key();
+  }
+  // A state of the domain for the true model: a room, then a configuration
+  // of its objects uniformly among those an episode reaches (key lying and
+  // door locked, key held and door locked, key held and door open; a
+  // keyless room only the last two), the key uniformly in the interior when
+  // it lies, and the agent uniformly on a cell it can stand on (the
+  // interior, the lock and the door; the entry only as just entered: door
+  // locked, and the key lying unless the room has none) [CHOICE].
+  void draw_state(tx::Rng& rng) {
+    room_ = static_cast<int>(rng.uniform_int(0, static_cast<int64_t>(rooms_.size()) - 1));
+    const Room& r = rooms_[static_cast<size_t>(room_)];
+    const int config = static_cast<int>(rng.uniform_int(r.has_key ? 0 : 1, 2));
+    have_key_ = config >= 1;
+    door_open_ = config == 2;
+    if (!have_key_) {
+      key_y_ = static_cast<int>(rng.uniform_int(1, r.h - 2));
+      key_x_ = static_cast<int>(rng.uniform_int(1, r.w - 2));
+    }
+    const Room& before = rooms_[static_cast<size_t>((room_ + static_cast<int>(rooms_.size()) - 1) %
+                                                    static_cast<int>(rooms_.size()))];
+    const int64_t inner = static_cast<int64_t>(r.h - 2) * (r.w - 2);
+    const bool as_entered = config == (r.has_key ? 0 : 1);
+    const int64_t cell = rng.uniform_int(0, inner + (as_entered ? 2 : 1));
+    if (cell < inner) {
+      y_ = 1 + static_cast<int>(cell / (r.w - 2));
+      x_ = 1 + static_cast<int>(cell % (r.w - 2));
+    } else if (cell == inner) {
+      y_ = r.lock_y, x_ = r.lock_x;
+    } else if (cell == inner + 1) {
+      y_ = r.door_y, x_ = r.door_x;
+    } else {
+      y_ = before.entry_y, x_ = before.entry_x;
+    }
+  }
+  size_t largest_interior() const {
+    size_t most = 1;
+    for (const Room& r : rooms_) most = std::max(most, static_cast<size_t>((r.h - 2) * (r.w - 2)));
+    return most;
   }
   void place_key() {
     const Room& r = rooms_[static_cast<size_t>(room_)];

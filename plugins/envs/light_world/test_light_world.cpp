@@ -1,6 +1,7 @@
 // Light World facts from docs/domains/light_world.md (book Section 6.2.2, Table
 // B.10; the episodic LEO variant of Section 6.3.2).
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "../common/env_testing.hpp"
@@ -394,3 +395,82 @@ TEST(LightWorld, RefusesBadParameters) {
 
 TEXPLORE_ENV_CONFORMANCE(LightWorldConformance, "light_world", "{}");
 TEXPLORE_ENV_CONFORMANCE(LightWorldEpisodicConformance, "light_world", "{variant: episodic}");
+
+// TX_ENV_EXT_TRUE_MODEL (the book's Fig. 6.8 scores models against it): every
+// drawn state's outcome list is a distribution over valid observations.
+TEST(LightWorldTrueModel, EveryDrawIsADistributionOverValidObservations) {
+  Env e("light_world");
+  ASSERT_NE(e.ref.true_model(), nullptr);
+  tx::Rng rng(3);
+  std::vector<double> state(17), out;
+  uint32_t count = 0;
+  const uint32_t most = e.ref.true_model()->max_outcomes(e.obj.c()->instance);
+  for (int i = 0; i < 3000; ++i) {
+    const uint32_t a = static_cast<uint32_t>(i % 6);
+    e.ref.sample_transitions(rng, a, 17, state.data(), out, count);
+    ASSERT_GE(count, 1u);
+    ASSERT_LE(count, most);
+    double total = 0;
+    for (uint32_t k = 0; k < count; ++k) {
+      const double* o = &out[k * 20];
+      EXPECT_GT(o[0], 0.0);
+      total += o[0];
+      EXPECT_TRUE(o[1] == 0.0 || o[1] == 10.0) << o[1];
+      EXPECT_EQ(o[2], 0.0) << "the continuing Light World never terminates";
+      for (size_t f = 0; f < 17; ++f) {
+        EXPECT_GE(o[3 + f], e.spec.features[f].min);
+        EXPECT_LE(o[3 + f], e.spec.features[f].max);
+      }
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12) << "draw " << i;
+  }
+}
+
+// The true model is step()'s own rules: in a one-room keyless world (the
+// agent is as if holding the key, so the observation is the whole state),
+// every transition the env makes from a state has the probability the true
+// model gives it, counted over many steps.
+TEST(LightWorldTrueModel, AgreesWithTheEnvsOwnSteps) {
+  const std::string one_room = "{rooms: ['##D##', 'E...#', '#...L', '#####'], keyless_rooms: [0]}";
+  Env e("light_world", one_room);
+  tx::Rng rng(5);
+  // The true model at every (state, action) it draws.
+  std::map<std::pair<std::vector<double>, uint32_t>, std::map<std::vector<double>, double>> truth;
+  std::vector<double> state(17), out;
+  uint32_t count = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const uint32_t a = static_cast<uint32_t>(i % 6);
+    e.ref.sample_transitions(rng, a, 17, state.data(), out, count);
+    auto& d = truth[{state, a}];
+    if (!d.empty()) continue;
+    for (uint32_t k = 0; k < count; ++k) d[std::vector<double>(&out[k * 20 + 3], &out[k * 20 + 20])] += out[k * 20];
+  }
+  // The env's own steps under a random policy.
+  std::map<std::pair<std::vector<double>, uint32_t>, std::map<std::vector<double>, int>> seen;
+  e.reset(9);
+  tx::Rng policy(11);
+  for (int t = 0; t < 60000; ++t) {
+    const std::vector<double> s = e.obs;
+    const uint32_t a = policy.index(6);
+    e.step(a);
+    ++seen[{s, a}][e.obs];
+  }
+  size_t checked = 0;
+  for (const auto& [sa, counts] : seen) {
+    const auto it = truth.find(sa);
+    ASSERT_NE(it, truth.end()) << "the true model never draws a state the env visits (action " << sa.second << ")";
+    int n = 0;
+    for (const auto& [next, c] : counts) {
+      n += c;
+      ASSERT_TRUE(it->second.count(next)) << "a step the true model gives no chance (action " << sa.second << ")";
+    }
+    if (n < 400) continue;
+    for (const auto& [next, p] : it->second) {  // binomial: within 5 standard deviations
+      const auto c = counts.find(next);
+      const double freq = c == counts.end() ? 0.0 : static_cast<double>(c->second) / n;
+      EXPECT_NEAR(freq, p, 5 * std::sqrt(p * (1 - p) / n) + 1e-9);
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 20u);
+}
