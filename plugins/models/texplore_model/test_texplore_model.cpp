@@ -644,3 +644,51 @@ TEXPLORE_MODEL_CONFORMANCE(TexploreModelArcsHistoryConformance, "texplore_model"
                            "{learner: c45_tree, synchronic_arcs: true}", "two_rooms", "{}", 2);
 TEXPLORE_MODEL_CONFORMANCE(TexploreModelTransitionRewardConformance, "texplore_model",
                            "{reward_inputs: transition}", "trap_room", "{}", 0);
+
+// TX_MODEL_EXT_PROBABILITY: the probability of one next state is what the
+// full distribution gives it (summed over rewards and terminal flags), with
+// and without synchronic arcs, and 0 for a next state it never predicts.
+TEST_F(ModelTest, NextStateProbabilityIsTheDistributionsAtThatState) {
+  REQUIRE_LEARNER("random_forest");
+  const auto spec = make_spec({{"x0", 0, 10, true}, {"x1", 0, 10, true}}, 2);
+  std::vector<tx::Experience> data;
+  tx::Rng gen(17);
+  for (int i = 0; i < 200; ++i) {
+    const double x0 = static_cast<double>(gen.uniform_int(1, 9)), x1 = static_cast<double>(gen.uniform_int(1, 9));
+    const uint32_t a = static_cast<uint32_t>(i % 2);
+    const double d = gen.bernoulli(0.3) ? 0.0 : (a == 0 ? 1.0 : -1.0);
+    data.push_back(exp1({x0, x1}, {}, a, {x0 + d, gen.bernoulli(0.5) ? x1 : x1 + d}));
+  }
+  for (const char* arcs : {"false", "true"}) {
+    tx::Object m = make_model(spec, std::string("{learner: {name: random_forest, params: {trees: 4}}, synchronic_arcs: ") +
+                                        arcs + "}", 0, 7);
+    tx::ModelRef M(m);
+    ASSERT_NE(M.probability(), nullptr);
+    M.update(data);
+    std::vector<double> dist;
+    for (double x0 : {2.0, 5.0, 9.0})
+      for (uint32_t a = 0; a < 2; ++a) {
+        const double s[2] = {x0, 4.0};
+        uint32_t count = 0;
+        ASSERT_TRUE(M.distribution(s, nullptr, 0, a, 2, dist, count));
+        std::map<std::pair<double, double>, double> by_state;
+        for (uint32_t k = 0; k < count; ++k) by_state[{dist[k * 5 + 3], dist[k * 5 + 4]}] += dist[k * 5];
+        ASSERT_FALSE(by_state.empty());
+        for (const auto& [next, p] : by_state) {
+          const double ns[2] = {next.first, next.second};
+          double q = -1;
+          ASSERT_TRUE(M.next_state_probability(s, nullptr, 0, a, ns, q));
+          EXPECT_NEAR(q, p, 1e-12) << "arcs " << arcs << ", s = (" << x0 << ", 4), a = " << a;
+        }
+        const double never[2] = {0.0, 10.0};
+        double q = -1;
+        ASSERT_TRUE(M.next_state_probability(s, nullptr, 0, a, never, q));
+        EXPECT_EQ(q, 0.0);
+      }
+  }
+  // Before any update it has no prediction.
+  tx::Object fresh = make_model(spec, "{learner: random_forest}");
+  const double s[2] = {1, 1};
+  double q = -1;
+  EXPECT_FALSE(tx::ModelRef(fresh).next_state_probability(s, nullptr, 0, 0, s, q));
+}

@@ -129,7 +129,12 @@ class TexploreModel final : public tx::Model {
         "draws every learner's prediction from that learner's member j mod m (m its member count; "
         "a single learner is its own member 0), one uniform number per draw; there are as many "
         "members as the first feature learner has. (7) org.texplore.model.stats: novelty and "
-        "visits and variance always, disagreement only with more than one member.";
+        "visits and variance always, disagreement only with more than one member. (8) "
+        "org.texplore.model.probability: the probability of one next state, the product over "
+        "features of each learner's averaged probability of that feature's value (given the "
+        "values before it with synchronic arcs): distribution() at one outcome, without the "
+        "max_outcomes limit; used to score the model against an env's true model "
+        "(experiment.model_accuracy).";
     i.params = {
         tx::param::node("learner", "random_forest",
                         "Learner plugin for every state feature (and for reward and terminal unless "
@@ -466,6 +471,43 @@ class TexploreModel final : public tx::Model {
     auto it = visits_.find(bytes_of(in.data(), width_));
     st.visits = it == visits_.end() ? 0.0 : static_cast<double>(it->second);
     return st;
+  }
+
+  // TX_MODEL_EXT_PROBABILITY: Eq. 16's aggregate probability of one next
+  // state, the product over features of each learner's chance of that
+  // feature's value (given the values before it, with synchronic arcs): the
+  // distribution below, evaluated at one outcome without listing the rest.
+  bool next_state_probability(const double* state, const uint32_t* history, uint32_t history_length,
+                              uint32_t action, const double* next_state, double& probability) const override {
+    thread_local std::vector<double> in;
+    thread_local std::vector<tx_outcome> d;
+    in.assign(width_ + n_, 0.0);
+    fill_base(state, history, history_length, action, in.data());
+    double p = 1.0;
+    for (uint32_t i = 0; i < n_; ++i) {
+      if (synchronic_)
+        for (uint32_t j = 0; j < i; ++j) in[width_ + j] = relative_ ? next_state[j] - state[j] : next_state[j];
+      feature_learner(i).predict(in.data(), d);
+      if (d.empty()) return false;
+      double pi = 0;
+      for (const auto& o : d) {
+        if (o.probability <= 0) continue;
+        double v = relative_ ? state[i] + o.value : o.value;
+        if (clip_) v = std::clamp(v, env_.features[i].min, env_.features[i].max);
+        if (std::fabs(v - next_state[i]) <= kSameValueTol) pi += o.probability;
+      }
+      p *= pi;
+    }
+    // Known as distribution() is: the reward and terminal learners predict too.
+    thread_local std::vector<double> reward_in;
+    reward_in.assign(in.begin(), in.begin() + width_);
+    if (reward_of_transition_) reward_in.insert(reward_in.end(), next_state, next_state + n_);
+    reward_learner().predict(reward_in.data(), d);
+    if (d.empty()) return false;
+    terminal_learner().predict(in.data(), d);
+    if (d.empty()) return false;
+    probability = p;
+    return true;
   }
 
   // Eq. 16's aggregate model as an explicit outcome list.
