@@ -89,14 +89,19 @@ TrialResult real_time_trial(const std::string& model, const std::string& explore
   return run_trial(rt, cfg, 0, nullptr, nullptr);
 }
 
+// On a loaded machine the planning workers may not wake within a trial's
+// 80 ms; the check only means something once planning ran, so trials repeat
+// (each one still failing on any overlap) until one had rollouts.
 TEST(Rtmba, RealTimeEpisodeEndNeverOverlapsPlanning) {
-  const TrialResult r = real_time_trial("tabular_model", "{name: overlap_checking_explorer, params: {hold_us: 2000}}", 2,
-                                        "{episodes: 8, max_steps: 10, seed: 11}");
-  ASSERT_FALSE(r.failed) << r.error;
-  ASSERT_EQ(r.episodes.size(), 8u);
   uint64_t rollouts = 0;
-  for (const auto& e : r.episodes) rollouts += e.rollouts;
-  EXPECT_GT(rollouts, 0u) << "planning ran";
+  for (int seed = 11; seed < 31 && rollouts == 0; ++seed) {
+    const TrialResult r = real_time_trial("tabular_model", "{name: overlap_checking_explorer, params: {hold_us: 2000}}",
+                                          2, "{episodes: 8, max_steps: 10, seed: " + std::to_string(seed) + "}");
+    ASSERT_FALSE(r.failed) << r.error;
+    ASSERT_EQ(r.episodes.size(), 8u);
+    for (const auto& e : r.episodes) rollouts += e.rollouts;
+  }
+  EXPECT_GT(rollouts, 0u) << "planning ran in none of 20 trials";
 }
 
 // Each real-time episode records how long an experience waited for a model
