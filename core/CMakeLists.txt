@@ -51,6 +51,7 @@ add_library(texplore_run STATIC
   src/exploration_planning.cpp
   src/runner.cpp
   src/cpu_pinning.cpp
+  src/model_accuracy.cpp
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp
   src/ros_agent_config.cpp

@@ -106,6 +106,18 @@ void check_planner_applies_rewards(Session& rt, const Config& config) {
                              config.explorer.name + "' (" + config.explorer.path + ") plans with");
 }
 
+// experiment.model_accuracy scores the model against the env's true model.
+void check_model_accuracy_applies(const Config& config, const Agent& a) {
+  const std::string where = config.experiment.accuracy_location + ": experiment.model_accuracy: ";
+  if (!tx::EnvRef(a.env).true_model())
+    throw tx::ParameterError(where + "env '" + config.env.name + "' offers no true model to score against (" +
+                             TX_ENV_EXT_TRUE_MODEL ")");
+  const tx::ModelRef model(a.model);
+  if (!model.probability() && !model.has_distribution())
+    throw tx::ParameterError(where + model_named(config) + " offers neither next-state probabilities (" +
+                             TX_MODEL_EXT_PROBABILITY ") nor its full distribution");
+}
+
 tx::Object create_part(Session& rt, tx_kind kind, const PluginChoice& choice, uint64_t seed,
                        const tx_env_spec* env, uint32_t history) {
   CreateRequest req;
@@ -151,6 +163,7 @@ Agent compose(Session& rt, const Config& config, uint64_t seed) {
     a.objective_planners.push_back(
         create_part(rt, TX_KIND_PLANNER, config.planner, tx::derive_seed(planner_seed, j), planning, config.history));
   if (needs.shapes_rewards) check_planner_applies_rewards(rt, config);
+  if (config.experiment.accuracy_every) check_model_accuracy_applies(config, a);
   return a;
 }
 

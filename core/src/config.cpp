@@ -247,7 +247,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   ExperimentConfig& x = cfg.experiment;
   if (const ParamNode* ex = child(r, "experiment")) {
     allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences", "threshold",
-                     "record_visits", "isolate", "call_timeout"});
+                     "record_visits", "model_accuracy", "isolate", "call_timeout"});
     x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, ExperimentLimits::max_trials);
     x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, ExperimentLimits::max_episodes);
     x.max_steps = get_uint<uint32_t>(*ex, "max_steps", x.max_steps, 0, 100000000);
@@ -260,6 +260,15 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
     if (const ParamNode* t = child(*ex, "threshold"); t && t->type != TX_NODE_NULL)
       x.threshold = get_real(*ex, "threshold", 0, -1e300, 1e300);
     x.record_visits = get_bool(*ex, "record_visits", x.record_visits);
+    if (const ParamNode* ma = child(*ex, "model_accuracy"); ma && ma->type != TX_NODE_NULL) {
+      allow_keys(*ma, {"every", "samples"});
+      x.accuracy_every = get_uint<uint32_t>(*ma, "every", 25, 1, 100000000);
+      x.accuracy_samples = get_uint<uint32_t>(*ma, "samples", x.accuracy_samples, 1, 10000000);
+      x.accuracy_location = ma->location;
+      if (a.type == ArchitectureType::rtmba && !a.deterministic)
+        fail(*ma, "real-time RTMBA cannot stop to measure the model; use architecture.deterministic: true or the "
+                  "sequential architecture");
+    }
     if (const ParamNode* i = child(*ex, "isolate")) {
       bool on = false;
       const std::string v = scalar(*i, "true, false or auto");
@@ -537,7 +546,11 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
      << "\n  max_steps: " << x.max_steps << "\n  seed: " << x.seed << "\n  output: " << yaml_string(x.output)
      << "\n  seed_experiences: " << (x.seed_experiences ? "true" : "false")
      << "\n  threshold: " << (std::isnan(x.threshold) ? std::string("null") : exact_real(x.threshold))
-     << "\n  record_visits: " << (x.record_visits ? "true" : "false") << "\n  isolate: "
+     << "\n  record_visits: " << (x.record_visits ? "true" : "false")
+     << (x.accuracy_every ? "\n  model_accuracy: {every: " + std::to_string(x.accuracy_every) +
+                                ", samples: " + std::to_string(x.accuracy_samples) + "}"
+                          : std::string("\n  model_accuracy: null"))
+     << "\n  isolate: "
      << (x.isolate == Isolation::automatic ? "auto" : x.isolate == Isolation::isolated ? "true" : "false")
      << "\n  call_timeout: " << exact_real(x.call_timeout) << "\n";
   const auto& p = c.plot;

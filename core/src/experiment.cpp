@@ -532,6 +532,10 @@ class Store {
     }
     write_file_atomic(st.dir + "/episodes.csv", csv);
     write_file_atomic(st.dir + "/summary.json", summary_json(st.config, trials));
+    if (st.config.experiment.accuracy_every) {
+      // experiment.model_accuracy: one row per measurement (docs/experiments.md).
+      write_file_atomic(st.dir + "/model_accuracy.csv", model_accuracy_csv(trials));
+    }
   }
 
   void write_index() {

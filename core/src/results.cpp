@@ -104,6 +104,15 @@ std::string episodes_csv_header() {
          "act_latency_max_us,rollouts,model_updates,deadline_misses,cpu_time_s,peak_rss_mb,model_lag_max_ms\n";
 }
 
+std::string model_accuracy_csv(const std::vector<TrialResult>& trials) {
+  std::ostringstream os;
+  os << "trial,episode,step,variational_distance\n" << std::setprecision(10);
+  for (const auto& t : trials)
+    for (const auto& e : t.episodes)
+      for (const auto& m : e.model_accuracy) os << e.trial << ',' << e.episode << ',' << m.step << ',' << m.distance << '\n';
+  return os.str();
+}
+
 std::string episode_csv_row(const EpisodeRecord& r) {
   std::ostringstream os;
   os << std::setprecision(10) << r.trial << ',' << r.episode << ',' << r.episode_return << ',' << r.steps << ','
@@ -405,6 +414,8 @@ std::string trial_file_text(const TrialRecord& rec) {
       os << '\n';
     }
   }
+  for (size_t ep = 0; ep < r.episodes.size(); ++ep)
+    for (const auto& m : r.episodes[ep].model_accuracy) os << "a " << ep << ' ' << m.step << ' ' << full(m.distance) << '\n';
   os << "end\n";
   return os.str();
 }
@@ -469,6 +480,12 @@ TrialRecord parse_trial_file(const std::string& text, const std::string& origin)
       for (int64_t x; vs >> x;) c.state.push_back(x);
       if (rec.visits.size() < declared) rec.visits.resize(declared);
       rec.visits[ep].push_back(std::move(c));
+    } else if (key == "a") {
+      std::istringstream as(rest);
+      uint64_t ep = 0;
+      AccuracyPoint m;
+      if (!(as >> ep >> m.step >> m.distance) || ep >= r.episodes.size()) bad_file(origin, n, "bad model accuracy line");
+      r.episodes[ep].model_accuracy.push_back(m);
     } else {
       bad_file(origin, n, "unknown line '" + key + "'");
     }

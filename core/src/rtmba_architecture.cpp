@@ -208,6 +208,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       visits.add(s);
       h.clear();
       latencies.clear();
+      if (ep == 0) ctx.step_taken(tx::ModelRef(*bg.model.get()), rec, false);  // the model before any step
       bool cut = false;  // ended by the stop flag: not an episode of the trial
       for (uint32_t step = 0; step < ctx.max_steps; ++step) {
         if (ctx.stopped()) {
@@ -228,6 +229,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         const auto u0 = std::chrono::steady_clock::now();
         learn({std::move(e)}, kActSlot);
         rec.model_lag_max_ms = std::max(rec.model_lag_max_ms, seconds_since(u0) * 1e3);
+        ctx.step_taken(tx::ModelRef(*bg.model.get()), rec);
         ctx.push_history(h, a);
         s.swap(s_next);
         visits.add(s);

@@ -53,6 +53,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
     latencies.clear();
     rec.model_updates = updates;
     updates = 0;
+    if (ep == 0) ctx.step_taken(model, rec, false);  // the model before any step
     rec.rollouts += plan_from(s, h);
     // An episode ends by a terminal state, a truncation or max_steps; one
     // the stop flag ends is cut short and not an episode of the trial.
@@ -76,6 +77,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       ctx.model_changed(kActSlot);
       rec.model_lag_max_ms = std::max(rec.model_lag_max_ms, seconds_since(u0) * 1e3);
       ++rec.model_updates;
+      ctx.step_taken(model, rec);
       ctx.push_history(h, a);
       s.swap(s_next);  // line 10
       visits.add(s);

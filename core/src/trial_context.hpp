@@ -10,6 +10,7 @@
 
 #include "call_board.hpp"
 #include "exploration_planning.hpp"
+#include "model_accuracy.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/sdk/rng.hpp"
 
@@ -54,12 +55,15 @@ struct TrialContext {
   const EpisodeCallback& on_episode;
   const std::atomic<bool>* stop;
   CallBoard* board;  // the watchdog's view of the plugin calls (may be null)
+  ModelAccuracy accuracy;  // experiment.model_accuracy (off unless set)
+  uint64_t trial_steps = 0;
 
   TrialContext(Session& s, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
                const std::atomic<bool>* stop_flag, CallBoard* call_board)
       : session(s), config(cfg), trial(t), seed(trial_seed(cfg, t)), agent(compose(s, cfg, seed)),
         env(agent.env), planning(agent, call_board), rng(seed, 5),
-        on_episode(cb), stop(stop_flag), board(call_board) {
+        on_episode(cb), stop(stop_flag), board(call_board),
+        accuracy(cfg, t, tx::EnvRef(agent.env), tx::ModelRef(agent.model), agent.spec.num_features()) {
     max_steps = cfg.experiment.max_steps ? cfg.experiment.max_steps
                                          : (agent.spec.max_steps ? agent.spec.max_steps : 1000);
     action_rate_hz = cfg.architecture.action_rate_hz > 0 ? cfg.architecture.action_rate_hz
@@ -68,6 +72,12 @@ struct TrialContext {
   }
 
   bool stopped() const { return stop && stop->load(std::memory_order_relaxed); }
+  // experiment.model_accuracy: counts a step of the trial (none for the
+  // measurement before the first) and scores `model` when one is due.
+  void step_taken(const tx::ModelRef& model, EpisodeRecord& rec, bool count = true) {
+    if (count) ++trial_steps;
+    if (accuracy.due(trial_steps)) rec.model_accuracy.push_back({trial_steps, accuracy.measure(model)});
+  }
   uint64_t episode_seed(uint32_t episode) const { return texplore::episode_seed(seed, episode); }
 
   // Marks a plugin call on the board for the watchdog, from the thread of `slot`.

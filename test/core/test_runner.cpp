@@ -5,6 +5,7 @@
 #include <string>
 
 #include "texplore/core/config.hpp"
+#include "texplore/core/results.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/core/runtime.hpp"
 
@@ -170,3 +171,104 @@ TEST(Runner, ComposeRefusesBadPluginParametersWithTheirLocation) {
 }
 
 }  // namespace
+
+// experiment.model_accuracy (the book's Fig. 6.8): the learned model scored
+// against the env's true model every N steps of a trial.
+namespace accuracy {
+
+const char* kOneRoom = "{stochastic: false, sensors: code, rooms: ['##D##', 'E...#', '#...L', '#####'], keyless_rooms: [0]}";
+
+Config config(const std::string& model, const std::string& explorer, uint32_t steps, const std::string& every,
+              const std::string& env = kOneRoom, const std::string& arch = "{type: sequential, deterministic: true, rollouts_per_step: 20}") {
+  return parse_config("env: {name: light_world, params: " + env + "}\nagent:\n  model: " + model +
+                          "\n  planner: {name: uct_planner, params: {max_depth: 5}}\n  explorer: " + explorer +
+                          "\narchitecture: " + arch + "\nexperiment: {episodes: 1, max_steps: " + std::to_string(steps) +
+                          ", seed: 3, model_accuracy: " + every + "}\n",
+                      "exp.yaml");
+}
+
+std::vector<AccuracyPoint> points(const TrialResult& r) {
+  std::vector<AccuracyPoint> v;
+  for (const auto& e : r.episodes) v.insert(v.end(), e.model_accuracy.begin(), e.model_accuracy.end());
+  return v;
+}
+
+}  // namespace accuracy
+
+// In a small deterministic world a table that has tried every state-action
+// is the true model: the distance falls from the untrained table's (which
+// predicts staying put, right only for the steps that do not move) to 0.
+TEST(ModelAccuracy, ATableThatTriedEverythingIsTheTrueModel) {
+  Runtime rt;
+  const TrialResult r = run_trial(
+      rt, accuracy::config("{name: tabular_model, params: {known_count: 1, nbins: [0]}}",
+                           "{name: epsilon_greedy, params: {epsilon: 1.0}}", 3000, "{every: 1000, samples: 300}"),
+      0, nullptr, nullptr);
+  ASSERT_FALSE(r.failed) << r.error;
+  const auto p = accuracy::points(r);
+  ASSERT_EQ(p.size(), 4u);
+  for (size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p[i].step, 1000 * i);
+  EXPECT_GT(p[0].distance, 0.3);
+  EXPECT_LT(p[0].distance, 1.0);
+  EXPECT_LT(p[3].distance, 1e-9) << "every state-action tried: the table is exact";
+}
+
+// A forest before any experience predicts nothing (distance 1); measured
+// through its next-state probabilities, in deterministic RTMBA as in the
+// sequential architecture, and the trial file keeps every measurement.
+TEST(ModelAccuracy, ScoredInBothArchitecturesAndKeptByTheTrialFile) {
+  Runtime rt;
+  const std::string forest = "{name: texplore_model, params: {learner: {name: random_forest, params: {trees: 3}}}}";
+  const TrialResult seq = run_trial(rt, accuracy::config(forest, "greedy", 40, "{every: 20, samples: 100}"), 0, nullptr, nullptr);
+  const TrialResult rtmba = run_trial(
+      rt, accuracy::config(forest, "greedy", 40, "{every: 20, samples: 100}", accuracy::kOneRoom,
+                           "{type: rtmba, deterministic: true, rollouts_per_step: 20}"),
+      0, nullptr, nullptr);
+  for (const TrialResult* r : {&seq, &rtmba}) {
+    ASSERT_FALSE(r->failed) << r->error;
+    const auto p = accuracy::points(*r);
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_EQ(p[0].distance, 1.0);
+    for (const auto& x : p) {
+      EXPECT_GE(x.distance, 0.0);
+      EXPECT_LE(x.distance, 1.0);
+    }
+    EXPECT_LT(p[2].distance, 1.0) << "after 40 steps the forest predicts something";
+    const TrialRecord back = parse_trial_file(trial_file_text(trial_record(*r, "local")), "trial");
+    const auto q = accuracy::points(back.result);
+    ASSERT_EQ(q.size(), p.size());
+    for (size_t i = 0; i < p.size(); ++i) {
+      EXPECT_EQ(q[i].step, p[i].step);
+      EXPECT_EQ(q[i].distance, p[i].distance);
+    }
+  }
+}
+
+TEST(ModelAccuracy, RefusedWhereItCannotBeMeasured) {
+  Runtime rt;
+  try {
+    compose(rt, parse_config("env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"
+                             "experiment: {model_accuracy: {every: 10}}\n",
+                             "exp.yaml"),
+            1);
+    ADD_FAILURE() << "two_rooms has no true model";
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("exp.yaml:3:30: experiment.model_accuracy: env 'two_rooms' offers no true model"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    accuracy::config("tabular_model", "greedy", 10, "{every: 5}", accuracy::kOneRoom,
+                     "{type: rtmba, deterministic: false}");
+    ADD_FAILURE() << "real time";
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model_accuracy: real-time RTMBA cannot stop to measure"), std::string::npos)
+        << e.what();
+  }
+  try {
+    accuracy::config("tabular_model", "greedy", 10, "{every: 5, sample: 3}");
+    ADD_FAILURE() << "unknown key";
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sample"), std::string::npos) << e.what();
+  }
+}

@@ -77,6 +77,12 @@ struct ExperimentConfig {
   double threshold = std::numeric_limits<double>::quiet_NaN();
   // Record the (integer) states each episode visits, for heat maps.
   bool record_visits = false;
+  // Score the learned model against the env's true model (the book's
+  // Fig. 6.8) every `accuracy_every` steps of a trial on `accuracy_samples`
+  // state-actions the env draws (0 = off).
+  uint32_t accuracy_every = 0;
+  uint32_t accuracy_samples = 5000;
+  std::string accuracy_location;  // file:line:col of experiment.model_accuracy
   Isolation isolate = Isolation::automatic;
   // Seconds one plugin call may take before its trial fails (0: no limit);
   // a plan() call is given its own time budget on top. Set by build_config

@@ -66,6 +66,8 @@ struct TrialRecord {
   std::vector<std::vector<StateCount>> visits;  // per episode; empty: not recorded
 };
 
+// experiment.model_accuracy's table: trial, episode, step, variational_distance.
+std::string model_accuracy_csv(const std::vector<TrialResult>& trials);
 std::string trial_file_name(uint32_t trial);  // "trial-0003.csv"
 // The file text. Numbers keep every digit, so parsing it back gives the
 // same values. Visits come from `visits` if given, else from the episodes.

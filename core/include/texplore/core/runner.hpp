@@ -23,6 +23,14 @@ struct StateVisit {
   uint64_t count = 0;
 };
 
+// experiment.model_accuracy: the learned model's mean variational distance
+// from the env's true next-state distributions after `step` steps of the
+// trial (counted over all its episodes).
+struct AccuracyPoint {
+  uint64_t step = 0;
+  double distance = 0;
+};
+
 struct EpisodeRecord {
   uint32_t trial = 0;
   uint32_t episode = 0;
@@ -45,6 +53,8 @@ struct EpisodeRecord {
   // With experiment.record_visits: every state of the episode (the start
   // state and each next state), sorted by state. Empty otherwise.
   std::vector<StateVisit> visits;
+  // With experiment.model_accuracy: the measurements taken during the episode.
+  std::vector<AccuracyPoint> model_accuracy;
 };
 
 struct TrialResult {
