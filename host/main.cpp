@@ -152,7 +152,9 @@ const char* kSummarizeHelp =
     "Prints a Markdown table with one row per run of an experiment folder: each\n"
     "trial's mean return and steps over the episodes in RANGE, then the mean of\n"
     "those over the trials with its 95% confidence interval (Student t). Trials\n"
-    "that stop before the range ends are left out and counted.\n"
+    "that stop before the range ends are left out and counted. Runs that measured\n"
+    "their model (experiment.model_accuracy) get a second table: the mean\n"
+    "variational distance to the env's true model per step, with its 95% CI.\n"
     "  --episodes RANGE   A-B (episodes A to B, from 1), A- (A to the end), A (one\n"
     "                     episode) or last:N (the last N); default 1- (all)\n";
 
@@ -714,6 +716,8 @@ int cmd_summarize(const Args& a) {
     throw UsageError(e.what());
   }
   std::cout << summary_table(summarize_experiment(a.positional[0], range));
+  const std::string accuracy = model_accuracy_table(a.positional[0]);
+  if (!accuracy.empty()) std::cout << "\n" << accuracy;
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "texplore/core/summarize.hpp"
 
+#include <map>
+
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -111,6 +113,29 @@ std::string summary_table(const std::vector<RunSummary>& runs) {
     if (s.skipped) os << " (" << s.skipped << " shorter left out)";
     os << " | " << fixed(s.episode_return.mean, 2) << " | ± " << fixed(s.episode_return.half_width, 2) << " | "
        << fixed(s.steps.mean, 1) << " | ± " << fixed(s.steps.half_width, 1) << " |\n";
+  }
+  return os.str();
+}
+
+std::string model_accuracy_table(const std::string& dir_in) {
+  std::string dir = dir_in;
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  std::ostringstream os;
+  bool any = false;
+  for (const ResultRun& run : load_result_runs(dir)) {
+    std::map<uint64_t, std::vector<double>> by_step;  // step -> one distance per trial
+    for (const auto& t : run.trials)
+      for (const auto& e : t.result.episodes)
+        for (const auto& m : e.model_accuracy) by_step[m.step].push_back(m.distance);
+    if (by_step.empty()) continue;
+    if (!any)
+      os << "| run | step | trials | mean variational distance | 95% CI |\n| --- | --- | --- | --- | --- |\n";
+    any = true;
+    for (const auto& [step, d] : by_step) {
+      const MeanCI ci = mean_ci(d);
+      os << "| " << run.name << " | " << step << " | " << d.size() << " | " << fixed(ci.mean, 4) << " | ± "
+         << fixed(ci.half_width, 4) << " |\n";
+    }
   }
   return os.str();
 }

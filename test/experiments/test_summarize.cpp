@@ -65,6 +65,28 @@ TEST_F(Summarize, OneRowPerRunOfASweep) {
   EXPECT_NE(r.output.find("| known_count=2 | 4–6 | 3 | -"), std::string::npos) << r.output;
 }
 
+// experiment.model_accuracy: a second table, the mean distance per step over
+// the trials, from a real run; runs without measurements print none.
+TEST_F(Summarize, ModelAccuracyPerStepWhenMeasured) {
+  const std::string yaml =
+      "name: acc\nenv: {name: light_world, params: {stochastic: false, sensors: code, rooms: ['##D##', 'E...#', "
+      "'#...L', '#####'], keyless_rooms: [0]}}\n"
+      "agent: {model: {name: tabular_model, params: {nbins: [0]}}, planner: {name: uct_planner, params: {max_depth: 5}},"
+      " explorer: {name: epsilon_greedy, params: {epsilon: 1.0}}}\n"
+      "architecture: {rollouts_per_step: 10}\n"
+      "experiment: {trials: 3, episodes: 1, max_steps: 40, model_accuracy: {every: 20, samples: 50}, output: " +
+      (dir_ / "acc").string() + "}\n";
+  ASSERT_EQ(cli("run --quiet " + file("a.yaml", yaml)).status, 0);
+  const CliRun r = cli("summarize " + (dir_ / "acc").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| run | step | trials | mean variational distance | 95% CI |"), std::string::npos)
+      << r.output;
+  for (const char* step : {"| acc | 0 | 3 | ", "| acc | 20 | 3 | ", "| acc | 40 | 3 | "})
+    EXPECT_NE(r.output.find(step), std::string::npos) << step << "\n" << r.output;
+  write(dir_ / "r" / "episodes.csv", three_trials());
+  EXPECT_EQ(cli("summarize " + (dir_ / "r").string()).output.find("variational"), std::string::npos);
+}
+
 TEST_F(Summarize, BadFoldersAndRangesAreOneLineErrors) {
   CliRun r = cli("summarize " + (dir_ / "nope").string());
   EXPECT_EQ(r.status, 1);

@@ -36,4 +36,9 @@ std::vector<RunSummary> summarize_experiment(const std::string& dir, const std::
 // A Markdown table, one row per run.
 std::string summary_table(const std::vector<RunSummary>& runs);
 
+// experiment.model_accuracy's measurements of every run of the folder: one
+// row per run and step, the mean over trials with its 95% CI; "" when no run
+// has any.
+std::string model_accuracy_table(const std::string& dir);
+
 }  // namespace texplore
