@@ -129,9 +129,15 @@ tx::Object create_part(Session& rt, tx_kind kind, const PluginChoice& choice, ui
   try {
     return rt.create(kind, choice.name, req);
   } catch (const tx::Error& e) {
-    // Parameter and unknown-plugin errors already start with file:line:col.
-    if (e.status() == TX_ERR_PARAMETER || e.status() == TX_ERR_NOT_FOUND) throw;
-    throw tx::Error(e.status(), choice.location + ": " + e.what());
+    // Parameter and unknown-plugin errors usually start with file:line:col;
+    // one from a plugin a plugin creates by a bare name (a DECORATE member)
+    // may not, and then gets this choice's location.
+    const std::string what = e.what();
+    const size_t line = choice.location.rfind(':', choice.location.rfind(':') - 1);
+    const std::string file = line == std::string::npos ? "" : choice.location.substr(0, line);
+    const bool located = !file.empty() && what.rfind(file + ":", 0) == 0;
+    if ((e.status() == TX_ERR_PARAMETER || e.status() == TX_ERR_NOT_FOUND) && (located || file.empty())) throw;
+    throw tx::Error(e.status(), choice.location + ": " + what);
   }
 }
 }  // namespace

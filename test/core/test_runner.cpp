@@ -272,3 +272,22 @@ TEST(ModelAccuracy, RefusedWhereItCannotBeMeasured) {
     EXPECT_NE(std::string(e.what()).find("sample"), std::string::npos) << e.what();
   }
 }
+
+// A plugin that a plugin creates by a bare name (a DECORATE member) and that
+// does not exist: the one-line error still starts with the file and line.
+TEST(Compose, AnUnknownNestedPluginIsNamedWithTheFileAndLine) {
+  Runtime rt;
+  try {
+    compose(rt,
+            parse_config("env: two_rooms\nagent:\n  model: {name: texplore_model, params: {learner: {name: decorate, "
+                         "params: {member: nope_tree}}}}\n  planner: uct_planner\n",
+                         "exp.yaml"),
+            1);
+    ADD_FAILURE() << "an unknown member learner was accepted";
+  } catch (const tx::Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("exp.yaml:3:", 0), 0u) << what;
+    EXPECT_NE(what.find("unknown learner plugin 'nope_tree'"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
