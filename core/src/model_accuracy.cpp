@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
-#include "texplore/core/runtime.hpp"
-#include "texplore/sdk/error.hpp"
 #include "texplore/sdk/rng.hpp"
 
 namespace texplore::detail {

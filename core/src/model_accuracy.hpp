@@ -20,9 +20,9 @@ namespace texplore::detail {
 class ModelAccuracy {
  public:
   // Off (measure nothing) when config.experiment.model_accuracy is not set.
-  // Throws tx::Error naming experiment.model_accuracy when the env offers no
-  // true model or the model neither next-state probabilities nor its full
-  // distribution.
+  // compose() has already refused an env without a true model and a model
+  // with neither next-state probabilities nor a distribution (and config
+  // parsing real-time RTMBA), so this only draws the state-actions.
   ModelAccuracy(const Config& config, uint32_t trial, const tx::EnvRef& env, const tx::ModelRef& model,
                 uint32_t num_features);
   bool on() const { return every_ > 0; }
