@@ -52,6 +52,7 @@ add_library(texplore_run STATIC
   src/runner.cpp
   src/cpu_pinning.cpp
   src/model_accuracy.cpp
+  src/model_probability.cpp
   src/sequential_architecture.cpp
   src/rtmba_architecture.cpp
   src/ros_agent_config.cpp

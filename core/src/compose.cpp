@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cstdlib>
 
+#include "model_probability.hpp"
 #include "texplore/core/runner.hpp"
 #include "texplore/sdk/error.hpp"
 #include "texplore/sdk/rng.hpp"
@@ -74,6 +76,10 @@ ExplorerNeeds check_explorer_needs(const Config& config, const Agent& a) {
                                " statistics, which " + model_named(config) + " does not report (it reports: " +
                                (provided ? tx::stats_names(provided) : std::string("none")) + ")");
   }
+  if (explorer.wants_prediction_errors() && !detail::answers_next_state_probability(model))
+    throw tx::ParameterError(explorer_named(config) + " is told the model's prediction error on every experience, and " +
+                             model_named(config) + " offers neither next-state probabilities (" +
+                             TX_MODEL_EXT_PROBABILITY ") nor its full distribution to measure it with");
   const uint32_t view = explorer.view_kind();
   if (view != TX_MODEL_VIEW_AGGREGATE) {
     if (view != TX_MODEL_VIEW_MEMBER && view != TX_MODEL_VIEW_OPTIMISTIC)
@@ -113,9 +119,23 @@ void check_model_accuracy_applies(const Config& config, const Agent& a) {
     throw tx::ParameterError(where + "env '" + config.env.name + "' offers no true model to score against (" +
                              TX_ENV_EXT_TRUE_MODEL ")");
   const tx::ModelRef model(a.model);
-  if (!model.probability() && !model.has_distribution())
+  if (!detail::answers_next_state_probability(model))
     throw tx::ParameterError(where + model_named(config) + " offers neither next-state probabilities (" +
                              TX_MODEL_EXT_PROBABILITY ") nor its full distribution");
+}
+
+// experiment.record_actions names actions of the env.
+void check_recorded_actions_exist(const Config& config, const Agent& a) {
+  const auto& x = config.experiment;
+  for (size_t i = 0; i < x.record_actions.size(); ++i) {
+    const auto& names = a.spec.actions;
+    if (std::find(names.begin(), names.end(), x.record_actions[i]) != names.end()) continue;
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    const std::string where = i < x.record_actions_locations.size() ? x.record_actions_locations[i] + ": " : "";
+    throw tx::ParameterError(where + "experiment.record_actions[" + std::to_string(i) + "]: env '" + config.env.name +
+                             "' has no action '" + x.record_actions[i] + "' (its actions: " + known + ")");
+  }
 }
 
 tx::Object create_part(Session& rt, tx_kind kind, const PluginChoice& choice, uint64_t seed,
@@ -170,6 +190,7 @@ Agent compose(Session& rt, const Config& config, uint64_t seed) {
         create_part(rt, TX_KIND_PLANNER, config.planner, tx::derive_seed(planner_seed, j), planning, config.history));
   if (needs.shapes_rewards) check_planner_applies_rewards(rt, config);
   if (config.experiment.accuracy_every) check_model_accuracy_applies(config, a);
+  check_recorded_actions_exist(config, a);
   return a;
 }
 

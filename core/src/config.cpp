@@ -247,7 +247,7 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
   ExperimentConfig& x = cfg.experiment;
   if (const ParamNode* ex = child(r, "experiment")) {
     allow_keys(*ex, {"trials", "episodes", "max_steps", "seed", "output", "seed_experiences", "threshold",
-                     "record_visits", "model_accuracy", "isolate", "call_timeout"});
+                     "record_visits", "record_actions", "model_accuracy", "isolate", "call_timeout"});
     x.trials = get_uint<uint32_t>(*ex, "trials", x.trials, 1, ExperimentLimits::max_trials);
     x.episodes = get_uint<uint32_t>(*ex, "episodes", x.episodes, 1, ExperimentLimits::max_episodes);
     x.max_steps = get_uint<uint32_t>(*ex, "max_steps", x.max_steps, 0, 100000000);
@@ -260,6 +260,19 @@ Config build_config(std::shared_ptr<const ParamNode> root, const std::string& fi
     if (const ParamNode* t = child(*ex, "threshold"); t && t->type != TX_NODE_NULL)
       x.threshold = get_real(*ex, "threshold", 0, -1e300, 1e300);
     x.record_visits = get_bool(*ex, "record_visits", x.record_visits);
+    if (const ParamNode* ra = child(*ex, "record_actions"); ra && ra->type != TX_NODE_NULL) {
+      if (ra->type != TX_NODE_LIST) fail(*ra, "expected a list of action names, e.g. [PRESS]");
+      x.record_actions.clear();
+      x.record_actions_locations.clear();
+      for (const auto& item : ra->items) {
+        const std::string name = scalar(*item, "an action name");
+        if (name.empty()) fail(*item, "expected an action name, got an empty string");
+        if (std::find(x.record_actions.begin(), x.record_actions.end(), name) != x.record_actions.end())
+          fail(*item, "action '" + name + "' is listed twice");
+        x.record_actions.push_back(name);
+        x.record_actions_locations.push_back(item->location);
+      }
+    }
     if (const ParamNode* ma = child(*ex, "model_accuracy"); ma && ma->type != TX_NODE_NULL) {
       allow_keys(*ma, {"every", "samples"});
       x.accuracy_every = get_uint<uint32_t>(*ma, "every", 25, 1, 100000000);
@@ -383,6 +396,12 @@ std::string yaml_string(const std::string& s) {
   d.type = TX_NODE_SCALAR;
   d.scalar = s;
   return to_yaml_text(d);
+}
+
+std::string yaml_string_list(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + yaml_string(items[i]);
+  return out + "]";
 }
 
 std::string absolute(const std::string& p) {
@@ -547,6 +566,7 @@ std::string resolved_config_yaml(const Config& c, const Runtime* runtime) {
      << "\n  seed_experiences: " << (x.seed_experiences ? "true" : "false")
      << "\n  threshold: " << (std::isnan(x.threshold) ? std::string("null") : exact_real(x.threshold))
      << "\n  record_visits: " << (x.record_visits ? "true" : "false")
+     << "\n  record_actions: " << yaml_string_list(x.record_actions)
      << (x.accuracy_every ? "\n  model_accuracy: {every: " + std::to_string(x.accuracy_every) +
                                 ", samples: " + std::to_string(x.accuracy_samples) + "}"
                           : std::string("\n  model_accuracy: null"))

@@ -165,6 +165,7 @@ struct RunState {
   bool isolated = false;
   std::vector<std::pair<std::string, std::string>> settings;
   std::string spec_json = "null";
+  std::vector<std::string> feature_names, action_names;  // of the env (for actions.csv)
   std::map<uint32_t, TrialRecord> saved;
   size_t failed() const {
     size_t n = 0;
@@ -333,7 +334,10 @@ class Store {
       st.settings = run.assignments;
       // Every run is checked before anything is written or run.
       Runtime rt(runtime_options(o));
-      st.spec_json = spec_json(compose_once(rt, plan, run));
+      const tx::EnvSpec spec = compose_once(rt, plan, run);
+      st.spec_json = spec_json(spec);
+      for (const auto& f : spec.features) st.feature_names.push_back(f.name);
+      st.action_names = spec.actions;
       Config out = run.config;
       out.experiment.output = st.dir;
       st.resolved = "# texplore: the resolved configuration of run '" + run.name + "'" +
@@ -471,7 +475,11 @@ class Store {
         st.dir = st.rel == "." ? root : root + "/" + st.rel;
         for (const auto& s : r["settings"])
           st.settings.emplace_back(s["path"].as<std::string>(), s["value"].as<std::string>());
-        if (r["spec"]) st.spec_json = yaml_node_json(r["spec"]);
+        if (r["spec"]) {
+          st.spec_json = yaml_node_json(r["spec"]);
+          for (const auto& f : r["spec"]["features"]) st.feature_names.push_back(f["name"].as<std::string>(""));
+          for (const auto& name : r["spec"]["actions"]) st.action_names.push_back(name.as<std::string>(""));
+        }
         const std::string cfg_file = st.dir + "/config.resolved.yaml";
         st.resolved = read_text_file(cfg_file, "resolved configuration");
         st.origin = cfg_file;
@@ -536,6 +544,8 @@ class Store {
       // experiment.model_accuracy: one row per measurement (docs/experiments.md).
       write_file_atomic(st.dir + "/model_accuracy.csv", model_accuracy_csv(trials));
     }
+    if (!st.config.experiment.record_actions.empty())
+      write_file_atomic(st.dir + "/actions.csv", action_uses_csv(trials, st.feature_names, st.action_names));
   }
 
   void write_index() {

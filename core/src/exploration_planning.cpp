@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "model_probability.hpp"
 #include "texplore/sdk/error.hpp"
 
 namespace texplore::detail {
@@ -158,6 +159,7 @@ ExplorationPlanning::ExplorationPlanning(const Agent& agent, CallBoard* board)
     }
   }
   view_kind_ = explorer_.view_kind();
+  wants_errors_ = explorer_.wants_prediction_errors();
   if (view_kind_ != TX_MODEL_VIEW_AGGREGATE) members_ = tx::ModelRef(agent.model).num_members();
   raw_.resize(planning_actions_);
   values_.resize(static_cast<size_t>(planners_.size()) * num_actions_);
@@ -231,7 +233,12 @@ uint32_t ExplorationPlanning::choose(const std::vector<double>& s, const std::ve
   return explorer_.choose(s.data(), values_.data(), num_actions_, rng);
 }
 
-void ExplorationPlanning::observe(const tx::Experience& e) const {
+void ExplorationPlanning::observe(const tx::Experience& e, const tx_object* model) const {
+  if (wants_errors_ && model) {
+    const double error = prediction_error(tx::ModelRef(model), e, distribution_buf_);
+    const CallScope w(board_, kActSlot, PluginCall::explorer_observe);
+    explorer_.observe_prediction_error(e, error);
+  }
   {
     const CallScope w(board_, kActSlot, PluginCall::explorer_observe);
     explorer_.observe(e);

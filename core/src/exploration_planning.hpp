@@ -10,7 +10,9 @@
 //    every member as its own copy of the actions (the planners were created
 //    for members x actions, and their values are merged by max over members,
 //    book Eqs. 10-12);
-//  * the observer (TX_EXPLORER_EXT_OBSERVER): every real experience.
+//  * the observer (TX_EXPLORER_EXT_OBSERVER): every real experience;
+//  * the prediction error (TX_EXPLORER_EXT_PREDICTION_ERROR): every real
+//    experience with the model's error on it, before the model learns it.
 #pragma once
 
 #include <cstdint>
@@ -50,8 +52,10 @@ class ExplorationPlanning {
   // [act] The explorer's action from the planners' values at (s, h).
   uint32_t choose(const std::vector<double>& s, const std::vector<uint32_t>& h, tx::Rng& rng);
   // [act] A real experience, for an explorer that observes them and a
-  // planner that learns from them (TX_PLANNER_EXT_OBSERVER).
-  void observe(const tx::Experience& e) const;
+  // planner that learns from them (TX_PLANNER_EXT_OBSERVER). `model` is the
+  // model before it learns `e`: an explorer that is told the model's
+  // prediction error (TX_EXPLORER_EXT_PREDICTION_ERROR) gets it first.
+  void observe(const tx::Experience& e, const tx_object* model) const;
   // [act] The env's seed experiences, before the first episode, for a
   // planner that learns from experiences (the book: Q-learning does a
   // Q-update on them), each as an episode of its own step; not to the
@@ -76,6 +80,8 @@ class ExplorationPlanning {
   uint32_t view_kind_ = TX_MODEL_VIEW_AGGREGATE;
   uint32_t num_actions_ = 0, planning_actions_ = 0, members_ = 1;
   bool acts_ = false;  // chooses with the objectives' act()
+  bool wants_errors_ = false;
+  mutable std::vector<double> distribution_buf_;  // [act] only
   std::vector<double> raw_, values_;
 };
 

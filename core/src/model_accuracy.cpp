@@ -1,22 +1,13 @@
 #include "model_accuracy.hpp"
 
+#include "model_probability.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "texplore/sdk/rng.hpp"
 
 namespace texplore::detail {
-namespace {
-
-constexpr double kSameValue = 1e-9;  // abi.h: features equal within 1e-9
-
-bool same_state(const double* a, const double* b, uint32_t n) {
-  for (uint32_t i = 0; i < n; ++i)
-    if (std::fabs(a[i] - b[i]) > kSameValue) return false;
-  return true;
-}
-
-}  // namespace
 
 ModelAccuracy::ModelAccuracy(const Config& config, uint32_t trial, const tx::EnvRef& env, const tx::ModelRef& model,
                              uint32_t num_features)
@@ -58,6 +49,7 @@ double ModelAccuracy::distance(const tx::ModelRef& model, const Sample& s, std::
     }
     return std::clamp(1.0 - overlap, 0.0, 1.0);
   }
+  // One distribution call for all the true outcomes.
   uint32_t count = 0;
   if (!model.distribution(s.state.data(), nullptr, 0, s.action, n_, buf, count) || count == 0) return 1.0;
   const size_t width = n_ + 3;

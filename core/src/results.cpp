@@ -1,5 +1,6 @@
 #include "texplore/core/results.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -110,6 +111,28 @@ std::string model_accuracy_csv(const std::vector<TrialResult>& trials) {
   for (const auto& t : trials)
     for (const auto& e : t.episodes)
       for (const auto& m : e.model_accuracy) os << e.trial << ',' << e.episode << ',' << m.step << ',' << m.distance << '\n';
+  return os.str();
+}
+
+std::string action_uses_csv(const std::vector<TrialResult>& trials, const std::vector<std::string>& features,
+                            const std::vector<std::string>& actions) {
+  std::ostringstream os;
+  os << "trial,episode,step,action";
+  size_t width = features.size();
+  if (width == 0)
+    for (const auto& t : trials)
+      for (const auto& e : t.episodes)
+        for (const auto& u : e.action_uses) width = std::max(width, u.state.size());
+  for (size_t i = 0; i < width; ++i) os << ',' << (i < features.size() ? features[i] : "s" + std::to_string(i));
+  os << '\n' << std::setprecision(17);
+  for (const auto& t : trials)
+    for (const auto& e : t.episodes)
+      for (const auto& u : e.action_uses) {
+        os << e.trial << ',' << e.episode << ',' << u.step << ','
+           << (u.action < actions.size() ? actions[u.action] : std::to_string(u.action));
+        for (double x : u.state) os << ',' << x;
+        os << '\n';
+      }
   return os.str();
 }
 
@@ -416,6 +439,12 @@ std::string trial_file_text(const TrialRecord& rec) {
   }
   for (size_t ep = 0; ep < r.episodes.size(); ++ep)
     for (const auto& m : r.episodes[ep].model_accuracy) os << "a " << ep << ' ' << m.step << ' ' << full(m.distance) << '\n';
+  for (size_t ep = 0; ep < r.episodes.size(); ++ep)
+    for (const auto& u : r.episodes[ep].action_uses) {
+      os << "u " << ep << ' ' << u.step << ' ' << u.action;
+      for (double x : u.state) os << ' ' << full(x);
+      os << '\n';
+    }
   os << "end\n";
   return os.str();
 }
@@ -486,6 +515,17 @@ TrialRecord parse_trial_file(const std::string& text, const std::string& origin)
       AccuracyPoint m;
       if (!(as >> ep >> m.step >> m.distance) || ep >= r.episodes.size()) bad_file(origin, n, "bad model accuracy line");
       r.episodes[ep].model_accuracy.push_back(m);
+    } else if (key == "u") {
+      std::istringstream us(rest);
+      uint64_t ep = 0;
+      ActionUse use;
+      if (!(us >> ep >> use.step >> use.action) || ep >= r.episodes.size()) bad_file(origin, n, "bad action use line");
+      for (std::string x; us >> x;) {
+        double v = 0;
+        if (!tx::parse::real(x, v)) bad_file(origin, n, "bad state value '" + x + "' in an action use line");
+        use.state.push_back(v);
+      }
+      r.episodes[ep].action_uses.push_back(std::move(use));
     } else {
       bad_file(origin, n, "unknown line '" + key + "'");
     }

@@ -225,7 +225,8 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         rec.episode_return += r.reward;
         ++rec.steps;
         tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
-        ctx.planning.observe(e);
+        ctx.action_taken(rec, a, s);
+        ctx.planning.observe(e, bg.model.get()->c());
         const auto u0 = std::chrono::steady_clock::now();
         learn({std::move(e)}, kActSlot);
         rec.model_lag_max_ms = std::max(rec.model_lag_max_ms, seconds_since(u0) * 1e3);
@@ -409,7 +410,11 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         rec.episode_return += r.reward;
         ++rec.steps;
         tx::Experience e{s, h, taken, s_next, r.reward, r.terminated};
-        ctx.planning.observe(e);
+        ctx.action_taken(rec, taken, s);
+        ++ctx.trial_steps;  // real time measures no accuracy, but counts the trial's steps
+        // The model as the model thread has it now (it may not have learned
+        // every earlier experience yet).
+        ctx.planning.observe(e, bg.model.get()->c());
         bg.updates.push(std::move(e));                                                    // line 33
         ctx.push_history(h, taken);                                                       // lines 34-37
         s.swap(s_next);                                                                   // line 38

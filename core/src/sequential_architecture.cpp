@@ -71,7 +71,8 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       rec.episode_return += r.reward;
       ++rec.steps;
       tx::Experience e{s, h, a, s_next, r.reward, r.terminated};
-      ctx.planning.observe(e);
+      ctx.action_taken(rec, a, s);
+      ctx.planning.observe(e, model_obj);
       const auto u0 = std::chrono::steady_clock::now();
       ctx.update_model(model, {e}, kActSlot);  // line 8
       ctx.model_changed(kActSlot);

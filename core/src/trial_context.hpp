@@ -57,6 +57,7 @@ struct TrialContext {
   CallBoard* board;  // the watchdog's view of the plugin calls (may be null)
   ModelAccuracy accuracy;  // experiment.model_accuracy (off unless set)
   uint64_t trial_steps = 0;
+  std::vector<bool> recorded_actions;  // experiment.record_actions, by index (compose() checked the names)
 
   TrialContext(Session& s, const Config& cfg, uint32_t t, const EpisodeCallback& cb,
                const std::atomic<bool>* stop_flag, CallBoard* call_board)
@@ -69,6 +70,12 @@ struct TrialContext {
     action_rate_hz = cfg.architecture.action_rate_hz > 0 ? cfg.architecture.action_rate_hz
                      : agent.spec.action_rate_hz > 0     ? agent.spec.action_rate_hz
                                                          : 10.0;
+    if (!cfg.experiment.record_actions.empty()) {
+      recorded_actions.assign(agent.spec.num_actions(), false);
+      for (const auto& name : cfg.experiment.record_actions)
+        for (uint32_t a = 0; a < agent.spec.num_actions(); ++a)
+          if (agent.spec.actions[a] == name) recorded_actions[a] = true;
+    }
   }
 
   bool stopped() const { return stop && stop->load(std::memory_order_relaxed); }
@@ -77,6 +84,11 @@ struct TrialContext {
   void step_taken(const tx::ModelRef& model, EpisodeRecord& rec, bool count = true) {
     if (count) ++trial_steps;
     if (accuracy.due(trial_steps)) rec.model_accuracy.push_back({trial_steps, accuracy.measure(model)});
+  }
+  // experiment.record_actions: action `a` taken from `s` as the next step
+  // of the trial (call before step_taken counts it).
+  void action_taken(EpisodeRecord& rec, uint32_t a, const std::vector<double>& s) const {
+    if (a < recorded_actions.size() && recorded_actions[a]) rec.action_uses.push_back({trial_steps + 1, a, s});
   }
   uint64_t episode_seed(uint32_t episode) const { return texplore::episode_seed(seed, episode); }
 

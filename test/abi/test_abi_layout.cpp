@@ -128,6 +128,7 @@ TEST(Abi, GrowableStructsStartWithTheirSize) {
   static_assert(starts_with_struct_size<tx_host_loader_ext>());
   static_assert(starts_with_struct_size<tx_env_true_model_ext>());
   static_assert(starts_with_struct_size<tx_model_probability_ext>());
+  static_assert(starts_with_struct_size<tx_explorer_prediction_error_ext>());
   SUCCEED();
 }
 
@@ -141,7 +142,7 @@ TEST(Abi, FrozenLayoutsKeepTheirSize) {
   static_assert(offsetof(tx_host, abi_major) == 4 && offsetof(tx_host, abi_minor) == 6);
   EXPECT_STREQ(TX_ENTRY_SYMBOL, "texplore_plugin_entry");
   EXPECT_EQ(TX_ABI_MAJOR, 1);
-  EXPECT_EQ(TX_ABI_MINOR, 4);
+  EXPECT_EQ(TX_ABI_MINOR, 5);
 }
 
 TEST(Abi, EnumValuesAreStable) {

@@ -9,11 +9,13 @@ texplore_add_plugin(members_model SOURCES fixtures/members_model.cpp FIXTURE
   OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
 texplore_add_plugin(bonus_only_planner SOURCES fixtures/bonus_only_planner.cpp FIXTURE
   OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
+texplore_add_plugin(error_checking_explorer SOURCES fixtures/error_checking_explorer.cpp FIXTURE
+  OUTPUT_DIRECTORY ${TEXPLORE_CORE_FIXTURE_DIR})
 
 texplore_add_test(test_core
   SOURCES test_config.cpp test_runtime.cpp test_runner.cpp test_cli.cpp test_rtmba.cpp test_exploration.cpp
   DEPENDS texplore bad_action_explorer slow_model overlap_checking_explorer members_model
-  bonus_only_planner)
+  bonus_only_planner error_checking_explorer)
 target_compile_definitions(test_core PRIVATE
   TEXPLORE_EXE="$<TARGET_FILE:texplore>"
   TEXPLORE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -71,6 +71,10 @@ const std::vector<std::string>& new_explorers() {
       "bayesian_dp_like|{name: dirichlet_model, params: {members: 4}}",
       "boss_like|{name: dirichlet_model, params: {members: 3, resample_visits: 3}}",
       "{name: leo, params: {strategies: [greedy, vanir_novelty_only, max:COL], feature_strategies: false}}",
+      "{name: region_curiosity, params: {task_reward: replace}}",
+      "{name: region_curiosity, params: {reward: prediction_error}}|{name: tabular_model, params: {optimistic: false, self_transitions: true}}",
+      "{name: vanir, params: {v: 0, n: 0, u: 10, m: 2, unvisited_ends: true, task_reward: replace}}",
+      "{name: phased, params: {explore: {name: region_curiosity, params: {task_reward: replace}}}}",
   };
   return all;
 }
@@ -217,6 +221,47 @@ TEST(ExplorationChecks, PlannerThatDoesNotApplyPlanningRewardsRefused) {
                                                                                 "reward"});
   EXPECT_EQ(refusal(text + "greedy\n", &rt), "");
   EXPECT_EQ(refusal(text + "bayesian_dp_like\n", &rt), "") << "a model view needs no planning reward";
+}
+
+// TX_EXPLORER_EXT_PREDICTION_ERROR: the host tells the explorer the
+// model's error on each experience before the model learns it (the fixture
+// checks 1 before a state-action is learned, 0 after, on a deterministic
+// env), in the sequential architecture and in deterministic RTMBA; and
+// refuses it at check time with a model that cannot measure it.
+TEST(ExplorationErrors, TheModelsErrorOnEachExperienceComesBeforeItLearns) {
+  for (const char* arch : {"{type: sequential, deterministic: true, rollouts_per_step: 5}",
+                           "{type: rtmba, deterministic: true, rollouts_per_step: 5}"}) {
+    Runtime rt(with_fixtures());
+    const std::string text = "env: {name: two_rooms, params: {stochastic: false}}\n"
+                             "agent:\n"
+                             "  model: {name: tabular_model, params: {optimistic: false, nbins: [0]}}\n"
+                             "  planner: {name: uct_planner, params: {max_depth: 4}}\n"
+                             "  explorer: error_checking_explorer\n"
+                             "architecture: " + std::string(arch) + "\n"
+                             "experiment: {episodes: 3, max_steps: 40, seed: 4, seed_experiences: false}\n";
+    const TrialResult r = run_trial(rt, parse_config(text, "exp.yaml"), 0, nullptr, nullptr);
+    ASSERT_FALSE(r.failed) << arch << ": " << r.error;
+    ASSERT_EQ(r.episodes.size(), 3u) << arch;
+  }
+}
+
+TEST(ExplorationChecks, PredictionErrorWithAModelThatCannotMeasureItRefused) {
+  // members_model (a test fixture) offers neither next-state probabilities
+  // nor a distribution.
+  Runtime rt(with_fixtures());
+  const std::string head = "env: two_rooms\nagent:\n  model: members_model\n  planner: uct_planner\n  explorer: ";
+  expect_one_line_with(refusal(head + "{name: region_curiosity, params: {reward: prediction_error}}\n", &rt),
+                       {"exp.yaml:5:", "agent.explorer", "region_curiosity", "prediction error", "members_model",
+                        "next-state probabilities"});
+  // Through a phase: wanted, so refused the same way; with no phase that
+  // wants them, nothing is asked of the model.
+  expect_one_line_with(refusal(head + "{name: phased, params: {explore: region_curiosity}}\n", &rt),
+                       {"exp.yaml:5:", "phased", "prediction error", "members_model"});
+  EXPECT_EQ(refusal(head + "phased\n", &rt), "");
+  // A model with a distribution can measure it (null_model's: nothing known).
+  EXPECT_EQ(refusal("env: two_rooms\nagent:\n  model: null_model\n  planner: uct_planner\n"
+                    "  explorer: region_curiosity\n"),
+            "");
 }
 
 std::string members_config(const std::string& explorer) {

@@ -2,7 +2,10 @@
 // and a misbehaving explorer fails its trial with a clear message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "texplore/core/config.hpp"
 #include "texplore/core/results.hpp"
@@ -240,6 +243,92 @@ TEST(ModelAccuracy, ScoredInBothArchitecturesAndKeptByTheTrialFile) {
     for (size_t i = 0; i < p.size(); ++i) {
       EXPECT_EQ(q[i].step, p[i].step);
       EXPECT_EQ(q[i].distance, p[i].distance);
+    }
+  }
+}
+
+// experiment.record_actions (the book's Fig. 6.10): every use of the named
+// actions with the state it was taken from, in both architectures and in
+// real time, kept by the trial file.
+TEST(RecordActions, EveryUseOfTheNamedActionsWithItsState) {
+  const std::vector<std::string> archs = {"{type: sequential, deterministic: true, rollouts_per_step: 5}",
+                                          "{type: rtmba, deterministic: true, rollouts_per_step: 5}",
+                                          "{type: rtmba, deterministic: false, action_rate_hz: 500}"};
+  for (const auto& arch : archs) {
+    Runtime rt;
+    const Config cfg = parse_config(
+        std::string("env: {name: light_world, params: ") + accuracy::kOneRoom +
+            "}\nagent:\n  model: {name: tabular_model, params: {nbins: [0]}}\n"
+            "  planner: {name: uct_planner, params: {max_depth: 3}}\n"
+            "  explorer: {name: epsilon_greedy, params: {epsilon: 1.0}}\n"
+            "architecture: " + arch + "\nexperiment: {episodes: 2, max_steps: 150, seed: 5, "
+            "record_actions: [PRESS, PICKUP]}\n",
+        "exp.yaml");
+    const TrialResult r = run_trial(rt, cfg, 0, nullptr, nullptr);
+    ASSERT_FALSE(r.failed) << arch << ": " << r.error;
+    ASSERT_EQ(r.episodes.size(), 2u) << arch;
+    const tx::EnvSpec spec = compose(rt, cfg, 1).spec;
+    const auto index = [&](const std::string& name) {
+      return static_cast<uint32_t>(std::find(spec.actions.begin(), spec.actions.end(), name) - spec.actions.begin());
+    };
+    uint64_t uses = 0, last = 0, steps = 0;
+    for (const auto& e : r.episodes) {
+      steps += e.steps;
+      for (const auto& u : e.action_uses) {
+        EXPECT_TRUE(u.action == index("PRESS") || u.action == index("PICKUP")) << arch << ": action " << u.action;
+        EXPECT_GT(u.step, last) << arch << ": steps of the trial, in order";
+        EXPECT_LE(u.step, steps) << arch << ": within the episodes so far";
+        last = u.step;
+        ASSERT_EQ(u.state.size(), spec.num_features()) << arch;
+        EXPECT_EQ(u.state[0], 0.0) << arch << ": one room";
+        ++uses;
+      }
+    }
+    // Uniform actions: 2 of the 6 on about a third of the 300 steps.
+    EXPECT_GT(uses, 60u) << arch;
+    EXPECT_LT(uses, 140u) << arch;
+    const TrialRecord back = parse_trial_file(trial_file_text(trial_record(r, "local")), "trial");
+    for (size_t ep = 0; ep < r.episodes.size(); ++ep) {
+      const auto& a = r.episodes[ep].action_uses;
+      const auto& b = back.result.episodes[ep].action_uses;
+      ASSERT_EQ(a.size(), b.size()) << arch;
+      for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].step, b[i].step);
+        EXPECT_EQ(a[i].action, b[i].action);
+        EXPECT_EQ(a[i].state, b[i].state);
+      }
+    }
+  }
+}
+
+TEST(RecordActions, AnActionTheEnvLacksOrABadListRefusedWithItsPlace) {
+  Runtime rt;
+  try {
+    compose(rt, parse_config("env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"
+                             "experiment: {record_actions: [NORTH, JUMP]}\n",
+                             "exp.yaml"),
+            1);
+    ADD_FAILURE() << "two_rooms has no JUMP";
+  } catch (const tx::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("exp.yaml:3:38: experiment.record_actions[1]: env 'two_rooms' has no action 'JUMP' (its "
+                        "actions: "),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  for (const auto& [bad, why] : std::vector<std::pair<std::string, std::string>>{
+           {"NORTH", "expected a list of action names"},
+           {"[NORTH, NORTH]", "action 'NORTH' is listed twice"},
+           {"[{a: 1}]", "exp.yaml:3:"}}) {
+    try {
+      parse_config("env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"
+                   "experiment: {record_actions: " + bad + "}\n",
+                   "exp.yaml");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const tx::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << bad << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("exp.yaml:3:"), std::string::npos) << e.what();
     }
   }
 }

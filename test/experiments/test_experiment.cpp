@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "helpers.hpp"
@@ -153,6 +154,34 @@ TEST_F(ExperimentOutputs, SweepLayoutIndexResolvedConfigsTrialsAndSummaries) {
     EXPECT_NE(summary.find("\"time_to_threshold\": {\"window\": 2"), std::string::npos) << summary;
   }
   EXPECT_TRUE(q.out.str().find("plot with: texplore plot") != std::string::npos) << q.out.str();
+}
+
+// experiment.record_actions: <run>/actions.csv names the action and the
+// state's features; the resolved configuration keeps the list.
+TEST_F(ExperimentOutputs, RecordedActionsGoToActionsCsv) {
+  Quiet q;
+  const std::string text =
+      "name: acts\nenv: {name: two_rooms, params: {stochastic: false}}\n"
+      "agent: {model: {name: tabular_model, params: {nbins: [0]}}, planner: {name: uct_planner, params: "
+      "{max_depth: 3}}, explorer: {name: epsilon_greedy, params: {epsilon: 1.0}}}\n"
+      "architecture: {rollouts_per_step: 5}\n"
+      "experiment: {trials: 2, episodes: 2, max_steps: 30, record_actions: [NORTH], output: " +
+      (dir_ / "acts").string() + "}\n";
+  const auto res = run_experiment(parse_sweep(text, "a.yaml"), q.options(2));
+  ASSERT_EQ(res.exit_code(), 0) << q.err.str();
+  std::ifstream csv(dir_ / "acts" / "actions.csv");
+  std::string header;
+  ASSERT_TRUE(std::getline(csv, header));
+  EXPECT_EQ(header, "trial,episode,step,action,ROW,COL");
+  int rows = 0;
+  std::set<std::string> trials;
+  for (std::string l; std::getline(csv, l); ++rows) {
+    EXPECT_NE(l.find(",NORTH,"), std::string::npos) << l;
+    trials.insert(l.substr(0, l.find(',')));
+  }
+  EXPECT_GT(rows, 5) << "uniform actions over 4 x 30 steps";
+  EXPECT_EQ(trials.size(), 2u);
+  EXPECT_NE(read(dir_ / "acts" / "config.resolved.yaml").find("record_actions: [NORTH]"), std::string::npos);
 }
 
 TEST_F(ExperimentOutputs, ResolvedConfigIsExactAndAFixedPoint) {

@@ -50,6 +50,29 @@ TEST(Vanir, ReplaceDropsTheTaskRewardAndTheBonus) {
   EXPECT_DOUBLE_EQ(shaping.reward(&st, s, nullptr, 0, 0, next, -1, false), 2.75);
 }
 
+// Sec. 6.2.2's R-MAX-style reward: u, and the end of the simulated
+// trajectory, while the state-action has fewer than m visits.
+TEST(Vanir, RmaxStyleRewardEndsBelowMVisits) {
+  Fixture f;
+  tx::Object e = f.vanir("{v: 0, n: 0, u: 10, m: 3, unvisited_ends: true, task_reward: replace}");
+  for (double visits : {0.0, 1.0, 2.0}) {
+    const tx::PlanningReward r = reward_of(e, tx::ModelStats{5, 0.4, 0.25, 0.5, visits});
+    EXPECT_DOUBLE_EQ(r.intrinsic, 10.0) << visits;
+    EXPECT_TRUE(r.ends) << visits;
+    EXPECT_EQ(r.task_weight, 0.0);
+  }
+  const tx::PlanningReward known = reward_of(e, tx::ModelStats{5, 0.4, 0.25, 0.5, 3});
+  EXPECT_DOUBLE_EQ(known.intrinsic, 0.0);
+  EXPECT_FALSE(known.ends);
+  // Without unvisited_ends nothing ends; m still sets the threshold.
+  tx::Object open = f.vanir("{v: 0, n: 0, u: 10, m: 3}");
+  EXPECT_FALSE(reward_of(open, tx::ModelStats{5, 0.4, 0.25, 0.5, 1}).ends);
+  EXPECT_DOUBLE_EQ(reward_of(open, tx::ModelStats{5, 0.4, 0.25, 0.5, 2}).intrinsic, 10.0);
+  // A bonus-only planner could not end the trajectory: no bonus offered.
+  tx::Object added = f.vanir("{v: 0, n: 0, u: 10, m: 3, unvisited_ends: true}");
+  EXPECT_EQ(tx::ExplorerRef(added).planning_bonus(tx::ModelStats{5, 0.4, 0.25, 0.5, 0}), 0.0);
+}
+
 TEST(Vanir, RewardOfARealForestModelsStatistics) {
   Fixture f;
   tx::Object model = f.create(TX_KIND_MODEL, "texplore_model",

@@ -30,8 +30,12 @@ class TabularModel final : public tx::Model {
         k_(ctx.history_length()),
         known_count_(ctx.params().get<uint32_t>("known_count")),
         optimistic_(ctx.params().get_bool("optimistic")),
+        self_transitions_(ctx.params().get_bool("self_transitions")),
         action_delay_(ctx.params().get<uint32_t>("action_delay")),
         instance_(ctx.instance_name().empty() ? "tabular_model" : ctx.instance_name()) {
+    if (optimistic_ && self_transitions_)
+      ctx.params().fail("self_transitions", "an unknown state-action cannot both jump to R-MAX's absorbing state "
+                                            "(optimistic: true) and stay where it is; set optimistic: false");
     try {
       disc_ = tx::Discretizer(spec_.features, ctx.params().get_int_list("nbins"));
     } catch (const tx::InvalidArgument& e) {
@@ -69,7 +73,13 @@ class TabularModel final : public tx::Model {
                  .at_least(1),
              tx::param::boolean("optimistic", "true",
                                 "Predict the R-MAX optimistic outcome for unknown state-actions; "
-                                "when false they are reported as unknown (no prediction)."),
+                                "when false they are reported as unknown (no prediction), or as "
+                                "self-transitions with self_transitions."),
+             tx::param::boolean("self_transitions", "false",
+                                "With optimistic: false, an unknown state-action predicts staying in its "
+                                "state with reward 0, not terminal: the tabular model of book Sec. 6.2.2 "
+                                "(\"initialized to predict self-transitions\"). Its visits statistic stays "
+                                "the true count, so an explorer can still reward the unknown."),
              tx::param::int_list("nbins", "[10]",
                                  "Cells per feature for the table: one value for all features "
                                  "or one per feature. Integer features with at most that many "
@@ -113,10 +123,10 @@ class TabularModel final : public tx::Model {
               tx::Rng& rng, double* next_state, double& reward, bool& terminal) const override {
     const Cell* cell = find(state, history, history_length, action);
     if (!cell || cell->count < known_count_) {
-      if (!optimistic_) return false;
+      if (!optimistic_ && !self_transitions_) return false;
       for (size_t i = 0; i < spec_.features.size(); ++i) next_state[i] = state[i];
-      reward = optimistic_value_;
-      terminal = true;
+      reward = optimistic_ ? optimistic_value_ : 0.0;
+      terminal = optimistic_;
       return true;
     }
     uint32_t pick = rng.index(cell->count);
@@ -149,10 +159,10 @@ class TabularModel final : public tx::Model {
     const size_t n = spec_.features.size();
     const Cell* cell = find(state, history, history_length, action);
     if (!cell || cell->count < known_count_) {
-      if (!optimistic_) return true;  // no outcomes: unknown
+      if (!optimistic_ && !self_transitions_) return true;  // no outcomes: unknown
       out.push_back(1.0);
-      out.push_back(optimistic_value_);
-      out.push_back(1.0);
+      out.push_back(optimistic_ ? optimistic_value_ : 0.0);
+      out.push_back(optimistic_ ? 1.0 : 0.0);
       out.insert(out.end(), state, state + n);
       return true;
     }
@@ -185,6 +195,7 @@ class TabularModel final : public tx::Model {
   uint32_t k_;
   uint32_t known_count_;
   bool optimistic_;
+  bool self_transitions_;
   uint32_t action_delay_ = 0;
   std::string instance_;
   double optimistic_value_ = 0;

@@ -211,6 +211,45 @@ TEST(TabularModel, UnknownWithoutOptimism) {
   EXPECT_EQ(s.reward, 0.5);
 }
 
+// Book Sec. 6.2.2's tabular model: an unknown state-action stays where it
+// is with reward 0 (not terminal) until known, while its visits count on.
+TEST(TabularModel, SelfTransitionsForUnknownStateActions) {
+  Model m("{optimistic: false, self_transitions: true, known_count: 2}");
+  const tx::Experience x = experience(2, 1, 3, 0.5, false);
+  for (int visit = 0; visit < 2; ++visit) {
+    tx::Rng rng(4);
+    const Sample stay = sample(m, 2, 1, rng);
+    EXPECT_TRUE(stay.known) << visit << " visits";
+    EXPECT_EQ(stay.next, 2.0) << visit << " visits";
+    EXPECT_EQ(stay.reward, 0.0) << visit << " visits";
+    EXPECT_FALSE(stay.terminal) << visit << " visits";
+    const auto d = outcomes(m, 2, 1);
+    ASSERT_EQ(d.size(), 1u) << visit << " visits";
+    EXPECT_EQ(d[0].p, 1.0);
+    EXPECT_EQ(d[0].next, 2.0);
+    EXPECT_EQ(d[0].reward, 0.0);
+    EXPECT_FALSE(d[0].terminal);
+    EXPECT_EQ(visits(m, 2, 1), visit);
+    m.train(x);
+  }
+  tx::Rng rng(5);
+  const Sample s = sample(m, 2, 1, rng);
+  EXPECT_EQ(s.next, 3.0);
+  EXPECT_EQ(s.reward, 0.5);
+}
+
+TEST(TabularModel, SelfTransitionsWithOptimismRefusedNamingTheKey) {
+  try {
+    Model m("{optimistic: true, self_transitions: true}");
+    ADD_FAILURE() << "accepted both";
+  } catch (const tx::Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.status(), TX_ERR_PARAMETER) << what;
+    EXPECT_NE(what.find("self_transitions"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
 // Three next states seen 5, 3 and 2 times: probabilities 0.5, 0.3 and 0.2,
 // each with its own reward and terminal flag, in distribution() and in the
 // frequencies of sample().

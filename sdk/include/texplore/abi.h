@@ -49,6 +49,10 @@
  * TX_MODEL_EXT_PROBABILITY (the probability a model gives to one next
  * state), with which a host measures a learned model against the domain
  * (the book's Fig. 6.8); a 1.3 host never asks for them.
+ * 1.5 (additive): the explorer extension TX_EXPLORER_EXT_PREDICTION_ERROR
+ * (the model's error on each real experience, before it learns from it,
+ * for explorers rewarding competence progress or prediction error, the
+ * book's Sec. 6.2.2 comparisons); a 1.4 host never offers it errors.
  * test/abi keeps a frozen copy of the 1.0 header and loads binaries built
  * from it.
  *
@@ -65,7 +69,7 @@ extern "C" {
 #endif
 
 #define TX_ABI_MAJOR 1
-#define TX_ABI_MINOR 4
+#define TX_ABI_MINOR 5
 #define TX_ENTRY_SYMBOL "texplore_plugin_entry"
 #define TX_ERROR_CAPACITY 1024
 
@@ -795,6 +799,32 @@ typedef struct tx_model_probability_ext {
                                       double* probability, uint8_t* known,
                                       tx_error* err);
 } tx_model_probability_ext;
+
+/* ------------------------------------------------------------------ */
+/* The model's error on real experience (1.5)                          */
+/* ------------------------------------------------------------------ */
+
+/* Explorer extension TX_EXPLORER_EXT_PREDICTION_ERROR: every real
+ * experience together with the model's error on it, measured before the
+ * model learns from it: 1 - P(next_state | state, history, action), the
+ * probability the model gave to the next state that happened (its
+ * TX_MODEL_EXT_PROBABILITY, else its full distribution); 1 when the model
+ * has no prediction there. The host refuses, before the first step, an
+ * explorer wanting them with a model that offers neither. Called on the
+ * acting thread right before the observer's observe (if offered). */
+#define TX_EXPLORER_EXT_PREDICTION_ERROR "org.texplore.explorer.prediction_error"
+typedef struct tx_explorer_prediction_error_ext {
+  uint32_t struct_size;
+  /* [const] Whether this object wants the errors (1) or not (0), fixed for
+   * its life: an explorer that only forwards them to explorers it holds
+   * says whether any of those wants them. The host asks once, before the
+   * first step; when 0 it never calls observe_error and needs nothing of
+   * the model for it. */
+  uint8_t (*wanted)(const void* self);
+  /* [act] error in [0, 1]. */
+  tx_status (*observe_error)(void* self, const tx_experience* experience,
+                             double error, tx_error* err);
+} tx_explorer_prediction_error_ext;
 
 /* ------------------------------------------------------------------ */
 /* Library descriptor and entry point                                  */

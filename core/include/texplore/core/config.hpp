@@ -83,6 +83,10 @@ struct ExperimentConfig {
   uint32_t accuracy_every = 0;
   uint32_t accuracy_samples = 5000;
   std::string accuracy_location;  // file:line:col of experiment.model_accuracy
+  // Record every use of these actions (by name) with the state it was taken
+  // in, e.g. the book's Fig. 6.10 counts of PRESS; empty = off.
+  std::vector<std::string> record_actions;
+  std::vector<std::string> record_actions_locations;  // file:line:col of each name
   Isolation isolate = Isolation::automatic;
   // Seconds one plugin call may take before its trial fails (0: no limit);
   // a plan() call is given its own time budget on top. Set by build_config

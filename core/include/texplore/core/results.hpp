@@ -68,6 +68,11 @@ struct TrialRecord {
 
 // experiment.model_accuracy's table: trial, episode, step, variational_distance.
 std::string model_accuracy_csv(const std::vector<TrialResult>& trials);
+// experiment.record_actions' table: trial, episode, step, action (its name),
+// then the state it was taken in, one column per feature (named when the
+// names are given).
+std::string action_uses_csv(const std::vector<TrialResult>& trials, const std::vector<std::string>& features,
+                            const std::vector<std::string>& actions);
 std::string trial_file_name(uint32_t trial);  // "trial-0003.csv"
 // The file text. Numbers keep every digit, so parsing it back gives the
 // same values. Visits come from `visits` if given, else from the episodes.

@@ -31,6 +31,15 @@ struct AccuracyPoint {
   double distance = 0;
 };
 
+// With experiment.record_actions: one use of a recorded action, the
+// trial's `step`-th (1-based, counted over all its episodes), and the state
+// it was taken in.
+struct ActionUse {
+  uint64_t step = 0;
+  uint32_t action = 0;
+  std::vector<double> state;
+};
+
 struct EpisodeRecord {
   uint32_t trial = 0;
   uint32_t episode = 0;
@@ -55,6 +64,8 @@ struct EpisodeRecord {
   std::vector<StateVisit> visits;
   // With experiment.model_accuracy: the measurements taken during the episode.
   std::vector<AccuracyPoint> model_accuracy;
+  // With experiment.record_actions: every use of those actions, in order.
+  std::vector<ActionUse> action_uses;
 };
 
 struct TrialResult {

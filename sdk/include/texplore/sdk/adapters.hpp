@@ -832,6 +832,28 @@ const void* explorer_extension(const void* self, const char* id) noexcept {
       return &ext;
     }
   }
+  if constexpr (TX_OVERRIDES(T, Explorer, observe_prediction_error)) {
+    if (std::strcmp(id, TX_EXPLORER_EXT_PREDICTION_ERROR) == 0) {
+      static const tx_explorer_prediction_error_ext ext = [] {
+        tx_explorer_prediction_error_ext e{};
+        e.struct_size = sizeof(e);
+        e.wanted = [](const void* instance) -> uint8_t {
+          return static_cast<const ExplorerHolder*>(instance)->impl->wants_prediction_errors() ? 1 : 0;
+        };
+        e.observe_error = [](void* instance, const tx_experience* x, double error, tx_error* err) {
+          return guarded(err, [&] {
+            auto* h = static_cast<ExplorerHolder*>(instance);
+            if (!x) throw InvalidArgument("observe_error: no experience given");
+            if (!(error >= 0 && error <= 1))
+              throw InvalidArgument("observe_error: the error " + std::to_string(error) + " is not in [0, 1]");
+            h->impl->observe_prediction_error(experience_from_c(*x, h->num_features), error);
+          });
+        };
+        return e;
+      }();
+      return &ext;
+    }
+  }
   if constexpr (TX_OVERRIDES(T, Explorer, model_view)) {
     if (std::strcmp(id, TX_EXPLORER_EXT_MODEL_VIEW) == 0) {
       static const tx_explorer_model_view_ext ext = [] {

@@ -202,6 +202,14 @@ class Explorer {
   }
   // Optional (TX_EXPLORER_EXT_OBSERVER): every real experience.
   virtual void observe(const Experience& /*experience*/) {}
+  // Optional (TX_EXPLORER_EXT_PREDICTION_ERROR, ABI 1.5): every real
+  // experience with the model's error on it before it learned from it,
+  // 1 - P_model(next_state | state, history, action), in [0, 1]; [act],
+  // called right before observe().
+  virtual void observe_prediction_error(const Experience& /*experience*/, double /*error*/) {}
+  // With observe_prediction_error: whether this object wants the errors
+  // (fixed; e.g. an explorer forwarding them to the explorers it holds).
+  virtual bool wants_prediction_errors() const { return true; }
   // Optional, together (TX_EXPLORER_EXT_MODEL_VIEW): the view of the model to
   // plan on (a tx_model_view_kind, fixed) and, for TX_MODEL_VIEW_MEMBER, the
   // member now (< num_members; it may change only in episode_end).

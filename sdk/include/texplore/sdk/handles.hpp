@@ -444,6 +444,10 @@ class ExplorerRef {
     const auto* e = static_cast<const tx_explorer_observer_ext*>(ext(TX_EXPLORER_EXT_OBSERVER));
     return e && TX_VT_HAS(e, tx_explorer_observer_ext, observe) ? e : nullptr;
   }
+  const tx_explorer_prediction_error_ext* prediction_error_ext() const {
+    const auto* e = static_cast<const tx_explorer_prediction_error_ext*>(ext(TX_EXPLORER_EXT_PREDICTION_ERROR));
+    return e && TX_VT_HAS(e, tx_explorer_prediction_error_ext, observe_error) ? e : nullptr;
+  }
   const tx_explorer_model_view_ext* model_view_ext() const {
     const auto* e = static_cast<const tx_explorer_model_view_ext*>(ext(TX_EXPLORER_EXT_MODEL_VIEW));
     return e && TX_VT_HAS(e, tx_explorer_model_view_ext, member) ? e : nullptr;
@@ -490,6 +494,21 @@ class ExplorerRef {
     const tx_experience c = experience_to_c(x);
     tx_error err;
     check(e->observe(self_, &c, &err), err, "explorer observe");
+  }
+  // Whether the explorer wants the model's prediction errors (the
+  // extension offered and, when it says, wanted).
+  bool wants_prediction_errors() const {
+    const auto* e = prediction_error_ext();
+    if (!e) return false;
+    return !TX_VT_HAS(e, tx_explorer_prediction_error_ext, wanted) || e->wanted(self_) != 0;
+  }
+  // [act] Does nothing for an explorer without the prediction-error extension.
+  void observe_prediction_error(const Experience& x, double error) const {
+    const auto* e = prediction_error_ext();
+    if (!e) return;
+    const tx_experience c = experience_to_c(x);
+    tx_error err;
+    check(e->observe_error(self_, &c, error, &err), err, "explorer observe_error");
   }
   uint32_t view_kind() const {
     const auto* e = model_view_ext();
