@@ -62,3 +62,7 @@ sweep:
       set:
         agent.model: {name: tabular_model, params: {optimistic: false, self_transitions: true, nbins: [0]}}
         agent.explorer: {name: vanir, params: {v: 0, n: 0, u: 10, m: 10, unvisited_ends: true, task_reward: replace}}
+    # Not the book's: VANIR's novelty reward alone (v = 0), to separate the two rewards
+    # (docs/results.md: with v = 1 the agent is held by disagreement at noisy transitions).
+    - name: texplore-vanir-novelty-only
+      set: {agent.explorer: {name: vanir, params: {v: 0, n: 5, u: 0, task_reward: replace}}}
