@@ -53,7 +53,7 @@ const char* kMainHelp =
     "  run FILE.yaml        run every trial of the experiment a YAML file composes\n"
     "  run --resume DIR     continue an interrupted experiment\n"
     "  sweep FILE.yaml      run every run of the file's sweep: block (also under mpirun)\n"
-    "  plot DIR             draw learning curves, cumulative reward and heat maps + report.html\n"
+    "  plot DIR             draw reward, cumulative and accuracy curves, heat maps + report.html\n"
     "  summarize DIR        mean return per run over a range of episodes, with 95% CIs\n"
     "  reproduce FIGURE     run one of the book's figures (experiments/book) and plot it\n"
     "  model-study FILE.yaml  score models trained on growing prefixes of fixed data sets\n"
@@ -142,6 +142,9 @@ const char* kPlotHelp =
     "  plots/cumulative.{png,svg}      cumulative reward, mean and 95% CI band\n"
     "  plots/heatmap-*.{png,svg}       state visits of the first/last plot.heatmap.episodes\n"
     "                                  episodes, for runs with experiment.record_visits\n"
+    "  plots/model_accuracy.{png,svg}  the model's variational distance from the true\n"
+    "                                  model against steps, mean and 95% CI band, for\n"
+    "                                  runs with experiment.model_accuracy\n"
     "and report.html, which puts them beside each run's configuration. The data\n"
     "and the gnuplot script stay in plots/ for redrawing.\n"
     "  --window N   sliding window in episodes (default: the file's plot.window)\n";
@@ -703,6 +706,9 @@ int cmd_plot(const Args& a) {
   size_t heat = 0;
   for (const auto& f : out.files) heat += f.find("heatmap-") != std::string::npos && f.find(".dat") == std::string::npos;
   if (heat) std::cout << ", " << heat << " heat map images";
+  bool accuracy = false;
+  for (const auto& f : out.files) accuracy = accuracy || f.find("/model_accuracy.") != std::string::npos;
+  if (accuracy) std::cout << ", model_accuracy.*";
   std::cout << "\nreport: " << out.report << "\n";
   return 0;
 }

@@ -1,6 +1,7 @@
 // `texplore plot`: learning curves with 95% confidence bands over a sliding
 // window (as the book's figures), cumulative-reward curves and state-visit
-// heat maps (as its Fuel World figures 5.5/5.6), drawn by gnuplot into PNG
+// heat maps (as its Fuel World figures 5.5/5.6), model-accuracy curves (as its
+// Fig. 6.8, from experiment.model_accuracy), drawn by gnuplot into PNG
 // and SVG, and an HTML report that sets them beside each run's config.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -192,6 +193,28 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
     plotted.push_back(i);
   }
 
+  // ---- model accuracy (experiment.model_accuracy, the book's Fig. 6.8) ------
+  std::vector<size_t> with_accuracy;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto by_step = accuracy_by_step(runs[i]);
+    if (by_step.empty()) continue;
+    char name[64];
+    std::snprintf(name, sizeof(name), "data/accuracy-%02zu.dat", i);
+    std::ostringstream os;
+    os << "# run " << runs[i].name << ": the model's mean variational distance from the env's true next-state "
+          "distributions, over the trials\n# step mean ci_low ci_high n\n";
+    char buf[256];
+    for (const auto& [step, d] : by_step) {
+      const MeanCI m = mean_ci(d);
+      std::snprintf(buf, sizeof(buf), "%llu %.10g %.10g %.10g %zu\n", static_cast<unsigned long long>(step), m.mean,
+                    m.mean - m.half_width, m.mean + m.half_width, m.n);
+      os << buf;
+    }
+    write_file_atomic(pdir + "/" + name, os.str());
+    out.files.push_back(pdir + "/" + name);
+    with_accuracy.push_back(i);
+  }
+
   // ---- heat maps -------------------------------------------------------------
   std::vector<Heatmap> heatmaps;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -290,6 +313,22 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
              window > 1 ? "Average reward (" + std::to_string(window) + "-episode sliding window, 95% CI)"
                         : "Reward per episode (mean, 95% CI)");
   curve_plot(true, "cumulative", "Cumulative reward (mean, 95% CI)");
+  if (!with_accuracy.empty())
+    for (const auto& t : terms) {
+      gp << "\nset terminal " << t.term << "\nset output 'model_accuracy." << t.ext << "'\n"
+         << "set title " << gp_string(title + ": model accuracy") << "\nset xlabel 'Step'\n"
+         << "set ylabel 'Variational distance from the true model (mean, 95% CI)'\nunset arrow 1\nplot ";
+      for (size_t k = 0; k < with_accuracy.size(); ++k) {
+        const size_t i = with_accuracy[k];
+        char file[64];
+        std::snprintf(file, sizeof(file), "data/accuracy-%02zu.dat", i);
+        const char* color = kColors[k % 8];
+        gp << (k ? ", \\\n     " : "") << "'" << file << "' using 1:3:4 with filledcurves fc rgb '" << color
+           << "' fs transparent solid 0.18 noborder notitle, \\\n     '" << file << "' using 1:2 with lines lw 2 dt "
+           << static_cast<int>(k / 8) + 1 << " lc rgb '" << color << "' title " << gp_string(runs[i].name);
+      }
+      gp << "\n";
+    }
   gp << "\nunset arrow 1\n";
   for (const auto& h : heatmaps) {
     // Grid rows count downwards, as the book draws its grid worlds.
@@ -310,6 +349,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   out.files.push_back(pdir + "/plots.gp");
   run_gnuplot(o.gnuplot, pdir, "plots.gp");
   std::vector<std::string> images = {"learning_curve", "cumulative"};
+  if (!with_accuracy.empty()) images.push_back("model_accuracy");
   for (const auto& h : heatmaps) images.push_back(h.base);
   for (const auto& b : images)
     for (const auto& t : terms) out.files.push_back(pdir + "/" + b + "." + t.ext);
@@ -376,6 +416,9 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   h << "<h2>Learning curves</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/learning_curve." << ext
     << "\" alt=\"learning curves\"></div><div class=\"fig\"><img src=\"plots/cumulative." << ext
     << "\" alt=\"cumulative reward\"></div></div>\n";
+  if (!with_accuracy.empty())
+    h << "<h2>Model accuracy</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/model_accuracy." << ext
+      << "\" alt=\"model accuracy\"></div></div>\n";
   if (!heatmaps.empty()) {
     h << "<h2>State visits</h2>\n<div class=\"row\">";
     for (const auto& hm : heatmaps)

@@ -95,4 +95,12 @@ std::vector<ResultRun> load_result_runs(const std::string& dir) {
   return runs;
 }
 
+std::map<uint64_t, std::vector<double>> accuracy_by_step(const ResultRun& run) {
+  std::map<uint64_t, std::vector<double>> by_step;
+  for (const auto& t : run.trials)
+    for (const auto& e : t.result.episodes)
+      for (const auto& m : e.model_accuracy) by_step[m.step].push_back(m.distance);
+  return by_step;
+}
+
 }  // namespace texplore

@@ -4,6 +4,8 @@
 // existed). Shared by `texplore plot` and `texplore summarize`.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,5 +29,9 @@ struct ResultRun {
 // Throws tx::Error naming index.json when it cannot be read; a damaged trial
 // file is left out (resume runs it again).
 std::vector<ResultRun> load_result_runs(const std::string& dir);
+
+// experiment.model_accuracy's measurements of a run, by the step they were
+// taken at: one variational distance per trial that reached that step.
+std::map<uint64_t, std::vector<double>> accuracy_by_step(const ResultRun& run);
 
 }  // namespace texplore

@@ -123,10 +123,7 @@ std::string model_accuracy_table(const std::string& dir_in) {
   std::ostringstream os;
   bool any = false;
   for (const ResultRun& run : load_result_runs(dir)) {
-    std::map<uint64_t, std::vector<double>> by_step;  // step -> one distance per trial
-    for (const auto& t : run.trials)
-      for (const auto& e : t.result.episodes)
-        for (const auto& m : e.model_accuracy) by_step[m.step].push_back(m.distance);
+    const auto by_step = accuracy_by_step(run);
     if (by_step.empty()) continue;
     if (!any)
       os << "| run | step | trials | mean variational distance | 95% CI |\n| --- | --- | --- | --- | --- |\n";

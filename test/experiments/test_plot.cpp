@@ -100,6 +100,34 @@ TEST_F(Plot, HeatMapsFromRecordedVisits) {
   EXPECT_NE(read(dir_ / "out" / "report.html").find("plots/heatmap-00-first.svg"), std::string::npos);
 }
 
+TEST_F(Plot, ModelAccuracyCurveFromTheMeasurements) {
+  skip_without_gnuplot();
+  ASSERT_EQ(cli("run --quiet --trials 2 --episodes 2 --output " + (dir_ / "out").string() + " " +
+                     file("e.yaml", "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"))
+                .status,
+            0);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "plots" / "data" / "accuracy-00.dat"));
+  // Measurements as the runner records them with experiment.model_accuracy:
+  // trial 0 at steps 10, 20 (distances 0.5, 0.3); trial 1 at 10 only (0.7).
+  for (int t = 0; t < 2; ++t) {
+    const fs::path f = dir_ / "out" / "trials" / texplore::trial_file_name(t);
+    auto rec = texplore::parse_trial_file(read(f), f.string());
+    rec.result.episodes[0].model_accuracy = {{10, t == 0 ? 0.5 : 0.7}};
+    if (t == 0) rec.result.episodes[1].model_accuracy = {{20, 0.3}};
+    write(f, texplore::trial_file_text(rec));
+  }
+  const CliRun r = cli("plot " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string data = read(dir_ / "out" / "plots" / "data" / "accuracy-00.dat");
+  // Step 10: mean of 0.5 and 0.7 over 2 trials; step 20: one trial, no interval.
+  EXPECT_NE(data.find("\n10 0.6 "), std::string::npos) << data;
+  EXPECT_NE(data.find(" 2\n20 0.3 0.3 0.3 1\n"), std::string::npos) << data;
+  EXPECT_NE(r.output.find("model_accuracy.*"), std::string::npos) << r.output;
+  EXPECT_TRUE(is_png(dir_ / "out" / "plots" / "model_accuracy.png"));
+  EXPECT_NE(read(dir_ / "out" / "plots" / "model_accuracy.svg").find("model accuracy"), std::string::npos);
+  EXPECT_NE(read(dir_ / "out" / "report.html").find("plots/model_accuracy.svg"), std::string::npos);
+}
+
 TEST_F(Plot, FolderWrittenBeforeTrialFilesStillPlots) {
   skip_without_gnuplot();
   write(dir_ / "old" / "episodes.csv",
