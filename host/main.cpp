@@ -101,6 +101,10 @@ const char* kRunHelp =
     "  --seed N            override experiment.seed\n"
     "  --jobs N            trials run at once (default: the cores)\n"
     "  --resume DIR        continue the experiment in DIR (no FILE)\n"
+    "  --run NAME          of a file with a sweep: block, run only the run NAME, or\n"
+    "                      every run of the variant NAME (repeatable); into a folder\n"
+    "                      holding this experiment, finished, it replaces those runs\n"
+    "                      and keeps the others as they are\n"
     "  --plugin-path DIR   also search DIR for plugins (repeatable)\n"
     "  --quiet             one line per trial instead of a live display or one line\n"
     "                      per episode (the display is live on a terminal only)\n"
@@ -129,8 +133,8 @@ const char* kSweepHelp =
     "Under mpirun, rank 0 hands out trials to every rank and writes all files, in\n"
     "the same layout (see docs/experiments.md for a cluster).\n"
     "\n"
-    "options: --output --trials --episodes --seed --jobs --resume --plugin-path --quiet\n"
-    "         --isolate --no-isolate\n"
+    "options: --output --trials --episodes --seed --jobs --resume --run --plugin-path\n"
+    "         --quiet --isolate --no-isolate\n"
     "  --list   print the runs and their settings, run nothing\n";
 
 const char* kPlotHelp =
@@ -187,16 +191,17 @@ const char* kReproduceHelp =
     "is e.g. 6.18 or fig6_18) and plots it, as 'texplore sweep' then 'texplore plot'.\n"
     "The files' trial counts are scaled down to run in minutes; each says the book's.\n"
     "\n"
-    "options: --output --trials --episodes --seed --jobs --plugin-path --quiet\n"
-    "         --isolate --no-isolate\n"
+    "options: --output --trials --episodes --seed --jobs --run --plugin-path --quiet\n"
+    "         --isolate --no-isolate (as 'texplore run')\n"
     "  --list   list the figures available\n";
 
 const char* kCheckHelp =
-    "usage: texplore check FILE.yaml [--plugin-path DIR]...\n"
+    "usage: texplore check FILE.yaml [--plugin-path DIR]... [--run NAME]...\n"
     "\n"
     "Validates the experiment file, loads every plugin it names and creates\n"
     "each object once with its parameters (so every parameter is checked by\n"
     "the plugin's schema and by the plugin), then exits without running.\n"
+    "--run NAME checks only those runs of a sweep (as 'texplore run').\n"
     "exit status: 0 valid, 1 invalid, 2 usage error\n";
 
 const char* kPluginsHelp =
@@ -288,6 +293,7 @@ struct Args {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;  // the valued options given (last one wins)
   std::vector<std::string> plugin_paths;
+  std::vector<std::string> run_names;  // --run NAME (repeatable): some runs of a sweep
   bool quiet = false, problems = false, list = false, verbose = false;
   bool isolate = false, no_isolate = false;
 };
@@ -316,13 +322,16 @@ class CommandLine {
 
     CLI::App* run = command("run", kRunHelp);
     experiment_options(run);
+    run_choice(run);
     valued(run, "--resume", "DIR");
     CLI::App* sweep = command("sweep", kSweepHelp);
     experiment_options(sweep);
+    run_choice(sweep);
     valued(sweep, "--resume", "DIR");
     sweep->add_flag("--list", args_.list);
     CLI::App* reproduce = command("reproduce", kReproduceHelp);
     experiment_options(reproduce);
+    run_choice(reproduce);
     valued(reproduce, "--resume", "DIR");  // refused with a pointer to `run --resume`
     reproduce->add_flag("--list", args_.list);
 
@@ -335,7 +344,9 @@ class CommandLine {
     valued(study, "--output", "DIR");
     valued(study, "--jobs", "N");
     plugin_path(study);
-    plugin_path(command("check", kCheckHelp));
+    CLI::App* check = command("check", kCheckHelp);
+    plugin_path(check);
+    run_choice(check);
     CLI::App* plugins = command("plugins", kPluginsHelp);
     plugin_path(plugins);
     plugins->add_flag("--problems", args_.problems);
@@ -401,6 +412,10 @@ class CommandLine {
 
   void plugin_path(CLI::App* c) {
     c->add_option("--plugin-path", args_.plugin_paths)->type_name("DIR")->allow_extra_args(false);
+  }
+
+  void run_choice(CLI::App* c) {
+    c->add_option("--run", args_.run_names)->type_name("NAME")->allow_extra_args(false);
   }
 
   void experiment_options(CLI::App* c) {
@@ -621,6 +636,7 @@ SweepPlan plan_with_overrides(const Args& a, const std::string& file) {
   const uint64_t seed = option_in_range(a, "--seed", 0, ExperimentLimits::max_seed);
   require_folder(a, "--output");
   SweepPlan plan = load_sweep(file);
+  select_runs(plan, a.run_names);
   if (a.options.count("--output")) plan.output = a.options.at("--output");
   for (auto& run : plan.runs) {
     Config& cfg = run.config;
@@ -658,6 +674,8 @@ int run_or_resume(const Args& a) {
   ExperimentOptions o = experiment_options(a);
   if (a.options.count("--resume")) {
     if (!a.positional.empty()) throw UsageError("--resume DIR takes no experiment file");
+    if (!a.run_names.empty())
+      throw UsageError("--run cannot be given with --resume (it continues every unfinished run of the folder)");
     for (const char* k : {"--output", "--trials", "--episodes", "--seed"})
       if (a.options.count(k))
         throw UsageError(std::string(k) + " cannot be changed on --resume (the folder's configuration is used)");

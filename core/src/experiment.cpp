@@ -167,6 +167,9 @@ struct RunState {
   std::string spec_json = "null";
   std::vector<std::string> feature_names, action_names;  // of the env (for actions.csv)
   std::map<uint32_t, TrialRecord> saved;
+  // A run of the folder that a partial run (--run) keeps as it is: none of
+  // its trials runs, not even a failed one ('texplore run --resume' does).
+  bool kept = false;
   size_t failed() const {
     size_t n = 0;
     for (const auto& kv : saved) n += kv.second.result.failed ? 1 : 0;
@@ -350,7 +353,7 @@ class Store {
       st.isolated = isolated_run(st.config, st.outside_plugins, o);
       runs.push_back(std::move(st));
     }
-    claim_fresh(o);
+    std::vector<RunState> old_runs = claim_fresh(o, plan.partial);
     std::error_code ec;
     for (const auto& st : runs) fs::remove_all(st.dir + "/trials", ec);
     for (const auto& st : runs) {
@@ -358,7 +361,29 @@ class Store {
       fs::create_directories(st.dir + "/trials", ec);
       if (ec) throw tx::Error(TX_ERR_STATE, st.dir + "/trials: cannot create folder: " + ec.message());
     }
+    if (!old_runs.empty()) keep_other_runs(std::move(old_runs), plan.file_runs);
     write_index();
+  }
+
+  // A partial run into its experiment's folder: the new runs and the
+  // folder's others (`old_runs`, kept as they are), in the file's order
+  // (`file_runs`); runs the file no longer has follow, in the folder's order.
+  void keep_other_runs(std::vector<RunState> old_runs, const std::vector<std::string>& file_runs) {
+    for (auto& old : old_runs) old.kept = true;
+    std::vector<RunState> all = std::move(runs);
+    for (auto& old : old_runs) all.push_back(std::move(old));
+    auto position = [&](const std::string& run) {
+      return static_cast<size_t>(std::find(file_runs.begin(), file_runs.end(), run) - file_runs.begin());
+    };
+    std::stable_sort(all.begin(), all.end(),
+                     [&](const RunState& a, const RunState& b) { return position(a.name) < position(b.name); });
+    runs = std::move(all);
+  }
+
+  size_t kept_saved() const {
+    size_t n = 0;
+    for (const auto& r : runs) n += r.kept ? r.saved.size() : 0;
+    return n;
   }
 
   // Takes the folder of a fresh run: creates it, or accepts an empty one or
@@ -366,7 +391,10 @@ class Store {
   // refused before it is changed: a folder that is not texplore's (not even
   // a lock file is put into it), a damaged experiment, an unfinished one,
   // and one another process owns.
-  void claim_fresh(const ExperimentOptions& o) {
+  // With `partial` (--run), a folder holding a finished experiment of the
+  // same name keeps its other runs: they are returned, with their trials,
+  // for the index.
+  std::vector<RunState> claim_fresh(const ExperimentOptions& o, bool partial) {
     const std::string index = root + "/index.json", lock_file = root + "/" + detail::FolderLock::kFileName;
     std::error_code ec;
     const bool exists = fs::exists(root, ec);
@@ -382,7 +410,7 @@ class Store {
     // Under the lock, what the folder holds is settled.
     if (!fs::exists(index, ec)) {
       refuse_if_foreign();
-      return;
+      return {};
     }
     if (const std::string problem = index_problem(index); !problem.empty()) refuse_index(index, problem);
     Store old;
@@ -398,10 +426,32 @@ class Store {
                                         " of " + std::to_string(old.trials()) +
                                         " trials saved); continue it with 'texplore run --resume " + root +
                                         "', or remove the folder to start again");
+    if (partial && old.is_sweep && old.name == name) {
+      std::vector<RunState> others;
+      std::string replaced;
+      size_t removed = 0;
+      for (auto& r : old.runs) {
+        bool chosen = false;
+        for (const auto& st : runs) chosen = chosen || st.name == r.name;
+        if (!chosen) {
+          others.push_back(std::move(r));
+          continue;
+        }
+        replaced += (replaced.empty() ? "" : ", ") + r.name;
+        removed += r.saved.size();
+      }
+      error_lines(o)("texplore: keeping the other " + std::to_string(others.size()) + " of the " +
+                     std::to_string(old.runs.size()) + " runs in " + root +
+                     (replaced.empty() ? std::string()
+                                       : "; replacing " + replaced + " (" + std::to_string(removed) +
+                                             " saved trials are removed)"));
+      return others;
+    }
     // Replacing a finished experiment is allowed, but never silently.
     error_lines(o)("texplore: replacing the finished experiment in " + root + " (" + std::to_string(old.saved()) +
                    " saved trials of " + std::to_string(old.runs.size()) + (old.runs.size() == 1 ? " run" : " runs") +
                    " are removed; give --output another folder to keep them)");
+    return {};
   }
 
   void refuse_if_foreign() const {
@@ -706,7 +756,7 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
   std::vector<detail::Task> tasks;
   for (uint32_t r = 0; r < store.runs.size(); ++r)
     for (uint32_t t = 0; t < store.runs[r].config.experiment.trials; ++t)
-      if (!store.runs[r].done(t)) tasks.push_back({r, t});
+      if (!store.runs[r].kept && !store.runs[r].done(t)) tasks.push_back({r, t});
 
   Progress::Mode mode = o.live ? Progress::Mode::live : Progress::automatic(o.quiet);
   Progress progress(mode, *o.out, *o.err);
@@ -717,7 +767,8 @@ ExperimentOutcome execute(Store& store, const ExperimentOptions& o, size_t alrea
     info.name = r.name;
     info.episodes = r.config.experiment.episodes;
     info.already_done = 0;
-    for (uint32_t t = 0; t < r.config.experiment.trials; ++t) (r.done(t) ? info.already_done : info.trials) += 1;
+    for (uint32_t t = 0; t < r.config.experiment.trials; ++t)
+      (r.kept || r.done(t) ? info.already_done : info.trials) += 1;
     infos.push_back(info);
   }
 
@@ -1071,7 +1122,7 @@ ExperimentOutcome run_experiment(const SweepPlan& plan, const ExperimentOptions&
   warn_missing_plugin_folders(configs_of(plan), error_lines(o));
   Store store;
   store.prepare(plan, o);
-  return execute(store, o, 0);
+  return execute(store, o, store.kept_saved());
 }
 
 ExperimentOutcome resume_experiment(const std::string& dir, const ExperimentOptions& o) {

@@ -384,6 +384,40 @@ SweepPlan parse_sweep(const std::string& text, const std::string& origin) {
   return plan;
 }
 
+void select_runs(SweepPlan& plan, const std::vector<std::string>& names) {
+  if (names.empty()) return;
+  const std::string where = plan.file.empty() ? std::string("experiment") : plan.file;
+  if (!plan.is_sweep)
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT,
+                    where + ": --run '" + names.front() + "': the file has no sweep: block, so no runs to choose from");
+  auto chooses = [](const std::string& name, const std::string& run) {
+    const std::string n = safe_name(name);
+    return run == n || run.compare(0, n.size() + 1, n + ",") == 0;
+  };
+  for (const auto& name : names) {
+    bool any = false;
+    for (const auto& run : plan.runs) any = any || chooses(name, run.name);
+    if (any) continue;
+    std::string list;
+    for (size_t i = 0; i < plan.runs.size() && i < 12; ++i) list += (i ? ", " : "") + plan.runs[i].name;
+    if (plan.runs.size() > 12) list += ", ... ('texplore sweep --list' lists them all)";
+    throw tx::Error(TX_ERR_INVALID_ARGUMENT, where + ": --run '" + name + "': no run or variant of that name (the runs: " +
+                                                 list + ")");
+  }
+  std::vector<std::string> all;
+  for (const auto& run : plan.runs) all.push_back(run.name);
+  std::vector<SweepRun> chosen;
+  for (auto& run : plan.runs) {
+    bool keep = false;
+    for (const auto& name : names) keep = keep || chooses(name, run.name);
+    if (keep) chosen.push_back(std::move(run));
+  }
+  plan.partial = chosen.size() < plan.runs.size();
+  plan.file_runs.clear();
+  if (plan.partial) plan.file_runs = std::move(all);
+  plan.runs = std::move(chosen);
+}
+
 SweepPlan load_sweep(const std::string& file) {
   const std::string text = read_text_file(file, "experiment file", yaml_limits::text_bytes);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)

@@ -298,6 +298,99 @@ TEST_F(Resume, RunsOnlyTheMissingTrialsAndLosesNothing) {
   EXPECT_EQ(experiment_fingerprint(dir_ / "part"), experiment_fingerprint(dir_ / "full"));
 }
 
+using PartialRun = TempDir;
+
+SweepPlan chosen(const std::string& text, const std::vector<std::string>& names) {
+  SweepPlan p = parse_sweep(text, "s.yaml");
+  select_runs(p, names);
+  return p;
+}
+
+// --run: the runs of a sweep one at a time into one folder give the folder
+// the whole sweep gives, trial for trial (each run's seeds are the file's).
+TEST_F(PartialRun, RunsOneAtATimeEqualTheWholeSweep) {
+  Quiet q;
+  ASSERT_EQ(run_experiment(parse_sweep(sweep_text(dir_ / "full"), "s.yaml"), q.options(2)).exit_code(), 0);
+  Quiet a;
+  ASSERT_EQ(run_experiment(chosen(sweep_text(dir_ / "part"), {"det"}), a.options(2)).exit_code(), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "part" / "stoch")) << "an unchosen run is not started";
+  EXPECT_EQ(inspect_experiment((dir_ / "part").string()).runs, 1u);
+  const std::string kept = read(dir_ / "part" / "det" / "trials" / trial_file_name(0));
+
+  Quiet b;
+  const auto res = run_experiment(chosen(sweep_text(dir_ / "part"), {"stoch"}), b.options(2));
+  EXPECT_EQ(res.exit_code(), 0) << b.err.str();
+  EXPECT_EQ(res.ran, 3u);
+  EXPECT_NE(b.err.str().find("texplore: keeping the other 1 of the 1 runs in " + (dir_ / "part").string()),
+            std::string::npos)
+      << b.err.str();
+  EXPECT_NE(b.out.str().find("3 trials of 2 runs (3 already saved)"), std::string::npos) << b.out.str();
+  EXPECT_EQ(read(dir_ / "part" / "det" / "trials" / trial_file_name(0)), kept) << "a kept run is untouched";
+  EXPECT_EQ(section(read(dir_ / "part" / "index.json"), "\"runs\"", "\"spec\""),
+            section(read(dir_ / "full" / "index.json"), "\"runs\"", "\"spec\""))
+      << "the runs in the file's order";
+  EXPECT_EQ(experiment_fingerprint(dir_ / "part"), experiment_fingerprint(dir_ / "full"));
+
+  // Choosing a run again replaces it alone, and says so.
+  Quiet c;
+  ASSERT_EQ(run_experiment(chosen(sweep_text(dir_ / "part", 2), {"stoch"}), c.options(2)).exit_code(), 0);
+  EXPECT_NE(c.err.str().find("replacing stoch (3 saved trials are removed)"), std::string::npos) << c.err.str();
+  EXPECT_EQ(read(dir_ / "part" / "det" / "trials" / trial_file_name(0)), kept);
+  EXPECT_FALSE(fs::exists(dir_ / "part" / "stoch" / "trials" / trial_file_name(2)));
+  EXPECT_EQ(inspect_experiment((dir_ / "part").string()).saved, 5u);
+
+  // The whole file again replaces the whole folder, as before.
+  Quiet d;
+  ASSERT_EQ(run_experiment(parse_sweep(sweep_text(dir_ / "part"), "s.yaml"), d.options(2)).exit_code(), 0);
+  EXPECT_NE(d.err.str().find("replacing the finished experiment"), std::string::npos) << d.err.str();
+  EXPECT_EQ(experiment_fingerprint(dir_ / "part"), experiment_fingerprint(dir_ / "full"));
+}
+
+TEST_F(PartialRun, AnUnfinishedFolderOrAnotherExperimentIsNotMerged) {
+  Quiet q;
+  ASSERT_EQ(run_experiment(chosen(sweep_text(dir_ / "out"), {"det"}), q.options(1)).exit_code(), 0);
+  fs::remove(dir_ / "out" / "det" / "trials" / trial_file_name(1));
+  try {
+    run_experiment(chosen(sweep_text(dir_ / "out"), {"stoch"}), q.options(1));
+    FAIL() << "merged into an unfinished experiment";
+  } catch (const tx::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("texplore run --resume " + (dir_ / "out").string()), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "stoch"));
+  // A folder holding another experiment (another name) is replaced, not merged.
+  ASSERT_EQ(resume_experiment((dir_ / "out").string(), q.options(1)).exit_code(), 0);
+  std::string other = sweep_text(dir_ / "out");
+  other.replace(other.find("name: small"), 11, "name: other");
+  Quiet r;
+  ASSERT_EQ(run_experiment(chosen(other, {"stoch"}), r.options(1)).exit_code(), 0);
+  EXPECT_NE(r.err.str().find("replacing the finished experiment"), std::string::npos) << r.err.str();
+  EXPECT_EQ(inspect_experiment((dir_ / "out").string()).runs, 1u);
+}
+
+TEST_F(PartialRun, CommandLine) {
+  const std::string f = file("s.yaml", sweep_text(dir_ / "out", 1, 2));
+  CliRun r = cli("run " + f + " --run stoch --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "stoch" / "trials" / trial_file_name(0)));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "det"));
+  r = cli("sweep --list " + f + " --run det --run stoch");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 runs"), std::string::npos) << r.output;
+  r = cli("check " + f + " --run det");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("run stoch"), std::string::npos) << r.output;
+  r = cli("run " + f + " --run nope --quiet");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(one_line(r.output)) << r.output;
+  EXPECT_NE(r.output.find(f + ": --run 'nope': no run or variant of that name (the runs: det, stoch)"),
+            std::string::npos)
+      << r.output;
+  r = cli("run --resume " + (dir_ / "out").string() + " --run det");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--run cannot be given with --resume"), std::string::npos) << r.output;
+}
+
 TEST_F(Resume, ADamagedTrialFileIsRunAgain) {
   Quiet q;
   ASSERT_EQ(run_experiment(parse_sweep(sweep_text(dir_ / "out"), "s.yaml"), q.options(2)).exit_code(), 0);

@@ -167,6 +167,54 @@ TEST(Sweep, MissingSectionsAndParamsAreCreated) {
   EXPECT_EQ(p.runs[0].config.planner.params->get("epsilon")->scalar, "0.1");
 }
 
+std::string select_error(SweepPlan& p, const std::vector<std::string>& names) {
+  try {
+    select_runs(p, names);
+  } catch (const tx::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Sweep, RunsChosenByNameOrVariantInTheFilesOrder) {
+  const std::string text = std::string(kBase) +
+                           "sweep:\n"
+                           "  grid: {agent.model.params.known_count: [1, 5]}\n"
+                           "  variants:\n"
+                           "    - {name: a, set: {experiment.episodes: 4}}\n"
+                           "    - {name: b, set: {experiment.episodes: 5}}\n";
+  SweepPlan all = parse_sweep(text, "sweep.yaml");
+  select_runs(all, {});
+  EXPECT_FALSE(all.partial) << "no --run: every run";
+  EXPECT_EQ(all.runs.size(), 4u);
+
+  SweepPlan p = parse_sweep(text, "sweep.yaml");
+  select_runs(p, {"b,known_count=5", "a"});  // a variant: both its grid points
+  ASSERT_EQ(p.runs.size(), 3u);
+  EXPECT_TRUE(p.partial);
+  EXPECT_EQ(p.runs[0].name, "a,known_count=1");
+  EXPECT_EQ(p.runs[1].name, "a,known_count=5");
+  EXPECT_EQ(p.runs[2].name, "b,known_count=5");
+  EXPECT_EQ(p.runs[2].config.experiment.episodes, 5u);
+  EXPECT_EQ(p.runs[2].config.experiment.output, "/tmp/x/b,known_count=5") << "the folder of the whole sweep's run";
+  EXPECT_EQ(p.file_runs, (std::vector<std::string>{"a,known_count=1", "a,known_count=5", "b,known_count=1",
+                                                   "b,known_count=5"}));
+
+  SweepPlan q = parse_sweep(text, "sweep.yaml");
+  select_runs(q, {"a", "b"});
+  EXPECT_FALSE(q.partial) << "every run chosen is the whole sweep";
+
+  SweepPlan bad = parse_sweep(text, "sweep.yaml");
+  EXPECT_EQ(select_error(bad, {"a", "c"}),
+            "sweep.yaml: --run 'c': no run or variant of that name (the runs: a,known_count=1, a,known_count=5, "
+            "b,known_count=1, b,known_count=5)");
+  SweepPlan prefix = parse_sweep(text, "sweep.yaml");
+  EXPECT_NE(select_error(prefix, {"a,known"}), "") << "a name matches whole parts only";
+  SweepPlan single = parse_sweep(kBase, "sweep.yaml");
+  EXPECT_EQ(select_error(single, {"base"}),
+            "sweep.yaml: --run 'base': the file has no sweep: block, so no runs to choose from");
+}
+
 TEST(Sweep, SafeNames) {
   EXPECT_EQ(safe_name("a/b c"), "a_b_c");
   EXPECT_EQ(safe_name(".."), "_..");

@@ -45,6 +45,11 @@ struct SweepPlan {
   std::string output;  // the output folder of the whole experiment
   bool is_sweep = false;
   std::vector<SweepRun> runs;  // exactly one when is_sweep is false
+  // Set by select_runs: the plan holds some of the file's runs only, and
+  // running it into a folder that holds this experiment replaces those runs
+  // there and keeps the others.
+  bool partial = false;
+  std::vector<std::string> file_runs;  // with partial: every run of the file, in its order
 };
 
 // Reads an experiment file and expands its sweep (at most 10000 runs holding
@@ -52,6 +57,12 @@ struct SweepPlan {
 // the file, line and path of any problem.
 SweepPlan load_sweep(const std::string& file);
 SweepPlan parse_sweep(const std::string& text, const std::string& origin);
+
+// Keeps the runs `names` choose (`texplore run --run NAME`), in the file's
+// order: a name chooses the run of that name, or every grid point of the
+// variant of that name. Throws tx::Error naming the file and the runs it has
+// when a name chooses none, or when the file has no sweep.
+void select_runs(SweepPlan& plan, const std::vector<std::string>& names);
 
 // A copy of `root` with the node at dotted `path` replaced by (or set to)
 // `value`; `value` keeps its own source location, its paths are rewritten.
