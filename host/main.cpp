@@ -149,6 +149,9 @@ const char* kPlotHelp =
     "  plots/model_accuracy.{png,svg}  the model's variational distance from the true\n"
     "                                  model against steps, mean and 95% CI band, for\n"
     "                                  runs with experiment.model_accuracy\n"
+    "  plots/reward_vs_time.{png,svg}  reward per episode against the mean wall time\n"
+    "                                  at each episode's end, log axis, when a run\n"
+    "                                  was timed (architecture.deterministic: false)\n"
     "and report.html, which puts them beside each run's configuration. The data\n"
     "and the gnuplot script stay in plots/ for redrawing.\n"
     "  --window N   sliding window in episodes (default: the file's plot.window)\n";
@@ -727,6 +730,9 @@ int cmd_plot(const Args& a) {
   bool accuracy = false;
   for (const auto& f : out.files) accuracy = accuracy || f.find("/model_accuracy.") != std::string::npos;
   if (accuracy) std::cout << ", model_accuracy.*";
+  bool against_time = false;
+  for (const auto& f : out.files) against_time = against_time || f.find("/reward_vs_time.") != std::string::npos;
+  if (against_time) std::cout << ", reward_vs_time.*";
   std::cout << "\nreport: " << out.report << "\n";
   return 0;
 }

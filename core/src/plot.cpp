@@ -36,6 +36,9 @@ std::string lower(std::string s) {
 
 struct Curve {
   std::vector<double> mean, lo, hi, cmean, clo, chi;
+  // Mean over the same trials of the wall time elapsed from the trial's start
+  // to the end of each episode: the x of reward against time (book Fig. 5.19).
+  std::vector<double> elapsed;
   std::vector<size_t> n;
 };
 
@@ -49,9 +52,9 @@ Curve curves(const ResultRun& run, uint32_t window) {
   for (const auto& t : run.trials)
     if (averaged(t)) episodes = std::max(episodes, t.result.episodes.size());
   const size_t w = std::max<uint32_t>(1, window);
-  std::vector<double> wsum(run.trials.size(), 0), csum(run.trials.size(), 0);
+  std::vector<double> wsum(run.trials.size(), 0), csum(run.trials.size(), 0), tsum(run.trials.size(), 0);
   for (size_t e = 0; e < episodes; ++e) {
-    std::vector<double> v, cv;
+    std::vector<double> v, cv, tv;
     for (size_t i = 0; i < run.trials.size(); ++i) {
       if (!averaged(run.trials[i])) continue;
       const auto& eps = run.trials[i].result.episodes;
@@ -59,6 +62,8 @@ Curve curves(const ResultRun& run, uint32_t window) {
       wsum[i] += eps[e].episode_return;
       if (e >= w) wsum[i] -= eps[e - w].episode_return;
       csum[i] += eps[e].episode_return;
+      tsum[i] += eps[e].wall_time_s;
+      tv.push_back(tsum[i]);
       v.push_back(wsum[i] / static_cast<double>(std::min(w, e + 1)));
       cv.push_back(csum[i]);
     }
@@ -69,6 +74,7 @@ Curve curves(const ResultRun& run, uint32_t window) {
     c.cmean.push_back(cm.mean);
     c.clo.push_back(cm.mean - cm.half_width);
     c.chi.push_back(cm.mean + cm.half_width);
+    c.elapsed.push_back(mean_ci(tv).mean);
     c.n.push_back(m.n);
   }
   return c;
@@ -171,6 +177,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
 
   // ---- data files ----------------------------------------------------------
   std::vector<size_t> plotted;
+  bool against_time = false;
   for (size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].trials.empty()) continue;
     const Curve c = curves(runs[i], window);
@@ -181,16 +188,21 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
     for (const auto& t : runs[i].trials) left_out += averaged(t) ? 0 : 1;
     os << "# run " << runs[i].name << ": " << runs[i].trials.size() << " trials"
        << (left_out ? " (" + std::to_string(left_out) + " failed, left out)" : "") << ", " << window
-       << "-episode sliding window\n# episode mean ci_low ci_high cumulative_mean cumulative_low cumulative_high n\n";
-    char buf[256];
+       << "-episode sliding window\n# episode mean ci_low ci_high cumulative_mean cumulative_low cumulative_high n "
+          "elapsed_s\n";
+    char buf[320];
     for (size_t e = 0; e < c.mean.size(); ++e) {
-      std::snprintf(buf, sizeof(buf), "%zu %.10g %.10g %.10g %.10g %.10g %.10g %zu\n", e + 1, c.mean[e], c.lo[e],
-                    c.hi[e], c.cmean[e], c.clo[e], c.chi[e], c.n[e]);
+      std::snprintf(buf, sizeof(buf), "%zu %.10g %.10g %.10g %.10g %.10g %.10g %zu %.10g\n", e + 1, c.mean[e],
+                    c.lo[e], c.hi[e], c.cmean[e], c.clo[e], c.chi[e], c.n[e], c.elapsed[e]);
       os << buf;
     }
     write_file_atomic(pdir + "/" + name, os.str());
     out.files.push_back(pdir + "/" + name);
     plotted.push_back(i);
+    // Reward against wall time says something only when time was real; a
+    // deterministic run's clock measures this machine's speed, not the agent.
+    const bool timed = runs[i].have_config && !runs[i].config.architecture.deterministic;
+    if (timed && !c.elapsed.empty() && c.elapsed.front() > 0) against_time = true;
   }
 
   // ---- model accuracy (experiment.model_accuracy, the book's Fig. 6.8) ------
@@ -283,11 +295,19 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   std::vector<Term> terms;
   if (o.png) terms.push_back({"png", "pngcairo size 1100,650 noenhanced font 'sans,11'"});
   if (o.svg) terms.push_back({"svg", "svg size 1100,650 dynamic noenhanced font 'sans,11'"});
-  auto curve_plot = [&](bool cumulative, const std::string& base, const std::string& ylabel) {
+  // time_axis: x is the mean wall time at each episode's end, on a log
+  // axis (the book's Fig. 5.19, right).
+  auto curve_plot = [&](bool cumulative, bool time_axis, const std::string& base, const std::string& ylabel) {
     for (const auto& t : terms) {
       gp << "\nset terminal " << t.term << "\nset output '" << base << "." << t.ext << "'\n"
-         << "set title " << gp_string(title + (cumulative ? ": cumulative reward" : ": reward per episode")) << "\n"
-         << "set xlabel 'Episode'\nset ylabel " << gp_string(ylabel) << "\n";
+         << "set title "
+         << gp_string(title + (cumulative      ? ": cumulative reward"
+                               : time_axis ? ": reward per episode against wall time"
+                                              : ": reward per episode"))
+         << "\n"
+         << (time_axis ? "set logscale x\nset xlabel 'Wall time since the trial began (s, mean over trials)'\n"
+                          : "set xlabel 'Episode'\n")
+         << "set ylabel " << gp_string(ylabel) << "\n";
       if (!cumulative && std::isfinite(threshold))
         gp << "set arrow 1 from graph 0, first " << threshold << " to graph 1, first " << threshold
            << " nohead dashtype 2 lc rgb '#777777'\n";
@@ -301,18 +321,21 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
         const char* color = kColors[k % 8];
         const int dt = static_cast<int>(k / 8) + 1;
         const int c0 = cumulative ? 6 : 3;
-        gp << (k ? ", \\\n     " : "") << "'" << file << "' using 1:" << c0 << ":" << c0 + 1
+        const int x = time_axis ? 9 : 1;
+        gp << (k ? ", \\\n     " : "") << "'" << file << "' using " << x << ":" << c0 << ":" << c0 + 1
            << " with filledcurves fc rgb '" << color << "' fs transparent solid 0.18 noborder notitle, \\\n     '"
-           << file << "' using 1:" << (cumulative ? 5 : 2) << " with lines lw 2 dt " << dt << " lc rgb '" << color
+           << file << "' using " << x << ":" << (cumulative ? 5 : 2) << " with lines lw 2 dt " << dt << " lc rgb '" << color
            << "' title " << gp_string(runs[i].name + " (" + std::to_string(runs[i].trials.size()) + " trials)");
       }
-      gp << "\n";
+      gp << "\n" << (time_axis ? "unset logscale x\n" : "");
     }
   };
-  curve_plot(false, "learning_curve",
-             window > 1 ? "Average reward (" + std::to_string(window) + "-episode sliding window, 95% CI)"
-                        : "Reward per episode (mean, 95% CI)");
-  curve_plot(true, "cumulative", "Cumulative reward (mean, 95% CI)");
+  const std::string reward_label = window > 1 ? "Average reward (" + std::to_string(window) +
+                                                    "-episode sliding window, 95% CI)"
+                                              : "Reward per episode (mean, 95% CI)";
+  curve_plot(false, false, "learning_curve", reward_label);
+  curve_plot(true, false, "cumulative", "Cumulative reward (mean, 95% CI)");
+  if (against_time) curve_plot(false, true, "reward_vs_time", reward_label);
   if (!with_accuracy.empty())
     for (const auto& t : terms) {
       gp << "\nset terminal " << t.term << "\nset output 'model_accuracy." << t.ext << "'\n"
@@ -349,6 +372,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   out.files.push_back(pdir + "/plots.gp");
   run_gnuplot(o.gnuplot, pdir, "plots.gp");
   std::vector<std::string> images = {"learning_curve", "cumulative"};
+  if (against_time) images.push_back("reward_vs_time");
   if (!with_accuracy.empty()) images.push_back("model_accuracy");
   for (const auto& h : heatmaps) images.push_back(h.base);
   for (const auto& b : images)
@@ -416,6 +440,10 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   h << "<h2>Learning curves</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/learning_curve." << ext
     << "\" alt=\"learning curves\"></div><div class=\"fig\"><img src=\"plots/cumulative." << ext
     << "\" alt=\"cumulative reward\"></div></div>\n";
+  if (against_time)
+    h << "<h2>Reward against wall time</h2>\n<p>Each episode's mean reward at the mean wall time its trials had "
+         "taken by its end (log axis).</p>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/reward_vs_time."
+      << ext << "\" alt=\"reward against wall time\"></div></div>\n";
   if (!with_accuracy.empty())
     h << "<h2>Model accuracy</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/model_accuracy." << ext
       << "\" alt=\"model accuracy\"></div></div>\n";

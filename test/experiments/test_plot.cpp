@@ -3,6 +3,9 @@
 // file is valid.
 #include <gtest/gtest.h>
 
+#include <iterator>
+#include <sstream>
+
 #include "helpers.hpp"
 #include "texplore/core/results.hpp"
 
@@ -126,6 +129,55 @@ TEST_F(Plot, ModelAccuracyCurveFromTheMeasurements) {
   EXPECT_TRUE(is_png(dir_ / "out" / "plots" / "model_accuracy.png"));
   EXPECT_NE(read(dir_ / "out" / "plots" / "model_accuracy.svg").find("model accuracy"), std::string::npos);
   EXPECT_NE(read(dir_ / "out" / "report.html").find("plots/model_accuracy.svg"), std::string::npos);
+}
+
+TEST_F(Plot, RewardAgainstWallTimeForTimedRunsOnly) {
+  skip_without_gnuplot();
+  const std::string agent = "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n";
+  ASSERT_EQ(cli("run --quiet --trials 2 --episodes 3 --output " + (dir_ / "det").string() + " " +
+                     file("d.yaml", agent))
+                .status,
+            0);
+  CliRun r = cli("plot " + (dir_ / "det").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("reward_vs_time"), std::string::npos) << "a deterministic run's clock is not the agent's";
+  EXPECT_FALSE(fs::exists(dir_ / "det" / "plots" / "reward_vs_time.png"));
+
+  ASSERT_EQ(cli("run --quiet --trials 2 --episodes 3 --output " + (dir_ / "timed").string() + " " +
+                     file("t.yaml", agent + "architecture: {type: sequential, deterministic: false, planning_time: "
+                                            "0.001}\n"))
+                .status,
+            0);
+  // Episode wall times as the runner records them: trial 0 takes 1, 2, 3 s,
+  // trial 1 takes 3, 2, 1 s; by each episode's end they have taken 1 and 3,
+  // 3 and 5, 6 and 6 s, so the means are 2, 4, 6 s.
+  for (int t = 0; t < 2; ++t) {
+    const fs::path f = dir_ / "timed" / "trials" / texplore::trial_file_name(t);
+    auto rec = texplore::parse_trial_file(read(f), f.string());
+    ASSERT_EQ(rec.result.episodes.size(), 3u);
+    for (size_t e = 0; e < 3; ++e) rec.result.episodes[e].wall_time_s = t == 0 ? 1.0 + e : 3.0 - e;
+    write(f, texplore::trial_file_text(rec));
+  }
+  r = cli("plot " + (dir_ / "timed").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("reward_vs_time.*"), std::string::npos) << r.output;
+  const std::string data = read(dir_ / "timed" / "plots" / "data" / "run-00.dat");
+  std::istringstream lines(data);
+  std::string line;
+  std::vector<double> elapsed;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream cols(line);
+    std::vector<double> v{std::istream_iterator<double>(cols), std::istream_iterator<double>()};
+    ASSERT_EQ(v.size(), 9u) << line;
+    elapsed.push_back(v[8]);
+  }
+  EXPECT_EQ(elapsed, (std::vector<double>{2, 4, 6})) << data;
+  EXPECT_TRUE(is_png(dir_ / "timed" / "plots" / "reward_vs_time.png"));
+  const std::string svg = read(dir_ / "timed" / "plots" / "reward_vs_time.svg");
+  EXPECT_NE(svg.find("against wall time"), std::string::npos);
+  EXPECT_NE(read(dir_ / "timed" / "plots" / "plots.gp").find("set logscale x"), std::string::npos);
+  EXPECT_NE(read(dir_ / "timed" / "report.html").find("plots/reward_vs_time.svg"), std::string::npos);
 }
 
 TEST_F(Plot, FolderWrittenBeforeTrialFilesStillPlots) {
