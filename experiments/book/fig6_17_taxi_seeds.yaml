@@ -5,8 +5,8 @@
 # The book: 30 trials, 200 episodes; every TEXPLORE-based method beats Q-learning and
 # R-MAX (p < 0.001), and TEXPLORE gets significantly more than TEXPLORE-EE and
 # NO-EXPLORATION (p < 0.01).
-# Here: 10 trials x 50 episodes, deterministic mode (100 UCT rollouts per step); Q-learning
-# joins with the baselines.
+# Here: 10 trials x 50 episodes, deterministic mode (100 UCT rollouts per step); tabular
+# Q-learning (epsilon-greedy 0.1) is the q-learning variant.
 # Run: texplore reproduce 6.17 --jobs 2
 name: fig6_17_taxi_seeds
 description: "Fig. 6.17: Taxi with the landmark seeds, the Sec. 6.4 comparison"
