@@ -21,6 +21,7 @@
 #include <oneapi/tbb/task_scheduler_observer.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -156,6 +157,47 @@ class ArenaPinning : public tbb::task_scheduler_observer {
   std::vector<int> cpus_;
 };
 
+// The planning workers that the RTMBA trials running in this process need
+// (planning_threads each), held for a trial's lifetime. TBB's active
+// max_allowed_parallelism is the smallest of the live global_control values,
+// so per-trial controls cannot raise it: one control for the process is
+// replaced whenever the trials live need more, and dropped with the last.
+class PlanningWorkers {
+ public:
+  explicit PlanningWorkers(size_t threads) : threads_(threads) {
+    std::lock_guard<std::mutex> lock(state().mutex);
+    State& st = state();
+    st.live += threads_;
+    const size_t wanted = std::max(st.default_parallelism, st.live + 1);
+    if (!st.control || st.value < wanted) {
+      st.control.reset();  // two live controls would keep the smaller value
+      st.control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, wanted);
+      st.value = wanted;
+    }
+  }
+  ~PlanningWorkers() {
+    std::lock_guard<std::mutex> lock(state().mutex);
+    State& st = state();
+    st.live -= threads_;
+    if (st.live == 0) st.control.reset();
+  }
+  PlanningWorkers(const PlanningWorkers&) = delete;
+  PlanningWorkers& operator=(const PlanningWorkers&) = delete;
+
+ private:
+  struct State {
+    std::mutex mutex;
+    size_t live = 0, value = 0;
+    size_t default_parallelism = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    std::unique_ptr<tbb::global_control> control;
+  };
+  static State& state() {
+    static State s;
+    return s;
+  }
+  size_t threads_;
+};
+
 // The planner as SharedModel::replace tells it, watched.
 struct ModelChanged {
   TrialContext& ctx;
@@ -286,9 +328,10 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
   const int threads = static_cast<int>(arch.planning_threads);
   // Make sure the planning arena gets its workers; several concurrent
   // real-time trials (run --jobs) then compete for cores, not for workers.
-  const size_t wanted = std::max(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
-                                 static_cast<size_t>(threads) + 1);
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, wanted);
+  // A slice chain never leaves its arena, so with fewer workers than the
+  // live trials' chains a trial's planning starved until another trial
+  // ended (episodes with 0 rollouts under --jobs 2 before this count).
+  const PlanningWorkers workers(static_cast<size_t>(threads));
   // One slot is reserved for this thread, which only joins to start and stop
   // the slices; `threads` workers run them.
   tbb::task_arena arena(threads + 1, 1);

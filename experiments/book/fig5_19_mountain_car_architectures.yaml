@@ -14,6 +14,15 @@
 # domain (C4.5 here, as Discrete TEXPLORE of Fig. 5.10) nor VI's tolerance
 # (epsilon 0.01 here); UCT on the 100 x 100 cells (nbins 0 on the integer
 # features), max_depth 100 bootstrapped from max_a Q as mountain_car.yaml.
+# The model-free comparisons of the book's Figs. 5.19-5.20: tabular
+# Q-learning and Dyna-Q (N = 1000 simulated updates per step) act as fast as
+# they can (deterministic sequential runs, whose wall time is still real),
+# RT-Dyna in RTMBA at 100 Hz, updating until each step's deadline (more
+# updates between actions than Dyna's 1000).
+# [CHOICE] The book gives no parameters for them: one table cell per
+# discretized value (100 x 100 x 3 actions), epsilon-greedy 0.1, alpha 0.3,
+# Q initialised to 0 (optimistic against the -1 per step), Dyna's model
+# R-MAX's tabular one without optimism; RT-Dyna's 100 Hz is ours.
 # Run: texplore sweep experiments/book/fig5_19_mountain_car_architectures.yaml --episodes 1 --jobs 1
 name: fig5_19_mountain_car_architectures
 description: "Figs. 5.19-5.20: Mountain Car (100 x 100), sequential VI / UCT and RTMBA at 10, 25, 100 Hz"
@@ -46,3 +55,21 @@ sweep:
       set: {architecture.action_rate_hz: 25}
     - name: rtmba-100hz
       set: {architecture.action_rate_hz: 100}
+    - name: q-learning
+      set:
+        architecture: {type: sequential, deterministic: true}
+        agent.model: null_model
+        agent.planner: {name: q_learning, params: {alpha: 0.3, nbins: [0]}}
+        agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}
+    - name: dyna
+      set:
+        architecture: {type: sequential, deterministic: true}
+        agent.model: {name: tabular_model, params: {optimistic: false, nbins: [0]}}
+        agent.planner: {name: q_learning, params: {alpha: 0.3, nbins: [0], dyna_updates: 1000}}
+        agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}
+    - name: rt-dyna
+      set:
+        architecture.action_rate_hz: 100
+        agent.model: {name: tabular_model, params: {optimistic: false, nbins: [0]}}
+        agent.planner: {name: q_learning, params: {alpha: 0.3, nbins: [0], dyna_updates: 1000}}
+        agent.explorer: {name: epsilon_greedy, params: {epsilon: 0.1}}

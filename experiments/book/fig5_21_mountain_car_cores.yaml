@@ -11,8 +11,12 @@
 # planning thread as the book's three threads (act, model, planning);
 # architecture.cpus confines a trial to its cores: 2 (this machine's all)
 # for multi-core, 1 for one core and for the sequential method. 10 trials x
-# 20 episodes, about an hour: each multi-core trial needs the machine to
-# itself, so run with --jobs 1 on an otherwise idle machine.
+# 20 episodes, 26 minutes here (docs/results.md has the run): each
+# multi-core trial needs the machine to itself, so run with --jobs 1 on an
+# otherwise idle machine.
+# Beyond the book: rtmba-2-cores-2-planners gives the second core a second
+# planning thread, since here the model thread's incremental updates need
+# little of a core (docs/results.md).
 # Run: texplore reproduce 5.21 --jobs 1
 name: fig5_21_mountain_car_cores
 description: "Fig. 5.21: Mountain Car (100 x 100) at 25 Hz, RTMBA on one core vs two, sequential UCT"
@@ -39,3 +43,5 @@ sweep:
     - name: sequential-uct
       set:
         architecture: {type: sequential, deterministic: false, planning_time: 0.04, cpus: 1}
+    - name: rtmba-2-cores-2-planners
+      set: {architecture.planning_threads: 2}

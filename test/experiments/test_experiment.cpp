@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "helpers.hpp"
 #include "texplore/core/experiment.hpp"
@@ -119,6 +120,31 @@ TEST_F(ExperimentParallel, ConcurrentTrialsEqualSequentialBitForBit) {
     const std::string sa = read(dir_ / "one" / run / "summary.json"), sb = read(dir_ / "three" / run / "summary.json");
     EXPECT_EQ(section(sa, "\"return_per_episode\"", "\"time_to_threshold\""),
               section(sb, "\"return_per_episode\"", "\"time_to_threshold\""));
+  }
+}
+
+// Real-time trials run side by side in one process (--jobs) share TBB's
+// workers, and a planning slice chain never leaves its arena: with fewer
+// workers than the trials' planning threads, a trial planned nothing until
+// another ended. More trials than this machine has hardware threads, each a
+// fixed 30 steps (Stock Trading never ends earlier), must all plan.
+TEST_F(ExperimentParallel, ConcurrentRealTimeTrialsEachGetTheirPlanningWorkers) {
+  const unsigned trials = std::max(2u, std::thread::hardware_concurrency()) + 1;
+  const std::string f = file("rt.yaml",
+                             "env: stock_trading\n"
+                             "agent: {model: tabular_model, planner: uct_planner}\n"
+                             "architecture: {type: rtmba, deterministic: false, action_rate_hz: 50, planning_threads: 1}\n"
+                             "experiment: {trials: " + std::to_string(trials) + ", episodes: 1, max_steps: 30, "
+                             "output: " + (dir_ / "rt").string() + "}\n");
+  const CliRun r = cli("run --quiet --no-isolate --jobs " + std::to_string(trials) + " " + f);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path csv = dir_ / "rt" / "episodes.csv";
+  const auto results = texplore::parse_episodes_csv(read(csv), csv.string());
+  ASSERT_EQ(results.size(), trials);
+  for (size_t t = 0; t < results.size(); ++t) {
+    ASSERT_EQ(results[t].episodes.size(), 1u);
+    EXPECT_EQ(results[t].episodes[0].steps, 30u);
+    EXPECT_GT(results[t].episodes[0].rollouts, 0u) << "trial " << t << " never planned";
   }
 }
 
