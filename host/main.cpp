@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cerrno>
@@ -727,12 +728,13 @@ int cmd_plot(const Args& a) {
   size_t heat = 0;
   for (const auto& f : out.files) heat += f.find("heatmap-") != std::string::npos && f.find(".dat") == std::string::npos;
   if (heat) std::cout << ", " << heat << " heat map images";
-  bool accuracy = false;
-  for (const auto& f : out.files) accuracy = accuracy || f.find("/model_accuracy.") != std::string::npos;
-  if (accuracy) std::cout << ", model_accuracy.*";
-  bool against_time = false;
-  for (const auto& f : out.files) against_time = against_time || f.find("/reward_vs_time.") != std::string::npos;
-  if (against_time) std::cout << ", reward_vs_time.*";
+  // The figures drawn only when a run has their data.
+  for (const char* base : {"model_accuracy", "reward_vs_time"}) {
+    const std::string image = std::string("/") + base + ".";
+    if (std::any_of(out.files.begin(), out.files.end(),
+                    [&](const std::string& f) { return f.find(image) != std::string::npos; }))
+      std::cout << ", " << base << ".*";
+  }
   std::cout << "\nreport: " << out.report << "\n";
   return 0;
 }
