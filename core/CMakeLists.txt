@@ -72,6 +72,7 @@ add_library(texplore_lab STATIC
   src/result_folder.cpp
   src/plot.cpp
   src/summarize.cpp
+  src/welch_test.cpp
   src/model_study.cpp
   src/book.cpp
   src/mpi.cpp

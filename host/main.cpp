@@ -158,7 +158,7 @@ const char* kPlotHelp =
     "  --window N   sliding window in episodes (default: the file's plot.window)\n";
 
 const char* kSummarizeHelp =
-    "usage: texplore summarize DIR [--episodes RANGE]\n"
+    "usage: texplore summarize DIR [--episodes RANGE] [--against RUN]\n"
     "\n"
     "Prints a Markdown table with one row per run of an experiment folder: each\n"
     "trial's mean return and steps over the episodes in RANGE, then the mean of\n"
@@ -167,7 +167,11 @@ const char* kSummarizeHelp =
     "their model (experiment.model_accuracy) get a second table: the mean\n"
     "variational distance to the env's true model per step, with its 95% CI.\n"
     "  --episodes RANGE   A-B (episodes A to B, from 1), A- (A to the end), A (one\n"
-    "                     episode) or last:N (the last N); default 1- (all)\n";
+    "                     episode) or last:N (the last N); default 1- (all)\n"
+    "  --against RUN      add each run's difference in mean return to the run RUN\n"
+    "                     of the folder and the two-sided p of Welch's t-test over\n"
+    "                     the trials' mean returns (n/a when undefined: fewer than\n"
+    "                     two trials, or no variance in either run)\n";
 
 const char* kModelStudyHelp =
     "usage: texplore model-study FILE.yaml [--output DIR] [--jobs N] [--plugin-path DIR]\n"
@@ -343,7 +347,9 @@ class CommandLine {
     valued(plot, "--window", "N");
     valued(plot, "--format", "FORMATS");
     valued(plot, "--gnuplot", "PROGRAM");
-    valued(command("summarize", kSummarizeHelp), "--episodes", "RANGE");
+    CLI::App* summarize = command("summarize", kSummarizeHelp);
+    valued(summarize, "--episodes", "RANGE");
+    valued(summarize, "--against", "RUN");
     CLI::App* study = command("model-study", kModelStudyHelp);
     valued(study, "--output", "DIR");
     valued(study, "--jobs", "N");
@@ -747,7 +753,9 @@ int cmd_summarize(const Args& a) {
   } catch (const tx::Error& e) {
     throw UsageError(e.what());
   }
-  std::cout << summary_table(summarize_experiment(a.positional[0], range));
+  std::vector<RunSummary> runs = summarize_experiment(a.positional[0], range);
+  if (a.options.count("--against")) compare_against(runs, a.options.at("--against"), a.positional[0]);
+  std::cout << summary_table(runs);
   const std::string accuracy = model_accuracy_table(a.positional[0]);
   if (!accuracy.empty()) std::cout << "\n" << accuracy;
   return 0;

@@ -1,5 +1,6 @@
 #include "texplore/core/summarize.hpp"
 
+#include <cmath>
 #include <map>
 
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "result_folder.hpp"
+#include "texplore/core/welch_test.hpp"
 #include "texplore/sdk/error.hpp"
 
 namespace fs = std::filesystem;
@@ -27,6 +29,14 @@ uint32_t parse_count(const std::string& s, const std::string& whole) {
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// Three significant digits, and no false precision below 0.0001.
+std::string p_text(double p) {
+  if (p < 0.0001) return "< 0.0001";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", p);
   return buf;
 }
 
@@ -90,6 +100,7 @@ std::vector<RunSummary> summarize_experiment(const std::string& dir_in, const st
     }
     s.trials = ret.size();
     s.episode_return = mean_ci(ret);
+    s.trial_returns = ret;
     s.steps = mean_ci(steps);
     out.push_back(s);
   }
@@ -102,17 +113,52 @@ std::vector<RunSummary> summarize_experiment(const std::string& dir_in, const st
   return out;
 }
 
+void compare_against(std::vector<RunSummary>& runs, const std::string& reference, const std::string& dir) {
+  const RunSummary* ref = nullptr;
+  std::string names;
+  for (const RunSummary& s : runs) {
+    if (s.name == reference) ref = &s;
+    names += (names.empty() ? "" : ", ") + s.name;
+  }
+  if (!ref)
+    throw tx::Error(TX_ERR_NOT_FOUND, dir + ": --against '" + reference + "': no run of that name with episodes "
+                                          "in the range (runs: " + names + ")");
+  const std::vector<double> reference_returns = ref->trial_returns;
+  const double reference_mean = ref->episode_return.mean;
+  for (RunSummary& s : runs) {
+    if (s.name == reference) continue;
+    s.compared = true;
+    s.difference = s.episode_return.mean - reference_mean;
+    s.p_value = welch_test(s.trial_returns, reference_returns).p;
+  }
+}
+
 std::string summary_table(const std::vector<RunSummary>& runs) {
+  bool compared = false;
+  std::string reference;
+  for (const RunSummary& s : runs) compared = compared || s.compared;
+  if (compared)
+    for (const RunSummary& s : runs)
+      if (!s.compared) reference = s.name;
   std::ostringstream os;
-  os << "| run | episodes | trials | mean return | 95% CI | mean steps | 95% CI |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  os << "| run | episodes | trials | mean return | 95% CI | mean steps | 95% CI |";
+  if (compared) os << " vs " << reference << " | p (Welch) |";
+  os << "\n| --- | --- | --- | --- | --- | --- | --- |" << (compared ? " --- | --- |" : "") << "\n";
   for (const RunSummary& s : runs) {
     os << "| " << s.name << " | " << s.first;
     if (s.last != s.first) os << "–" << s.last;
     os << " | " << s.trials;
     if (s.skipped) os << " (" << s.skipped << " shorter left out)";
     os << " | " << fixed(s.episode_return.mean, 2) << " | ± " << fixed(s.episode_return.half_width, 2) << " | "
-       << fixed(s.steps.mean, 1) << " | ± " << fixed(s.steps.half_width, 1) << " |\n";
+       << fixed(s.steps.mean, 1) << " | ± " << fixed(s.steps.half_width, 1) << " |";
+    if (compared) {
+      if (!s.compared)
+        os << " reference | |";
+      else
+        os << " " << (s.difference >= 0 ? "+" : "") << fixed(s.difference, 2) << " | "
+           << (std::isnan(s.p_value) ? std::string("n/a") : p_text(s.p_value)) << " |";
+    }
+    os << "\n";
   }
   return os.str();
 }

@@ -5,6 +5,9 @@
 
 #include "helpers.hpp"
 #include "texplore/core/results.hpp"
+#include "texplore/core/welch_test.hpp"
+
+#include <cmath>
 
 namespace {
 
@@ -110,6 +113,60 @@ TEST_F(Summarize, BadFoldersAndRangesAreOneLineErrors) {
   r = cli("summarize");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("expected one experiment folder"), std::string::npos) << r.output;
+}
+
+// Student t's two-sided p against closed forms (1 and 2 degrees of freedom)
+// and the 95% quantiles of the confidence intervals' table.
+TEST(WelchTest, StudentTTailsMatchClosedFormsAndTheQuantileTable) {
+  EXPECT_NEAR(texplore::student_t_two_sided_p(0, 7), 1.0, 1e-12);
+  EXPECT_NEAR(texplore::student_t_two_sided_p(1, 1), 0.5, 1e-12);        // Cauchy: P(|T| >= 1) = 1/2
+  EXPECT_NEAR(texplore::student_t_two_sided_p(-1, 1), 0.5, 1e-12);
+  for (double t : {0.3, 2.0, 9.0})                                         // dof 2: 1 - t / sqrt(2 + t^2)
+    EXPECT_NEAR(texplore::student_t_two_sided_p(t, 2), 1 - t / std::sqrt(2 + t * t), 1e-12) << t;
+  const double t95[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228};
+  for (int dof = 1; dof <= 10; ++dof) EXPECT_NEAR(texplore::student_t_two_sided_p(t95[dof - 1], dof), 0.05, 2e-4);
+  EXPECT_NEAR(texplore::student_t_two_sided_p(1.96, 1e7), 0.05, 1e-4);  // the normal limit
+  EXPECT_TRUE(std::isnan(texplore::student_t_two_sided_p(1, 0)));
+  EXPECT_NEAR(texplore::regularized_incomplete_beta(0.3, 1, 1), 0.3, 1e-12);
+  EXPECT_NEAR(texplore::regularized_incomplete_beta(0.3, 2, 1), 0.09, 1e-12);  // x^a when b = 1
+  EXPECT_NEAR(texplore::regularized_incomplete_beta(0.8, 3, 1), 0.512, 1e-12);
+}
+
+TEST(WelchTest, StatisticDegreesOfFreedomAndUndefinedCases) {
+  // Means 2 and 5, both variances 1, n = 3: t = -3 / sqrt(2/3), dof = 4.
+  const texplore::WelchTest w = texplore::welch_test({1, 2, 3}, {4, 5, 6});
+  EXPECT_NEAR(w.t, -3 / std::sqrt(2.0 / 3), 1e-12);
+  EXPECT_NEAR(w.dof, 4, 1e-12);
+  EXPECT_NEAR(w.p, 0.0213116411, 1e-8);  // the t(4) tail, integrated numerically
+  // Unequal variances: the degrees of freedom fall below n_a + n_b - 2.
+  EXPECT_LT(texplore::welch_test({0, 0.1, -0.1, 0.05}, {10, -10, 30, -30}).dof, 4);
+  EXPECT_TRUE(std::isnan(texplore::welch_test({1}, {2, 3}).p));
+  EXPECT_TRUE(std::isnan(texplore::welch_test({2, 2}, {3, 3}).p));
+}
+
+// --against: each run's difference to the reference and Welch's p, from a
+// hand-written two-run folder; an unknown reference is a one-line error.
+TEST_F(Summarize, AgainstAReferenceRunAddsTheDifferenceAndWelchsP) {
+  write(dir_ / "out" / "index.json",
+        R"({"runs": [{"name": "a", "dir": "a", "settings": []}, {"name": "b", "dir": "b", "settings": []}]})");
+  std::string a = kHeaderBeforeCostColumns, b = kHeaderBeforeCostColumns;
+  for (int t = 0; t < 3; ++t) {
+    a += std::to_string(t) + ",0," + std::to_string(1 + t) + ",5,1,0.1,1,2,3,100,10,0\n";
+    b += std::to_string(t) + ",0," + std::to_string(4 + t) + ",5,1,0.1,1,2,3,100,10,0\n";
+  }
+  write(dir_ / "out" / "a" / "episodes.csv", a);
+  write(dir_ / "out" / "b" / "episodes.csv", b);
+  CliRun r = cli("summarize " + (dir_ / "out").string() + " --against a");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| mean steps | 95% CI | vs a | p (Welch) |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| a | 1 | 3 | 2.00 | ± 2.48 | 5.0 | ± 0.0 | reference | |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| b | 1 | 3 | 5.00 | ± 2.48 | 5.0 | ± 0.0 | +3.00 | 0.0213 |"), std::string::npos)
+      << r.output;
+  r = cli("summarize " + (dir_ / "out").string() + " --against c");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(one_line(r.output)) << r.output;
+  EXPECT_NE(r.output.find("--against 'c': no run of that name"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(runs: a, b)"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -27,13 +27,25 @@ struct RunSummary {
   size_t trials = 0;             // trials that have every episode of the range
   size_t skipped = 0;            // trials with fewer episodes (left out)
   MeanCI episode_return, steps;  // across trials, of each trial's mean over the range
+  std::vector<double> trial_returns;  // each trial's mean return over the range
+  // Set by compare_against for every run but the reference: the difference
+  // of the mean returns (this run's minus the reference's) and Welch's
+  // two-sided p over the trials' mean returns (NaN when undefined).
+  bool compared = false;
+  double difference = 0, p_value = 0;
 };
 
 // Throws tx::Error naming the folder when it holds no results, or when no
 // run has an episode in the range.
 std::vector<RunSummary> summarize_experiment(const std::string& dir, const std::string& range_text);
 
-// A Markdown table, one row per run.
+// Welch's t-test of every run against the run named `reference` (the same
+// episodes). Throws tx::Error naming the folder and the runs it has when no
+// run of `runs` has that name.
+void compare_against(std::vector<RunSummary>& runs, const std::string& reference, const std::string& dir);
+
+// A Markdown table, one row per run; with two more columns, the difference
+// to the reference and its p, after compare_against.
 std::string summary_table(const std::vector<RunSummary>& runs);
 
 // experiment.model_accuracy's measurements of every run of the folder: one
