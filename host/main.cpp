@@ -158,9 +158,10 @@ const char* kPlotHelp =
     "  --window N   sliding window in episodes (default: the file's plot.window)\n";
 
 const char* kSummarizeHelp =
-    "usage: texplore summarize DIR [--episodes RANGE] [--against RUN]\n"
+    "usage: texplore summarize DIR... [--episodes RANGE] [--against RUN]\n"
     "\n"
-    "Prints a Markdown table with one row per run of an experiment folder: each\n"
+    "Prints a Markdown table with one row per run of the experiment folders (of\n"
+    "several folders, each run named FOLDER/RUN unless the folder is one run): each\n"
     "trial's mean return and steps over the episodes in RANGE, then the mean of\n"
     "those over the trials with its 95% confidence interval (Student t). Trials\n"
     "that stop before the range ends are left out and counted. Runs that measured\n"
@@ -169,7 +170,7 @@ const char* kSummarizeHelp =
     "  --episodes RANGE   A-B (episodes A to B, from 1), A- (A to the end), A (one\n"
     "                     episode) or last:N (the last N); default 1- (all)\n"
     "  --against RUN      add each run's difference in mean return to the run RUN\n"
-    "                     of the folder and the two-sided p of Welch's t-test over\n"
+    "                     (a name of the table) and the two-sided p of Welch's t-test over\n"
     "                     the trials' mean returns (n/a when undefined: fewer than\n"
     "                     two trials, or no variance in either run)\n";
 
@@ -746,18 +747,34 @@ int cmd_plot(const Args& a) {
 }
 
 int cmd_summarize(const Args& a) {
-  if (a.positional.size() != 1) throw UsageError("expected one experiment folder");
+  if (a.positional.empty()) throw UsageError("expected one or more experiment folders");
   const std::string range = a.options.count("--episodes") ? a.options.at("--episodes") : "1-";
   try {
     parse_episode_range(range);
   } catch (const tx::Error& e) {
     throw UsageError(e.what());
   }
-  std::vector<RunSummary> runs = summarize_experiment(a.positional[0], range);
-  if (a.options.count("--against")) compare_against(runs, a.options.at("--against"), a.positional[0]);
+  std::vector<RunSummary> runs;
+  std::string folders;
+  for (const std::string& dir : a.positional) {
+    std::vector<RunSummary> of_folder = summarize_experiment(dir, range);
+    // Several folders: "FOLDER/RUN" keeps the runs of different folders
+    // apart (a folder of one run is already named after the folder).
+    std::string trimmed = dir;
+    while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+    const std::string folder = fs::path(trimmed).filename().string();
+    if (a.positional.size() > 1)
+      for (RunSummary& s : of_folder)
+        if (s.name != folder) s.name = folder + "/" + s.name;
+    runs.insert(runs.end(), of_folder.begin(), of_folder.end());
+    folders += (folders.empty() ? "" : ", ") + dir;
+  }
+  if (a.options.count("--against")) compare_against(runs, a.options.at("--against"), folders);
   std::cout << summary_table(runs);
-  const std::string accuracy = model_accuracy_table(a.positional[0]);
-  if (!accuracy.empty()) std::cout << "\n" << accuracy;
+  for (const std::string& dir : a.positional) {
+    const std::string accuracy = model_accuracy_table(dir);
+    if (!accuracy.empty()) std::cout << "\n" << accuracy;
+  }
   return 0;
 }
 

@@ -117,7 +117,12 @@ void compare_against(std::vector<RunSummary>& runs, const std::string& reference
   const RunSummary* ref = nullptr;
   std::string names;
   for (const RunSummary& s : runs) {
-    if (s.name == reference) ref = &s;
+    if (s.name == reference) {
+      if (ref)
+        throw tx::Error(TX_ERR_INVALID_ARGUMENT, dir + ": --against '" + reference +
+                                                     "': two runs of that name (give the folders different names)");
+      ref = &s;
+    }
     names += (names.empty() ? "" : ", ") + s.name;
   }
   if (!ref)

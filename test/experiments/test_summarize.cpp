@@ -112,7 +112,7 @@ TEST_F(Summarize, BadFoldersAndRangesAreOneLineErrors) {
   }
   r = cli("summarize");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("expected one experiment folder"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("expected one or more experiment folders"), std::string::npos) << r.output;
 }
 
 // Student t's two-sided p against closed forms (1 and 2 degrees of freedom)
@@ -162,6 +162,15 @@ TEST_F(Summarize, AgainstAReferenceRunAddsTheDifferenceAndWelchsP) {
   EXPECT_NE(r.output.find("| a | 1 | 3 | 2.00 | ± 2.48 | 5.0 | ± 0.0 | reference | |"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("| b | 1 | 3 | 5.00 | ± 2.48 | 5.0 | ± 0.0 | +3.00 | 0.0213 |"), std::string::npos)
       << r.output;
+  // Several folders: one table, each run named FOLDER/RUN (a folder of one
+  // run keeps its name), so runs saved apart are tested against each other.
+  write(dir_ / "c" / "episodes.csv", a);
+  r = cli("summarize " + (dir_ / "out").string() + " " + (dir_ / "c").string() + "/ --against c");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| out/a | 1 | 3 | 2.00 | ± 2.48 | 5.0 | ± 0.0 | +0.00 | 1 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| out/b | 1 | 3 | 5.00 | ± 2.48 | 5.0 | ± 0.0 | +3.00 | 0.0213 |"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("| c | 1 | 3 | 2.00 | ± 2.48 | 5.0 | ± 0.0 | reference | |"), std::string::npos) << r.output;
   r = cli("summarize " + (dir_ / "out").string() + " --against c");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(one_line(r.output)) << r.output;
