@@ -127,13 +127,15 @@ TEST_F(ExperimentParallel, ConcurrentTrialsEqualSequentialBitForBit) {
 // workers, and a planning slice chain never leaves its arena: with fewer
 // workers than the trials' planning threads, a trial planned nothing until
 // another ended. More trials than this machine has hardware threads, each a
-// fixed 30 steps (Stock Trading never ends earlier), must all plan.
+// fixed 30 steps (Stock Trading never ends earlier), must all plan. 10 Hz
+// gives each trial 3 s: at 50 Hz a trial under TSan on a loaded machine could
+// end its 0.6 s before its first rollout, with or without the defect.
 TEST_F(ExperimentParallel, ConcurrentRealTimeTrialsEachGetTheirPlanningWorkers) {
   const unsigned trials = std::max(2u, std::thread::hardware_concurrency()) + 1;
   const std::string f = file("rt.yaml",
                              "env: stock_trading\n"
                              "agent: {model: tabular_model, planner: uct_planner}\n"
-                             "architecture: {type: rtmba, deterministic: false, action_rate_hz: 50, planning_threads: 1}\n"
+                             "architecture: {type: rtmba, deterministic: false, action_rate_hz: 10, planning_threads: 1}\n"
                              "experiment: {trials: " + std::to_string(trials) + ", episodes: 1, max_steps: 30, "
                              "output: " + (dir_ / "rt").string() + "}\n");
   const CliRun r = cli("run --quiet --no-isolate --jobs " + std::to_string(trials) + " " + f);
