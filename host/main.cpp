@@ -754,21 +754,9 @@ int cmd_summarize(const Args& a) {
   } catch (const tx::Error& e) {
     throw UsageError(e.what());
   }
-  std::vector<RunSummary> runs;
+  std::vector<RunSummary> runs = summarize_experiments(a.positional, range);
   std::string folders;
-  for (const std::string& dir : a.positional) {
-    std::vector<RunSummary> of_folder = summarize_experiment(dir, range);
-    // Several folders: "FOLDER/RUN" keeps the runs of different folders
-    // apart (a folder of one run is already named after the folder).
-    std::string trimmed = dir;
-    while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
-    const std::string folder = fs::path(trimmed).filename().string();
-    if (a.positional.size() > 1)
-      for (RunSummary& s : of_folder)
-        if (s.name != folder) s.name = folder + "/" + s.name;
-    runs.insert(runs.end(), of_folder.begin(), of_folder.end());
-    folders += (folders.empty() ? "" : ", ") + dir;
-  }
+  for (const std::string& dir : a.positional) folders += (folders.empty() ? "" : ", ") + dir;
   if (a.options.count("--against")) compare_against(runs, a.options.at("--against"), folders);
   std::cout << summary_table(runs);
   for (const std::string& dir : a.positional) {

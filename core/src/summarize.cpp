@@ -26,6 +26,11 @@ uint32_t parse_count(const std::string& s, const std::string& whole) {
   return static_cast<uint32_t>(v);
 }
 
+std::string without_trailing_slashes(std::string dir) {
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir;
+}
+
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -64,8 +69,7 @@ EpisodeRange parse_episode_range(const std::string& text) {
 
 std::vector<RunSummary> summarize_experiment(const std::string& dir_in, const std::string& range_text) {
   const EpisodeRange range = parse_episode_range(range_text);
-  std::string dir = dir_in;
-  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  const std::string dir = without_trailing_slashes(dir_in);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no such folder");
   std::vector<RunSummary> out;
@@ -111,6 +115,19 @@ std::vector<RunSummary> summarize_experiment(const std::string& dir_in, const st
     throw tx::Error(TX_ERR_INVALID_ARGUMENT, dir + ": --episodes '" + range_text + "': the runs have at most " +
                                                  std::to_string(longest) + " episodes");
   return out;
+}
+
+std::vector<RunSummary> summarize_experiments(const std::vector<std::string>& dirs, const std::string& range_text) {
+  std::vector<RunSummary> runs;
+  for (const std::string& dir : dirs) {
+    std::vector<RunSummary> of_folder = summarize_experiment(dir, range_text);
+    const std::string folder = fs::path(without_trailing_slashes(dir)).filename().string();
+    if (dirs.size() > 1)
+      for (RunSummary& s : of_folder)
+        if (s.name != folder) s.name = folder + "/" + s.name;
+    runs.insert(runs.end(), of_folder.begin(), of_folder.end());
+  }
+  return runs;
 }
 
 void compare_against(std::vector<RunSummary>& runs, const std::string& reference, const std::string& dir) {
@@ -169,8 +186,7 @@ std::string summary_table(const std::vector<RunSummary>& runs) {
 }
 
 std::string model_accuracy_table(const std::string& dir_in) {
-  std::string dir = dir_in;
-  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  const std::string dir = without_trailing_slashes(dir_in);
   std::ostringstream os;
   bool any = false;
   for (const ResultRun& run : load_result_runs(dir)) {

@@ -39,6 +39,10 @@ struct RunSummary {
 // run has an episode in the range.
 std::vector<RunSummary> summarize_experiment(const std::string& dir, const std::string& range_text);
 
+// The runs of several folders in one list: with more than one folder each
+// run is named FOLDER/RUN (a folder of one run is already named after it).
+std::vector<RunSummary> summarize_experiments(const std::vector<std::string>& dirs, const std::string& range_text);
+
 // Welch's t-test of every run against the run named `reference` (the same
 // episodes). Throws tx::Error naming the folder and the runs it has when no
 // run of `runs` has that name.
