@@ -6,7 +6,7 @@
 # The book: TEXPLORE with k = 2 and k = 3 perform well; MBS-R-MAX does not
 # uncover the hidden goal.
 # Here: the book's trial count of the section (30; the figure's caption gives
-# none), 40 episodes. TEXPLORE as in Fig. 5.15's file (C4.5 forests, w = 0.6,
+# none), 40 episodes (docs/results.md records k = 3 at 22 of the 30 trials). TEXPLORE as in Fig. 5.15's file (C4.5 forests, w = 0.6,
 # f = 0.2, 100 rollouts per step, the planner's defaults), k = 0, 2, 3. The
 # env has no seeds (the book gives none for this task). MBS-R-MAX: the actions
 # here take effect at once, so its correct delay is 0, where MBS acts for the

@@ -10,6 +10,9 @@
 # Here the first-episode times are what this file measures
 # (`wall_time_s` of episode 1 in episodes.csv); real time, so each trial
 # should have its cores: run with --jobs 1 for timing-faithful numbers.
+# Recorded in docs/results.md: 10 trials; sequential VI for its first episode
+# only (1.7 s per step here, about two hours per trial for 20 episodes), the
+# other runs for 20 episodes (the book's 1000 do not fit this machine).
 # [CHOICE] The book gives neither the forest's tree type on the discretized
 # domain (C4.5 here, as Discrete TEXPLORE of Fig. 5.10) nor VI's tolerance
 # (epsilon 0.01 here); UCT on the 100 x 100 cells (nbins 0 on the integer
