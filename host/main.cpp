@@ -735,6 +735,10 @@ int cmd_plot(const Args& a) {
   size_t heat = 0;
   for (const auto& f : out.files) heat += f.find("heatmap-") != std::string::npos && f.find(".dat") == std::string::npos;
   if (heat) std::cout << ", " << heat << " heat map images";
+  size_t weights = 0;
+  for (const auto& f : out.files)
+    weights += f.find("/strategy_weights-") != std::string::npos && f.find(".dat") == std::string::npos;
+  if (weights) std::cout << ", strategy_weights-NN.* (" << weights << " images)";
   // The figures drawn only when a run has their data.
   for (const char* base : {"model_accuracy", "reward_vs_time"}) {
     const std::string image = std::string("/") + base + ".";

@@ -95,7 +95,8 @@ Part part_of(PluginCall call) {
     case PluginCall::explorer_episode_end:
     case PluginCall::explorer_observe:
     case PluginCall::explorer_act:
-    case PluginCall::explorer_view_member: return Part::explorer;
+    case PluginCall::explorer_view_member:
+    case PluginCall::explorer_strategies: return Part::explorer;
     default: return Part::none;
   }
 }
@@ -121,6 +122,7 @@ const char* function_of(PluginCall call) {
     case PluginCall::explorer_observe: return "observe()";
     case PluginCall::explorer_act: return "act()";
     case PluginCall::explorer_view_member: return "the model view's member";
+    case PluginCall::explorer_strategies: return "the strategies' weights";
     case PluginCall::load_plugins: return "loading the plugins";
     case PluginCall::create_agent: return "creating the agent (env, model, planner, explorer)";
     case PluginCall::destroy_agent: return "destroying the agent";

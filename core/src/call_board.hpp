@@ -40,6 +40,7 @@ enum class PluginCall : uint32_t {
   explorer_observe,
   explorer_act,
   explorer_view_member,
+  explorer_strategies,
 };
 
 // One slot per thread of a trial that calls plugins, so that RTMBA's

@@ -596,6 +596,9 @@ class Store {
     }
     if (!st.config.experiment.record_actions.empty())
       write_file_atomic(st.dir + "/actions.csv", action_uses_csv(trials, st.feature_names, st.action_names));
+    const bool learns_weights = std::any_of(trials.begin(), trials.end(),
+                                            [](const TrialResult& t) { return !t.strategy_names.empty(); });
+    if (learns_weights) write_file_atomic(st.dir + "/strategies.csv", strategies_csv(trials));
   }
 
   void write_index() {

@@ -277,4 +277,14 @@ void ExplorationPlanning::episode_end(double episode_return) const {
   if (view_kind_ == TX_MODEL_VIEW_MEMBER) model_changed(kActSlot);
 }
 
+std::vector<std::string> ExplorationPlanning::strategy_names() const {
+  const CallScope w(board_, kActSlot, PluginCall::explorer_strategies);
+  return explorer_.strategy_names();
+}
+
+std::vector<double> ExplorationPlanning::strategy_weights() const {
+  const CallScope w(board_, kActSlot, PluginCall::explorer_strategies);
+  return explorer_.strategy_weights();
+}
+
 }  // namespace texplore::detail

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "call_board.hpp"
@@ -63,6 +64,10 @@ class ExplorationPlanning {
   void learn_seeds(const std::vector<tx::Experience>& seeds) const;
   // [single] The explorer's episode_end; a member view may have changed.
   void episode_end(double episode_return) const;
+  // The explorer's strategies and [act] their weights now
+  // (TX_EXPLORER_EXT_STRATEGIES); empty for an explorer without them.
+  std::vector<std::string> strategy_names() const;
+  std::vector<double> strategy_weights() const;
 
   struct ObjectiveView;
   struct ModelView;

@@ -227,6 +227,48 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
     with_accuracy.push_back(i);
   }
 
+  // ---- strategy weights (an explorer such as LEO; the book's Fig. 6.13) ------
+  struct WeightsPlot {
+    size_t run = 0;
+    std::vector<std::string> names;
+    std::string data, base;  // data file, image name without extension
+  };
+  std::vector<WeightsPlot> weights_plots;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    std::vector<std::string> names;
+    size_t episodes = 0;
+    for (const auto& t : runs[i].trials)
+      if (averaged(t) && !t.result.strategy_names.empty()) {
+        if (names.empty()) names = t.result.strategy_names;
+        episodes = std::max(episodes, t.result.episodes.size());
+      }
+    if (names.empty()) continue;
+    std::ostringstream os;
+    os << "# run " << runs[i].name << ": each strategy's weight after the episode, mean over the trials\n# episode";
+    for (const auto& n : names) os << ' ' << gp_string(n);
+    os << '\n';
+    char buf[64];
+    for (size_t e = 0; e < episodes; ++e) {
+      os << e + 1;
+      for (size_t k = 0; k < names.size(); ++k) {
+        std::vector<double> w;
+        for (const auto& t : runs[i].trials)
+          if (averaged(t) && t.result.strategy_names == names && e < t.result.episodes.size() &&
+              k < t.result.episodes[e].strategy_weights.size())
+            w.push_back(t.result.episodes[e].strategy_weights[k]);
+        std::snprintf(buf, sizeof(buf), " %.10g", w.empty() ? NAN : mean_ci(w).mean);
+        os << buf;
+      }
+      os << '\n';
+    }
+    char name[64], base[64];
+    std::snprintf(name, sizeof(name), "data/strategies-%02zu.dat", i);
+    std::snprintf(base, sizeof(base), "strategy_weights-%02zu", i);
+    write_file_atomic(pdir + "/" + name, os.str());
+    out.files.push_back(pdir + "/" + name);
+    weights_plots.push_back({i, names, name, base});
+  }
+
   // ---- heat maps -------------------------------------------------------------
   std::vector<Heatmap> heatmaps;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -353,6 +395,17 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
       gp << "\n";
     }
   gp << "\nunset arrow 1\n";
+  for (const auto& wp : weights_plots) {
+    for (const auto& t : terms) {
+      gp << "\nset terminal " << t.term << "\nset output '" << wp.base << "." << t.ext << "'\n"
+         << "set title " << gp_string(runs[wp.run].name + ": strategy weights") << "\nset xlabel 'Episode'\n"
+         << "set ylabel 'Weight after the episode (mean over trials)'\nplot ";
+      for (size_t k = 0; k < wp.names.size(); ++k)
+        gp << (k ? ", \\\n     " : "") << "'" << wp.data << "' using 1:" << k + 2 << " with lines lw 2 dt " << k / 8 + 1 << " lc rgb '" << kColors[k % 8]
+           << "' title " << gp_string(wp.names[k]);
+      gp << "\n";
+    }
+  }
   for (const auto& h : heatmaps) {
     // Grid rows count downwards, as the book draws its grid worlds.
     const bool rows_down = lower(h.yname) == "row";
@@ -374,6 +427,11 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   std::vector<std::string> images = {"learning_curve", "cumulative"};
   if (against_time) images.push_back("reward_vs_time");
   if (!with_accuracy.empty()) images.push_back("model_accuracy");
+  std::vector<std::string> weight_images;
+  for (const auto& wp : weights_plots) {
+    weight_images.push_back(wp.base);
+    images.push_back(wp.base);
+  }
   for (const auto& h : heatmaps) images.push_back(h.base);
   for (const auto& b : images)
     for (const auto& t : terms) out.files.push_back(pdir + "/" + b + "." + t.ext);
@@ -447,6 +505,13 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   if (!with_accuracy.empty())
     h << "<h2>Model accuracy</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/model_accuracy." << ext
       << "\" alt=\"model accuracy\"></div></div>\n";
+  if (!weight_images.empty()) {
+    h << "<h2>Strategy weights</h2>\n<p>The weight each strategy had after each episode (book Eq. 24), mean over "
+         "the trials.</p>\n<div class=\"row\">";
+    for (const auto& b : weight_images)
+      h << "<div class=\"fig\"><img src=\"plots/" << b << "." << ext << "\" alt=\"" << html(b) << "\"></div>";
+    h << "</div>\n";
+  }
   if (!heatmaps.empty()) {
     h << "<h2>State visits</h2>\n<div class=\"row\">";
     for (const auto& hm : heatmaps)

@@ -114,6 +114,23 @@ std::string model_accuracy_csv(const std::vector<TrialResult>& trials) {
   return os.str();
 }
 
+std::string strategies_csv(const std::vector<TrialResult>& trials) {
+  // A strategy given as {name, params} has commas in its name: RFC 4180 quoting.
+  auto cell = [](const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  std::ostringstream os;
+  os << "trial,episode,strategy,weight\n" << std::setprecision(17);
+  for (const auto& t : trials)
+    for (const auto& e : t.episodes)
+      for (size_t i = 0; i < e.strategy_weights.size() && i < t.strategy_names.size(); ++i)
+        os << e.trial << ',' << e.episode << ',' << cell(t.strategy_names[i]) << ',' << e.strategy_weights[i] << '\n';
+  return os.str();
+}
+
 std::string action_uses_csv(const std::vector<TrialResult>& trials, const std::vector<std::string>& features,
                             const std::vector<std::string>& actions) {
   std::ostringstream os;
@@ -439,6 +456,13 @@ std::string trial_file_text(const TrialRecord& rec) {
   }
   for (size_t ep = 0; ep < r.episodes.size(); ++ep)
     for (const auto& m : r.episodes[ep].model_accuracy) os << "a " << ep << ' ' << m.step << ' ' << full(m.distance) << '\n';
+  for (const auto& name : r.strategy_names) os << "strategy " << json_string(name) << '\n';
+  for (size_t ep = 0; ep < r.episodes.size(); ++ep) {
+    if (r.episodes[ep].strategy_weights.empty()) continue;
+    os << "w " << ep;
+    for (double w : r.episodes[ep].strategy_weights) os << ' ' << full(w);
+    os << '\n';
+  }
   for (size_t ep = 0; ep < r.episodes.size(); ++ep)
     for (const auto& u : r.episodes[ep].action_uses) {
       os << "u " << ep << ' ' << u.step << ' ' << u.action;
@@ -515,6 +539,24 @@ TrialRecord parse_trial_file(const std::string& text, const std::string& origin)
       AccuracyPoint m;
       if (!(as >> ep >> m.step >> m.distance) || ep >= r.episodes.size()) bad_file(origin, n, "bad model accuracy line");
       r.episodes[ep].model_accuracy.push_back(m);
+    } else if (key == "strategy") {
+      r.strategy_names.push_back(unquote(rest, origin, n));
+    } else if (key == "w") {
+      // An episode's report from a trial's own process carries the weights
+      // without the names; a whole trial's file has both, and they must agree.
+      std::istringstream ws(rest);
+      uint64_t ep = 0;
+      if (!(ws >> ep) || ep >= r.episodes.size()) bad_file(origin, n, "bad strategy weights line");
+      std::vector<double>& w = r.episodes[ep].strategy_weights;
+      w.clear();
+      for (std::string x; ws >> x;) {
+        double v = 0;
+        if (!tx::parse::real(x, v)) bad_file(origin, n, "bad weight '" + x + "' in a strategy weights line");
+        w.push_back(v);
+      }
+      if (!r.strategy_names.empty() && w.size() != r.strategy_names.size())
+        bad_file(origin, n, "strategy weights line with " + std::to_string(w.size()) + " weights, expected " +
+                                std::to_string(r.strategy_names.size()) + " (one per strategy line)");
     } else if (key == "u") {
       std::istringstream us(rest);
       uint64_t ep = 0;

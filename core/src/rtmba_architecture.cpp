@@ -283,7 +283,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
         }
       }
       if (cut) break;
-      ctx.episode_end(rec.episode_return);
+      ctx.episode_end(rec);
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;
@@ -479,7 +479,7 @@ void run_rtmba(TrialContext& ctx, TrialResult& result) {
       if (cut) break;
       // [single]: no slice may be inside plan(), where planners call the
       // explorer's planning_bonus.
-      bg.planning.exclusive([&] { ctx.episode_end(rec.episode_return); });
+      bg.planning.exclusive([&] { ctx.episode_end(rec); });
       const LatencySummary lat = summarize_latencies(latencies);
       rec.latency_median_us = lat.median_us;
       rec.latency_p99_us = lat.p99_us;

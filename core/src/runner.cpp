@@ -40,6 +40,7 @@ TrialResult run_trial(Runtime& runtime, const Config& config, uint32_t trial,
       const detail::CallScope w(board, detail::kActSlot, detail::PluginCall::create_agent);
       ctx = std::make_unique<detail::TrialContext>(*session, config, trial, on_episode, stop, board);
     }
+    result.strategy_names = ctx->planning.strategy_names();
     if (config.architecture.type == ArchitectureType::rtmba) detail::run_rtmba(*ctx, result);
     else detail::run_sequential(*ctx, result);
     const detail::CallScope w(board, detail::kActSlot, detail::PluginCall::destroy_agent);

@@ -90,7 +90,7 @@ void run_sequential(TrialContext& ctx, TrialResult& result) {
       rec.rollouts += plan_from(s, h);  // line 9
     }
     if (cut) break;
-    ctx.episode_end(rec.episode_return);
+    ctx.episode_end(rec);
     const LatencySummary lat = summarize_latencies(latencies);
     rec.latency_median_us = lat.median_us;
     rec.latency_p99_us = lat.p99_us;

@@ -153,7 +153,11 @@ struct TrialContext {
     const CallScope w = watch(slot, PluginCall::model_update);
     model.update(batch);
   }
-  void episode_end(double episode_return) const { planning.episode_end(episode_return); }
+  // The explorer's episode_end, then the weights it learnt (LEO) into `rec`.
+  void episode_end(EpisodeRecord& rec) const {
+    planning.episode_end(rec.episode_return);
+    rec.strategy_weights = planning.strategy_weights();
+  }
 
   // Explorer's choice from the planner's values, range-checked: a bad index is
   // the explorer's bug and must not reach the environment.

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -210,6 +211,76 @@ TEST_F(ExperimentOutputs, RecordedActionsGoToActionsCsv) {
   EXPECT_GT(rows, 5) << "uniform actions over 4 x 30 steps";
   EXPECT_EQ(trials.size(), 2u);
   EXPECT_NE(read(dir_ / "acts" / "config.resolved.yaml").find("record_actions: [NORTH]"), std::string::npos);
+}
+
+// An explorer that learns strategy weights (LEO, book Alg. 6.3): every
+// episode's weights go to the trial file and <run>/strategies.csv, after the
+// explorer's episode_end. With one strategy Eq. 24's similarity share is 1,
+// so w <- w + eta (J-hat - w) from w = 1, and on Two Rooms (-1 per step, 0
+// entering the goal, rmin -1, rmax 0) Eq. 26's J-hat is gamma^(steps - 1)
+// for an episode that reached the goal and gamma^steps for one cut short.
+TEST_F(ExperimentOutputs, LearntStrategyWeightsGoToStrategiesCsvAndFollowEq24) {
+  Quiet q;
+  auto text = [&](const std::string& explorer, const std::string& out) {
+    return "name: leo_weights\nenv: {name: two_rooms, params: {stochastic: false}}\n"
+           "agent: {model: {name: tabular_model, params: {nbins: [0]}}, planner: {name: uct_planner, params: "
+           "{max_depth: 10}}, explorer: " + explorer + "}\n"
+           "architecture: {type: sequential, deterministic: true, rollouts_per_step: 20}\n"
+           "experiment: {trials: 2, episodes: 4, max_steps: 40, output: " + (dir_ / out).string() + "}\n";
+  };
+  const std::string leo = "{name: leo, params: {strategies: [greedy], feature_strategies: false, eta: 0.25}}";
+  ASSERT_EQ(run_experiment(parse_sweep(text(leo, "leo"), "l.yaml"), q.options(2)).exit_code(), 0) << q.err.str();
+  std::vector<TrialResult> trials;
+  for (uint32_t t = 0; t < 2; ++t)
+    trials.push_back(parse_trial_file(read(dir_ / "leo" / "trials" / trial_file_name(t)), "trial").result);
+  const double gamma = 0.99, eta = 0.25;
+  std::ostringstream expected;
+  expected << "trial,episode,strategy,weight\n";
+  for (const auto& t : trials) {
+    ASSERT_EQ(t.strategy_names, std::vector<std::string>{"greedy"});
+    ASSERT_EQ(t.episodes.size(), 4u);
+    double w = 1.0;
+    for (const auto& e : t.episodes) {
+      const double j_hat = std::pow(gamma, e.terminated ? e.steps - 1.0 : e.steps);
+      w += eta * (j_hat - w);
+      ASSERT_EQ(e.strategy_weights.size(), 1u);
+      EXPECT_NEAR(e.strategy_weights[0], w, 1e-12) << "trial " << t.trial << " episode " << e.episode;
+    }
+  }
+  const std::string csv = read(dir_ / "leo" / "strategies.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4) << csv;
+  EXPECT_EQ(csv.rfind("trial,episode,strategy,weight\n0,0,greedy,", 0), 0u) << csv;
+  // An explorer without strategies writes no such file and no weights.
+  ASSERT_EQ(run_experiment(parse_sweep(text("greedy", "greedy"), "g.yaml"), q.options(2)).exit_code(), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "greedy" / "strategies.csv"));
+  EXPECT_EQ(read(dir_ / "greedy" / "trials" / trial_file_name(0)).find("\nw "), std::string::npos);
+}
+
+// A trial file's weights must match its strategies, one per strategy line.
+TEST(TrialFiles, StrategyWeightsRoundTripAndAMismatchIsRefusedWithItsLine) {
+  TrialResult r;
+  r.trial = 3;
+  r.strategy_names = {"greedy", "max:COL, scaled"};
+  EpisodeRecord e;
+  e.trial = 3;
+  e.strategy_weights = {0.75, 1.0 / 3.0};
+  r.episodes.push_back(e);
+  const std::string text = trial_file_text(trial_record(r, "local"));
+  const TrialResult back = parse_trial_file(text, "t.csv").result;
+  EXPECT_EQ(back.strategy_names, r.strategy_names);
+  ASSERT_EQ(back.episodes.size(), 1u);
+  EXPECT_EQ(back.episodes[0].strategy_weights, e.strategy_weights);
+  EXPECT_EQ(strategies_csv({r}), "trial,episode,strategy,weight\n3,0,greedy,0.75\n3,0,\"max:COL, scaled\","
+                                 "0.33333333333333331\n");
+  std::string bad = text;
+  bad.replace(bad.find("\nw 0 "), 6, "\nw 0 0.5 ");
+  try {
+    parse_trial_file(bad, "t.csv");
+    FAIL() << "three weights for two strategies accepted";
+  } catch (const tx::Error& err) {
+    EXPECT_NE(std::string(err.what()).find("t.csv:"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("3 weights, expected 2"), std::string::npos) << err.what();
+  }
 }
 
 TEST_F(ExperimentOutputs, ResolvedConfigIsExactAndAFixedPoint) {

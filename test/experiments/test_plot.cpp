@@ -131,6 +131,34 @@ TEST_F(Plot, ModelAccuracyCurveFromTheMeasurements) {
   EXPECT_NE(read(dir_ / "out" / "report.html").find("plots/model_accuracy.svg"), std::string::npos);
 }
 
+// LEO's weights (book Fig. 6.13): the mean over the trials of each
+// strategy's weight after each episode, one line per strategy.
+TEST_F(Plot, StrategyWeightsOfAnExplorerThatLearnsThem) {
+  skip_without_gnuplot();
+  ASSERT_EQ(cli("run --quiet --trials 2 --episodes 2 --output " + (dir_ / "out").string() + " " +
+                     file("e.yaml", "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n"))
+                .status,
+            0);
+  EXPECT_EQ(cli("plot " + (dir_ / "out").string()).output.find("strategy_weights"), std::string::npos)
+      << "no strategies, no figure";
+  for (int t = 0; t < 2; ++t) {
+    const fs::path f = dir_ / "out" / "trials" / texplore::trial_file_name(t);
+    auto rec = texplore::parse_trial_file(read(f), f.string());
+    rec.result.strategy_names = {"greedy", "max:COL"};
+    rec.result.episodes[0].strategy_weights = {t == 0 ? 0.9 : 0.7, 1.0};
+    rec.result.episodes[1].strategy_weights = {0.5, t == 0 ? 0.25 : 0.75};
+    write(f, texplore::trial_file_text(rec));
+  }
+  const CliRun r = cli("plot " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string data = read(dir_ / "out" / "plots" / "data" / "strategies-00.dat");
+  EXPECT_NE(data.find("# episode \"greedy\" \"max:COL\"\n1 0.8 1\n2 0.5 0.5\n"), std::string::npos) << data;
+  EXPECT_NE(r.output.find("strategy_weights-NN.* (2 images)"), std::string::npos) << r.output;
+  EXPECT_TRUE(is_png(dir_ / "out" / "plots" / "strategy_weights-00.png"));
+  EXPECT_NE(read(dir_ / "out" / "plots" / "strategy_weights-00.svg").find("max:COL"), std::string::npos);
+  EXPECT_NE(read(dir_ / "out" / "report.html").find("plots/strategy_weights-00.svg"), std::string::npos);
+}
+
 TEST_F(Plot, RewardAgainstWallTimeForTimedRunsOnly) {
   skip_without_gnuplot();
   const std::string agent = "env: two_rooms\nagent: {model: tabular_model, planner: value_iteration}\n";

@@ -68,6 +68,10 @@ struct TrialRecord {
 
 // experiment.model_accuracy's table: trial, episode, step, variational_distance.
 std::string model_accuracy_csv(const std::vector<TrialResult>& trials);
+// The strategy weights an explorer such as LEO learnt (the book's Fig. 6.13):
+// trial, episode, strategy (its name), weight after that episode; a header
+// only when no trial has strategies.
+std::string strategies_csv(const std::vector<TrialResult>& trials);
 // experiment.record_actions' table: trial, episode, step, action (its name),
 // then the state it was taken in, one column per feature (named when the
 // names are given).

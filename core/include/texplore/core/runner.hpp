@@ -66,6 +66,10 @@ struct EpisodeRecord {
   std::vector<AccuracyPoint> model_accuracy;
   // With experiment.record_actions: every use of those actions, in order.
   std::vector<ActionUse> action_uses;
+  // For an explorer that learns weights over strategies (LEO, book Alg. 6.3;
+  // TX_EXPLORER_EXT_STRATEGIES): each strategy's weight after the episode's
+  // episode_end, in TrialResult::strategy_names' order. Empty otherwise.
+  std::vector<double> strategy_weights;
 };
 
 struct TrialResult {
@@ -77,6 +81,9 @@ struct TrialResult {
   // cut short is not in `episodes`): never saved, run again on resume.
   bool interrupted = false;
   std::vector<EpisodeRecord> episodes;
+  // The explorer's strategies (TX_EXPLORER_EXT_STRATEGIES), whose weights
+  // each episode records; empty for an explorer without them.
+  std::vector<std::string> strategy_names;
 };
 
 // Everything one trial creates, through the real ABI.

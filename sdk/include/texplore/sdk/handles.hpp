@@ -452,6 +452,31 @@ class ExplorerRef {
     const auto* e = static_cast<const tx_explorer_model_view_ext*>(ext(TX_EXPLORER_EXT_MODEL_VIEW));
     return e && TX_VT_HAS(e, tx_explorer_model_view_ext, member) ? e : nullptr;
   }
+  const tx_explorer_strategies_ext* strategies_ext() const {
+    const auto* e = static_cast<const tx_explorer_strategies_ext*>(ext(TX_EXPLORER_EXT_STRATEGIES));
+    return e && TX_VT_HAS(e, tx_explorer_strategies_ext, current) ? e : nullptr;
+  }
+  // The strategies' names (book Alg. 6.3's E); empty without the extension.
+  std::vector<std::string> strategy_names() const {
+    std::vector<std::string> names;
+    if (const auto* e = strategies_ext()) {
+      const uint32_t n = e->num_strategies(self_);
+      for (uint32_t i = 0; i < n; ++i) {
+        const char* name = e->strategy_name(self_, i);
+        names.emplace_back(name ? name : "");
+      }
+    }
+    return names;
+  }
+  // [act] Their weights now; empty without the extension.
+  std::vector<double> strategy_weights() const {
+    std::vector<double> w;
+    if (const auto* e = strategies_ext()) {
+      const uint32_t n = e->num_strategies(self_);
+      for (uint32_t i = 0; i < n; ++i) w.push_back(e->weight(self_, i));
+    }
+    return w;
+  }
 
   // The planning reward of a step (planning_reward_ext must be offered).
   PlanningReward planning_reward(const PlanningStep& step) const {
