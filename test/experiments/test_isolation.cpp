@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <thread>
@@ -391,6 +392,29 @@ TEST_F(SameResults, IsolatedAndInProcessTrialFilesAreIdenticalButForTiming) {
   EXPECT_NE(isolated.find("non-finite observation at episode"), std::string::npos) << isolated;
   EXPECT_EQ(isolated, trial_files_without_timing(dir_ / "no-isolate"));
   EXPECT_NE(isolated.find("== nan/trials/trial-0002.csv"), std::string::npos) << isolated;
+}
+
+// LEO's weights travel in the trial file, so a trial in a process of its own
+// gives the same strategies.csv as one in the runner's.
+TEST_F(SameResults, LearntStrategyWeightsAreTheSameIsolatedOrNot) {
+  std::string csv[2];
+  int i = 0;
+  for (const char* mode : {"isolate", "no-isolate"}) {
+    const fs::path out = dir_ / mode;
+    const std::string f = file(std::string(mode) + ".yaml",
+                               "env: {name: two_rooms, params: {stochastic: false}}\n"
+                               "agent: {model: {name: tabular_model, params: {nbins: [0]}}, planner: {name: "
+                               "uct_planner, params: {max_depth: 10}}, explorer: {name: leo, params: {strategies: "
+                               "[greedy, vanir_unvisited_only], feature_strategies: false}}}\n"
+                               "architecture: {type: sequential, deterministic: true, rollouts_per_step: 20}\n"
+                               "experiment: {trials: 2, episodes: 3, max_steps: 40, output: " + out.string() + "}\n");
+    const CliRun r = cli("run " + f + " --quiet --jobs 2 --" + mode);
+    ASSERT_EQ(r.status, 0) << r.output;
+    csv[i++] = read(out / "strategies.csv");
+  }
+  EXPECT_EQ(std::count(csv[0].begin(), csv[0].end(), '\n'), 1 + 2 * 3 * 2) << csv[0];
+  EXPECT_NE(csv[0].find("\n1,2,vanir_unvisited_only,"), std::string::npos) << csv[0];
+  EXPECT_EQ(csv[0], csv[1]);
 }
 
 // The runner's own checks give the same failed trial in a process of its
