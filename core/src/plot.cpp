@@ -235,13 +235,17 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   };
   std::vector<WeightsPlot> weights_plots;
   for (size_t i = 0; i < runs.size(); ++i) {
+    // The trials averaged: those with the first such trial's strategies.
     std::vector<std::string> names;
+    std::vector<const TrialResult*> with_names;
     size_t episodes = 0;
-    for (const auto& t : runs[i].trials)
-      if (averaged(t) && !t.result.strategy_names.empty()) {
-        if (names.empty()) names = t.result.strategy_names;
-        episodes = std::max(episodes, t.result.episodes.size());
-      }
+    for (const auto& t : runs[i].trials) {
+      if (!averaged(t) || t.result.strategy_names.empty()) continue;
+      if (names.empty()) names = t.result.strategy_names;
+      if (t.result.strategy_names != names) continue;
+      with_names.push_back(&t.result);
+      episodes = std::max(episodes, t.result.episodes.size());
+    }
     if (names.empty()) continue;
     std::ostringstream os;
     os << "# run " << runs[i].name << ": each strategy's weight after the episode, mean over the trials\n# episode";
@@ -252,10 +256,9 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
       os << e + 1;
       for (size_t k = 0; k < names.size(); ++k) {
         std::vector<double> w;
-        for (const auto& t : runs[i].trials)
-          if (averaged(t) && t.result.strategy_names == names && e < t.result.episodes.size() &&
-              k < t.result.episodes[e].strategy_weights.size())
-            w.push_back(t.result.episodes[e].strategy_weights[k]);
+        for (const TrialResult* t : with_names)
+          if (e < t->episodes.size() && k < t->episodes[e].strategy_weights.size())
+            w.push_back(t->episodes[e].strategy_weights[k]);
         std::snprintf(buf, sizeof(buf), " %.10g", w.empty() ? NAN : mean_ci(w).mean);
         os << buf;
       }
@@ -401,8 +404,8 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
          << "set title " << gp_string(runs[wp.run].name + ": strategy weights") << "\nset xlabel 'Episode'\n"
          << "set ylabel 'Weight after the episode (mean over trials)'\nplot ";
       for (size_t k = 0; k < wp.names.size(); ++k)
-        gp << (k ? ", \\\n     " : "") << "'" << wp.data << "' using 1:" << k + 2 << " with lines lw 2 dt " << k / 8 + 1 << " lc rgb '" << kColors[k % 8]
-           << "' title " << gp_string(wp.names[k]);
+        gp << (k ? ", \\\n     " : "") << "'" << wp.data << "' using 1:" << k + 2 << " with lines lw 2 dt "
+           << k / 8 + 1 << " lc rgb '" << kColors[k % 8] << "' title " << gp_string(wp.names[k]);
       gp << "\n";
     }
   }
@@ -427,11 +430,7 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   std::vector<std::string> images = {"learning_curve", "cumulative"};
   if (against_time) images.push_back("reward_vs_time");
   if (!with_accuracy.empty()) images.push_back("model_accuracy");
-  std::vector<std::string> weight_images;
-  for (const auto& wp : weights_plots) {
-    weight_images.push_back(wp.base);
-    images.push_back(wp.base);
-  }
+  for (const auto& wp : weights_plots) images.push_back(wp.base);
   for (const auto& h : heatmaps) images.push_back(h.base);
   for (const auto& b : images)
     for (const auto& t : terms) out.files.push_back(pdir + "/" + b + "." + t.ext);
@@ -505,11 +504,12 @@ PlotOutcome plot_experiment(const std::string& dir_in, const PlotOptions& o) {
   if (!with_accuracy.empty())
     h << "<h2>Model accuracy</h2>\n<div class=\"row\"><div class=\"fig\"><img src=\"plots/model_accuracy." << ext
       << "\" alt=\"model accuracy\"></div></div>\n";
-  if (!weight_images.empty()) {
+  if (!weights_plots.empty()) {
     h << "<h2>Strategy weights</h2>\n<p>The weight each strategy had after each episode (book Eq. 24), mean over "
          "the trials.</p>\n<div class=\"row\">";
-    for (const auto& b : weight_images)
-      h << "<div class=\"fig\"><img src=\"plots/" << b << "." << ext << "\" alt=\"" << html(b) << "\"></div>";
+    for (const auto& wp : weights_plots)
+      h << "<div class=\"fig\"><img src=\"plots/" << wp.base << "." << ext << "\" alt=\"" << html(wp.base)
+        << "\"></div>";
     h << "</div>\n";
   }
   if (!heatmaps.empty()) {
