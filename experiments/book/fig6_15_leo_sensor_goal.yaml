@@ -7,7 +7,9 @@
 # every feature, 2n + 4 in all; beta = 100, eta = 0.1, tau = 0.2: the book gives no beta,
 # eta or tau). LEO plans 2n + 5 value functions per step, so it costs that many times
 # TEXPLORE.
-# Here: 10 trials x 100 episodes (see docs/results.md for the cost).
+# Here: 10 trials x 100 episodes asked; recorded in docs/results.md: 10 trials of
+# 10 episodes (LEO, Greedy, NOVELTY), 5 (UNVISITED, VARIANCE) and 3 (HIGH V-N, LOW V-N),
+# run with --run NAME --episodes K (38 to 80 ms of CPU per step with an intrinsic reward).
 # Run: texplore reproduce 6.15 --jobs 2
 name: fig6_15_leo_sensor_goal
 description: "Fig. 6.15: LEO and its strategies on Sensor Goal"
