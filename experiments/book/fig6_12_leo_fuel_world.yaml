@@ -7,7 +7,8 @@
 # every feature, 2n + 4 in all; beta = 100, eta = 0.1, tau = 0.2: the book gives no beta,
 # eta or tau). LEO plans 2n + 5 value functions per step, so it costs that many times
 # TEXPLORE.
-# Here: 10 trials x 100 episodes (see docs/results.md for the cost).
+# Here: 10 trials x 100 episodes asked; recorded in docs/results.md: 10 trials x 5 episodes
+# (--episodes 5; Greedy also x 30), a first look, with the measured cost of longer runs.
 # Run: texplore reproduce 6.12 --jobs 2
 name: fig6_12_leo_fuel_world
 description: "Fig. 6.12: LEO and its strategies on Fuel World"
