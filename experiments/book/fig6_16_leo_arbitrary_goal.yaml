@@ -7,8 +7,8 @@
 # every feature, 2n + 4 in all; beta = 100, eta = 0.1, tau = 0.2: the book gives no beta,
 # eta or tau). LEO plans 2n + 5 value functions per step, so it costs that many times
 # TEXPLORE.
-# Here: 10 trials x 100 episodes (see docs/results.md for the cost); docs/results.md
-# records 10 trials x 30 episodes (--episodes 30), LEO's weights in strategies.csv.
+# Here: 10 trials x 100 episodes asked; recorded in docs/results.md: 10 trials x 30 episodes
+# (--episodes 30), LEO's weights in strategies.csv.
 # Run: texplore reproduce 6.16 --jobs 2
 name: fig6_16_leo_arbitrary_goal
 description: "Fig. 6.16: LEO and its strategies on Arbitrary Goal"
