@@ -82,7 +82,7 @@ class Leo final : public tx::Explorer {
   static tx::Info info() {
     return {"leo", "1.0.0",
             "TEXPLORE-LEO (book Sec. 6.3, Algs. 6.3-6.4, with Manuel Lopes). Strategies E, each with a "
-            "weight w_e (initially 1.0, Alg. 6.3 line 2). At every episode start P(e) = exp(beta (w_e - "
+            "weight w_e (initially initial_weight, the book's 1.0, Alg. 6.3 line 2). At every episode start P(e) = exp(beta (w_e - "
             "min w)) / sum_j exp(beta (w_j - min w)) (Eq. 23); a strategy b is drawn from P at the "
             "episode's first step and every resample_steps (10) steps after it (Alg. 6.4 lines 6-7). "
             "The explorer has 1 + |E| objectives (org.texplore.explorer.objectives), each planned by a "
@@ -123,6 +123,14 @@ class Leo final : public tx::Explorer {
              tx::param::boolean("feature_strategies", "true",
                                 "Add max:<f> and min:<f> for every state feature f (the book's 2n feature "
                                 "strategies, 2n + 4 in all)."),
+             tx::param::real("initial_weight", "1.0",
+                             "Every strategy's weight before the first episode (Alg. 6.3 line 2; book 1.0, "
+                             "the top of Eq. 26's [0, 1]). Eq. 24 moves a weight towards the normalised "
+                             "returns J-hat of the episodes that resemble its strategy, so from 1.0 a domain "
+                             "whose J-hat stays small lowers the followed strategies first and keeps the "
+                             "untried ones ahead; a start near the J-hat the domain gives removes that "
+                             "optimism [CHOICE: a parameter the book does not have].")
+                 .range(0, 1),
              tx::param::real("beta", "100",
                              "beta of Eq. 23, per unit of normalised return (> 0); larger follows the best "
                              "weight more greedily. Not given by the book.")
@@ -169,7 +177,7 @@ class Leo final : public tx::Explorer {
       for (uint32_t i = 0; i < env_.num_features(); ++i)
         for (double sign : {1.0, -1.0}) add_feature(i, sign);
     if (strategies_.empty()) p.fail("strategies", "no strategies (and feature_strategies is false)");
-    weights_.assign(strategies_.size(), 1.0);
+    weights_.assign(strategies_.size(), p.get_real("initial_weight"));
     reset_episode();
   }
 

@@ -70,8 +70,10 @@ TEST(Leo, ObjectivesAreTheExecutionPolicyAndEachStrategy) {
   EXPECT_DOUBLE_EQ(leo.ref().objective_reward(0, step).of(-1), -1.0 + intrinsic_of_current);
 }
 
-TEST(Leo, WeightsAfterScriptedEpisodesAreEquation24) {
-  Leo leo(kTwo);
+// Two scripted episodes from the start weight w0; after each, the weights
+// equal Eq. 24 worked by hand.
+void expect_weights_follow_equation24(const std::string& yaml, double w0) {
+  Leo leo(yaml);
   const double tau = 1, eta = 0.5, gamma = 0.9, rmin = -1, rmax = 1;
   // Per step: the values of pi_x, pi_greedy and pi_vanir, the action taken, the reward.
   struct Step {
@@ -84,7 +86,9 @@ TEST(Leo, WeightsAfterScriptedEpisodesAreEquation24) {
                                       {{3, 1}, {1.0, 1.0}, {0.0, 4.0}, 1, 1.0}};
   const std::vector<Step> episode2 = {{{0, 0}, {-1.0, 3.0}, {2.0, 2.5}, 0, -0.5},
                                       {{0, 0}, {0.0, 0.0}, {5.0, -5.0}, 0, -1.0}};
-  std::vector<double> w = {1.0, 1.0};  // Alg. 6.3 line 2
+  std::vector<double> w = {w0, w0};  // Alg. 6.3 line 2
+  EXPECT_EQ(leo.weight(0), w0);
+  EXPECT_EQ(leo.weight(1), w0);
   for (const auto* episode : {&episode1, &episode2}) {
     double sim_greedy = 1, sim_vanir = 1, J = 0, discount = 1;
     for (const Step& st : *episode) {
@@ -107,6 +111,22 @@ TEST(Leo, WeightsAfterScriptedEpisodesAreEquation24) {
     EXPECT_NEAR(leo.weight(1), w[1], 1e-12);
   }
   EXPECT_NE(w[0], w[1]) << "the script must separate the weights for the test to mean anything";
+}
+
+TEST(Leo, WeightsAfterScriptedEpisodesAreEquation24) { expect_weights_follow_equation24(kTwo, 1.0); }
+
+// From a start below the episodes' J-hat, Eq. 24 raises the followed
+// strategy's weight instead of lowering it.
+TEST(Leo, InitialWeightIsTheStartOfEquation24) {
+  std::string yaml = kTwo;
+  yaml.insert(yaml.size() - 1, ", initial_weight: 0.2");
+  expect_weights_follow_equation24(yaml, 0.2);
+  Leo from_zero("{strategies: [greedy, boltzmann], feature_strategies: false, eta: 0.5, tau: 1, gamma: 0.9, "
+                "initial_weight: 0}");
+  from_zero.step({0, 0, 5, -5, 0, 0}, 0, 1.0);  // greedy's policy is the action taken
+  from_zero.ref().episode_end(1.0);
+  EXPECT_GT(from_zero.weight(0), from_zero.weight(1));
+  EXPECT_GT(from_zero.weight(1), 0.0);
 }
 
 // Eq. 23 from the learnt weights, one draw every resample_steps steps.
@@ -186,6 +206,7 @@ TEST(Leo, BadStrategiesRefusedNamingTheListItem) {
   expect_refused("{strategies: [{name: texplore_ee, params: {v_min: 0}}]}", {"strategies[0]", "texplore_ee"});
   expect_refused("{strategies: [], feature_strategies: false}", {"strategies", "no strategies"});
   expect_refused("{gamma: 1}", {"gamma", "gamma < 1"});
+  expect_refused("{initial_weight: 1.5}", {"initial_weight"});
 }
 
 }  // namespace
