@@ -5,8 +5,9 @@
 # early, and Eq. 24 moved no weight of fig6_12's LEO more than 0.014 from its
 # start at 1.0 in 30 episodes. At beta = 100, Eq. 23 then draws the
 # strategies almost uniformly: max:/min: of ROW, COL and FUEL about half the
-# time at the 30th episode (docs/results.md, Fig. 6.12). 'task-and-vanir' keeps only the task,
-# VARIANCE, NOVELTY and UNVISITED strategies (feature_strategies: false).
+# time at the 30th episode (docs/results.md, Fig. 6.12). 'task-and-vanir'
+# keeps only the task, VARIANCE, NOVELTY and UNVISITED strategies
+# (feature_strategies: false).
 # 'book' is fig6_12's LEO run, the same seed.
 # 10 trials x 30 episodes (fig6_12's runs were recorded at 10 x 30).
 # Run: texplore run experiments/texplore/leo_strategies_fuel_world.yaml --jobs 2

@@ -82,8 +82,9 @@ class Leo final : public tx::Explorer {
   static tx::Info info() {
     return {"leo", "1.0.0",
             "TEXPLORE-LEO (book Sec. 6.3, Algs. 6.3-6.4, with Manuel Lopes). Strategies E, each with a "
-            "weight w_e (initially initial_weight, the book's 1.0, Alg. 6.3 line 2). At every episode start P(e) = exp(beta (w_e - "
-            "min w)) / sum_j exp(beta (w_j - min w)) (Eq. 23); a strategy b is drawn from P at the "
+            "weight w_e (initially initial_weight, the book's 1.0, Alg. 6.3 line 2). At every episode "
+            "start P(e) = exp(beta (w_e - min w)) / sum_j exp(beta (w_j - min w)) (Eq. 23); a strategy b "
+            "is drawn from P at the "
             "episode's first step and every resample_steps (10) steps after it (Alg. 6.4 lines 6-7). "
             "The explorer has 1 + |E| objectives (org.texplore.explorer.objectives), each planned by a "
             "planner of its own: objective 0 is the execution policy pi_x, planned on the task reward "
@@ -126,10 +127,10 @@ class Leo final : public tx::Explorer {
              tx::param::real("initial_weight", "1.0",
                              "Every strategy's weight before the first episode (Alg. 6.3 line 2; book 1.0, "
                              "the top of Eq. 26's [0, 1]). Eq. 24 moves a weight towards the normalised "
-                             "returns J-hat of the episodes that resemble its strategy, so from 1.0 a domain "
-                             "whose J-hat stays small lowers the followed strategies first and keeps the "
-                             "untried ones ahead; a start near the J-hat the domain gives removes that "
-                             "optimism [CHOICE: a parameter the book does not have].")
+                             "returns J-hat of the episodes that resemble its strategy, so a start above the "
+                             "J-hat of most episodes lowers the followed strategies and keeps the untried "
+                             "ones ahead, and a start below it raises the followed ones [CHOICE: a "
+                             "parameter the book does not have].")
                  .range(0, 1),
              tx::param::real("beta", "100",
                              "beta of Eq. 23, per unit of normalised return (> 0); larger follows the best "
