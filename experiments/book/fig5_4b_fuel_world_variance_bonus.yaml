@@ -4,6 +4,10 @@
 # per step (D(s, a) is a KL divergence between every pair of trees for each feature,
 # at every simulated step). Same env, agent, seed and counts as fig5_4_fuel_world.yaml,
 # so its trials pair with that file's.
+# Cost: from its sixth episode on, each episode runs to the 1000-step cap at 22-39 s of
+# CPU (1 trial x 10 episodes measured, docs/results.md), so 10 x 300 is about a day of
+# CPU, half a day on 2 cores: 10 trials (the floor when the book's 50 do not fit an
+# hour) are asked, and not run in full here.
 # The book: 50 trials, 300 episodes; TEXPLORE is significantly better than every other
 # method on episodes 20-32, 36-45, 68-91 and 96-110 (p < 0.05).
 # Run: texplore reproduce 5.4b --jobs 2

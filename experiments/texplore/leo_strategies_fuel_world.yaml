@@ -8,10 +8,13 @@
 # time at the 30th episode (docs/results.md, Fig. 6.12). 'task-and-vanir'
 # keeps only the task, VARIANCE, NOVELTY and UNVISITED strategies
 # (feature_strategies: false).
-# 'book' is fig6_12's LEO run, the same seed.
+# 'book' is fig6_12's LEO run, the same seed; 'greedy' is fig6_12's Greedy
+# run, for reference. Visits are recorded (they change no decision), so
+# texplore plot draws where each run's episodes go.
 # 10 trials x 30 episodes (fig6_12's runs were recorded at 10 x 30).
 # Run: texplore run experiments/texplore/leo_strategies_fuel_world.yaml --jobs 2
 #      texplore summarize results/leo_strategies_fuel_world --episodes 1-30 --against results/leo_strategies_fuel_world/book
+#      texplore plot results/leo_strategies_fuel_world
 name: leo_strategies_fuel_world
 description: "LEO with and without the feature strategies, Fuel World"
 env: {name: fuel_world, params: {variation: low, stochastic: true, seeds: book}}
@@ -23,12 +26,15 @@ agent:
   planner: {name: uct_planner, params: {lambda: 0.05}}
   explorer: leo
 architecture: {type: sequential, deterministic: true, rollouts_per_step: 100, objective_rollouts: shared}
-experiment: {trials: 10, episodes: 30, seed: 612, output: results/leo_strategies_fuel_world}
+experiment: {trials: 10, episodes: 30, seed: 612, output: results/leo_strategies_fuel_world, record_visits: true}
 plot:
   window: 5
   title: "Fuel World: LEO with and without the feature strategies"
+  heatmap: {x: COL, y: ROW, episodes: 10}
 sweep:
   variants:
     - name: book
+    - name: greedy
+      set: {agent.explorer: greedy}
     - name: task-and-vanir
       set: {agent.explorer: {name: leo, params: {feature_strategies: false}}}
