@@ -159,6 +159,8 @@ const char* kPlotHelp =
 
 const char* kSummarizeHelp =
     "usage: texplore summarize DIR... [--episodes RANGE] [--against RUN]\n"
+    "       texplore summarize DIR... --strategies [--episodes RANGE] [--beta B]\n"
+    "                          [--group PREFIX,...]\n"
     "\n"
     "Prints a Markdown table with one row per run of the experiment folders (of\n"
     "several folders, each run named FOLDER/RUN unless the folder is one run): each\n"
@@ -172,7 +174,18 @@ const char* kSummarizeHelp =
     "  --against RUN      add each run's difference in mean return to the run RUN\n"
     "                     (a name of the table) and the two-sided p of Welch's t-test over\n"
     "                     the trials' mean returns (n/a when undefined: fewer than\n"
-    "                     two trials, or no variance in either run)\n";
+    "                     two trials, or no variance in either run)\n"
+    "  --strategies       instead, the strategy weights an explorer such as leo learnt\n"
+    "                     (strategies.csv), after the last episode of RANGE: per run\n"
+    "                     and strategy the mean weight over the trials with its 95%\n"
+    "                     CI, and Eq. 23's chance of drawing it (mean, and its range\n"
+    "                     over the trials); a last row sums the max:/min: feature\n"
+    "                     strategies' chances\n"
+    "  --beta B           Eq. 23's beta for that chance (default: the run's\n"
+    "                     agent.explorer.params.beta when its explorer is leo; other\n"
+    "                     explorers get no chance without --beta)\n"
+    "  --group PREFIX,... one more row per run: the chance of a strategy whose name\n"
+    "                     starts with one of the prefixes (e.g. vanir_)\n";
 
 const char* kModelStudyHelp =
     "usage: texplore model-study FILE.yaml [--output DIR] [--jobs N] [--plugin-path DIR]\n"
@@ -305,6 +318,7 @@ struct Args {
   std::vector<std::string> run_names;  // --run NAME (repeatable): some runs of a sweep
   bool quiet = false, problems = false, list = false, verbose = false;
   bool isolate = false, no_isolate = false;
+  bool strategies = false;
 };
 
 struct UsageError : std::runtime_error {
@@ -351,6 +365,9 @@ class CommandLine {
     CLI::App* summarize = command("summarize", kSummarizeHelp);
     valued(summarize, "--episodes", "RANGE");
     valued(summarize, "--against", "RUN");
+    valued(summarize, "--beta", "B");
+    valued(summarize, "--group", "PREFIX,...");
+    summarize->add_flag("--strategies", args_.strategies);
     CLI::App* study = command("model-study", kModelStudyHelp);
     valued(study, "--output", "DIR");
     valued(study, "--jobs", "N");
@@ -758,6 +775,28 @@ int cmd_summarize(const Args& a) {
   } catch (const tx::Error& e) {
     throw UsageError(e.what());
   }
+  if (a.strategies) {
+    if (a.options.count("--against")) throw UsageError("--against compares returns; it does not go with --strategies");
+    double beta = std::nan("");
+    if (a.options.count("--beta")) {
+      const std::string& text = a.options.at("--beta");
+      if (!tx::parse::real(text, beta) || !(beta > 0) || !std::isfinite(beta))
+        throw UsageError("--beta '" + text + "': expected a number > 0");
+    }
+    std::vector<std::string> prefixes;
+    if (a.options.count("--group")) {
+      std::stringstream list(a.options.at("--group"));
+      for (std::string p; std::getline(list, p, ',');) {
+        if (p.empty()) throw UsageError("--group '" + a.options.at("--group") + "': an empty prefix");
+        prefixes.push_back(p);
+      }
+      if (prefixes.empty()) throw UsageError("--group: expected one or more prefixes, separated by commas");
+    }
+    std::cout << strategies_table(summarize_strategies(a.positional, range, beta, prefixes));
+    return 0;
+  }
+  for (const char* only : {"--beta", "--group"})
+    if (a.options.count(only)) throw UsageError(std::string(only) + " goes with --strategies");
   std::vector<RunSummary> runs = summarize_experiments(a.positional, range);
   std::string folders;
   for (const std::string& dir : a.positional) folders += (folders.empty() ? "" : ", ") + dir;

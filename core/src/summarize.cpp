@@ -1,5 +1,6 @@
 #include "texplore/core/summarize.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -8,7 +9,9 @@
 #include <sstream>
 
 #include "result_folder.hpp"
+#include "texplore/core/param_tree.hpp"
 #include "texplore/core/welch_test.hpp"
+#include "texplore/sdk/params.hpp"
 #include "texplore/sdk/error.hpp"
 
 namespace fs = std::filesystem;
@@ -182,6 +185,163 @@ std::string summary_table(const std::vector<RunSummary>& runs) {
     }
     os << "\n";
   }
+  return os.str();
+}
+
+namespace {
+
+// The episode a range ends at for a run of `episodes` episodes (0: none).
+uint32_t last_episode_of(const EpisodeRange& range, size_t episodes) {
+  if (range.first == 0 || range.last == 0) return static_cast<uint32_t>(episodes);  // last:N, A-
+  return range.first > episodes ? 0 : range.last;
+}
+
+// Eq. 23's beta for a run: LEO's own parameter from its resolved config.
+double leo_beta(const ResultRun& run) {
+  if (!run.have_config || run.config.explorer.name != "leo" || !run.config.explorer.params) return std::nan("");
+  const ParamNode* b = run.config.explorer.params->get("beta");
+  double beta = 0;
+  if (!b || b->type != TX_NODE_SCALAR || !tx::parse::real(b->scalar, beta) || !(beta > 0)) return std::nan("");
+  return beta;
+}
+
+// Eq. 23: P(e) = exp(beta (w_e - min w)) / sum_j exp(beta (w_j - min w)). The
+// shift by max w instead gives the same P and cannot overflow.
+std::vector<double> eq23_chances(const std::vector<double>& w, double beta) {
+  const double top = *std::max_element(w.begin(), w.end());
+  std::vector<double> p(w.size());
+  double total = 0;
+  for (size_t e = 0; e < w.size(); ++e) total += p[e] = std::exp(beta * (w[e] - top));
+  for (double& x : p) x /= total;
+  return p;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+bool is_feature_strategy(const std::string& name) { return name.rfind("max:", 0) == 0 || name.rfind("min:", 0) == 0; }
+
+}  // namespace
+
+std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>& dirs, const std::string& range_text,
+                                                  double beta_given, const std::vector<std::string>& group_prefixes) {
+  auto in_group = [&](const std::string& name) {
+    return std::any_of(group_prefixes.begin(), group_prefixes.end(),
+                       [&](const std::string& p) { return name.rfind(p, 0) == 0; });
+  };
+  std::string group_name = "strategies named ";
+  for (size_t i = 0; i < group_prefixes.size(); ++i) group_name += (i ? " or " : "") + group_prefixes[i] + "*";
+  const EpisodeRange range = parse_episode_range(range_text);
+  std::vector<StrategySummary> out;
+  std::string folders;
+  for (const std::string& dir_in : dirs) {
+    const std::string dir = without_trailing_slashes(dir_in);
+    folders += (folders.empty() ? "" : ", ") + dir;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no such folder");
+    const std::string folder = fs::path(dir).filename().string();
+    for (const ResultRun& run : load_result_runs(dir)) {
+      const std::vector<std::string>* names = nullptr;
+      size_t episodes = 0;
+      for (const auto& t : run.trials) {
+        episodes = std::max(episodes, t.result.episodes.size());
+        if (t.result.strategy_names.empty()) continue;
+        if (names && *names != t.result.strategy_names)
+          throw tx::Error(TX_ERR_INVALID_ARGUMENT, dir + ": run '" + run.name + "': trial " +
+                                                       std::to_string(t.result.trial) +
+                                                       " names other strategies than the run's other trials");
+        names = &t.result.strategy_names;
+      }
+      if (!names) continue;
+      StrategySummary s;
+      s.name = dirs.size() > 1 && run.name != folder ? folder + "/" + run.name : run.name;
+      s.episode = last_episode_of(range, episodes);
+      s.beta = std::isnan(beta_given) ? leo_beta(run) : beta_given;
+      if (s.episode == 0) continue;
+      const size_t n = names->size();
+      std::vector<std::vector<double>> weights(n), chances(n + 2);  // + features, + group
+      for (const auto& t : run.trials) {
+        const auto& e = t.result.episodes;
+        if (e.size() < s.episode || e[s.episode - 1].strategy_weights.size() != n) {
+          ++s.skipped;
+          continue;
+        }
+        const std::vector<double>& w = e[s.episode - 1].strategy_weights;
+        const std::vector<double> p = std::isnan(s.beta) ? std::vector<double>(n, 0) : eq23_chances(w, s.beta);
+        double features = 0, group = 0;
+        for (size_t i = 0; i < n; ++i) {
+          weights[i].push_back(w[i]);
+          chances[i].push_back(p[i]);
+          if (is_feature_strategy((*names)[i])) features += p[i];
+          if (in_group((*names)[i])) group += p[i];
+        }
+        chances[n].push_back(features);
+        chances[n + 1].push_back(group);
+      }
+      s.trials = chances[n].size();
+      if (s.trials == 0) continue;
+      auto row = [&](const std::string& name, const std::vector<double>& w, const std::vector<double>& p) {
+        StrategyRow r;
+        r.strategy = name;
+        if (!w.empty()) r.weight = mean_ci(w);
+        r.chance = mean_ci(p).mean;
+        r.chance_min = *std::min_element(p.begin(), p.end());
+        r.chance_max = *std::max_element(p.begin(), p.end());
+        return r;
+      };
+      for (size_t i = 0; i < n; ++i) s.rows.push_back(row((*names)[i], weights[i], chances[i]));
+      if (std::any_of(names->begin(), names->end(), is_feature_strategy)) {
+        s.rows.push_back(row("all max:/min: feature strategies", {}, chances[n]));
+        s.rows.back().group = true;
+      }
+      if (!group_prefixes.empty()) {
+        if (!std::any_of(names->begin(), names->end(), in_group))
+          throw tx::Error(TX_ERR_NOT_FOUND, dir + ": run '" + run.name + "': --group: no strategy is " +
+                                                group_name.substr(11) + " (it has " + join(*names) + ")");
+        s.rows.push_back(row(group_name, {}, chances[n + 1]));
+        s.rows.back().group = true;
+      }
+      out.push_back(std::move(s));
+    }
+  }
+  if (out.empty())
+    throw tx::Error(TX_ERR_NOT_FOUND, folders + ": --strategies: no run has strategy weights" +
+                                          (range.first == 0 || range.last == 0
+                                               ? std::string()
+                                               : " after episode " + std::to_string(range.last)) +
+                                          " (they come from an explorer with the strategies extension, such as "
+                                          "leo)");
+  return out;
+}
+
+std::string strategies_table(const std::vector<StrategySummary>& runs) {
+  // Chances below 0.001 keep their order of magnitude: "1.2e-27", not "0.000".
+  auto chance = [](double p) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, p != 0 && p < 0.001 ? "%.2g" : "%.3f", p);
+    return std::string(buf);
+  };
+  std::ostringstream os;
+  os << "| run | after episode | trials | strategy | mean weight | 95% CI | Eq. 23 chance (beta) | by trial |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const StrategySummary& s : runs)
+    for (const StrategyRow& r : s.rows) {
+      os << "| " << s.name << " | " << s.episode << " | " << s.trials;
+      if (s.skipped) os << " (" << s.skipped << " without weights left out)";
+      os << " | " << r.strategy << " | ";
+      if (r.group)
+        os << " | ";
+      else
+        os << fixed(r.weight.mean, 3) << " | ± " << fixed(r.weight.half_width, 3);
+      if (std::isnan(s.beta))
+        os << " | n/a (give --beta) | |\n";
+      else
+        os << " | " << chance(r.chance) << " (" << s.beta << ") | " << chance(r.chance_min) << "–"
+           << chance(r.chance_max) << " |\n";
+    }
   return os.str();
 }
 

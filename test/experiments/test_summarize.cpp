@@ -178,4 +178,123 @@ TEST_F(Summarize, AgainstAReferenceRunAddsTheDifferenceAndWelchsP) {
   EXPECT_NE(r.output.find("(runs: a, b)"), std::string::npos) << r.output;
 }
 
+// ---- --strategies -----------------------------------------------------------------
+
+// A run of trial files with the given weights per trial (one list per
+// episode), named like LEO's strategies.
+void write_strategy_trials(const fs::path& run, const std::vector<std::vector<std::vector<double>>>& weights) {
+  for (uint32_t t = 0; t < weights.size(); ++t) {
+    texplore::TrialRecord rec;
+    rec.result.trial = t;
+    rec.result.strategy_names = {"greedy", "vanir_novelty_only", "max:X", "min:X"};
+    for (uint32_t e = 0; e < weights[t].size(); ++e) {
+      texplore::EpisodeRecord ep;
+      ep.trial = t;
+      ep.episode = e;
+      ep.episode_return = -5;
+      ep.steps = 5;
+      ep.strategy_weights = weights[t][e];
+      rec.result.episodes.push_back(ep);
+    }
+    write(run / "trials" / texplore::trial_file_name(t), texplore::trial_file_text(rec));
+  }
+}
+
+// The weights after the range's last episode and Eq. 23's chances, from
+// hand-written trials whose numbers are worked out by hand: after episode 2,
+// trial 0 has w = (1, 0.99, 1, 0.98) and trial 1 (0.9, 1, 1, 0.95); at
+// beta = 100 Eq. 23 gives trial 0 P = (0.3995, 0.1470, 0.3995, 0.0541) and
+// trial 1 P = (2.26e-5, 0.4983, 0.4983, 0.0034). Trial 2 stops after one
+// episode and is left out.
+TEST_F(Summarize, StrategiesGivesTheWeightsAfterAnEpisodeAndEq23sChances) {
+  write_strategy_trials(dir_ / "s", {{{1, 1, 1, 1}, {1.0, 0.99, 1.0, 0.98}},
+                                     {{1, 1, 1, 1}, {0.9, 1.0, 1.0, 0.95}},
+                                     {{0.5, 0.5, 0.5, 0.5}}});
+  CliRun r = cli("summarize " + (dir_ / "s").string() + " --strategies --episodes 2 --beta 100 --group greedy,vanir_");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| run | after episode | trials | strategy | mean weight | 95% CI | Eq. 23 chance (beta) | "
+                          "by trial |"),
+            std::string::npos)
+      << r.output;
+  // Means over 2 trials; half-widths t(0.975, 1) = 12.706 times sd / sqrt(2).
+  for (const char* row : {"| s | 2 | 2 (1 without weights left out) | greedy | 0.950 | ± 0.635 | 0.200 (100) | 2.3e-05–0.399 |",
+                          "| s | 2 | 2 (1 without weights left out) | vanir_novelty_only | 0.995 | ± 0.064 | 0.323 (100) | 0.147–0.498 |",
+                          "| s | 2 | 2 (1 without weights left out) | max:X | 1.000 | ± 0.000 | 0.449 (100) | 0.399–0.498 |",
+                          "| s | 2 | 2 (1 without weights left out) | min:X | 0.965 | ± 0.191 | 0.029 (100) | 0.003–0.054 |",
+                          "| s | 2 | 2 (1 without weights left out) | all max:/min: feature strategies |  |  | 0.478 (100) | 0.454–0.502 |",
+                          "| s | 2 | 2 (1 without weights left out) | strategies named greedy* or vanir_* |  |  | 0.522 (100) | 0.498–0.546 |"})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << "\n" << r.output;
+    // After episode 1 every trial has weights; all are equal, so Eq. 23 is uniform.
+  r = cli("summarize " + (dir_ / "s").string() + " --strategies --episodes 1 --beta 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| s | 1 | 3 | greedy | 0.833 | "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| s | 1 | 3 | greedy | 0.833 | ± 0.717 | 0.250 (100) | 0.250–0.250 |"), std::string::npos)
+      << r.output;
+  // No config says which explorer learnt the weights: no beta, no chance.
+  r = cli("summarize " + (dir_ / "s").string() + " --strategies");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| s | 2 | 2 (1 without weights left out) | greedy | 0.950 | ± 0.635 | n/a (give --beta) | |"),
+            std::string::npos)
+      << r.output;
+}
+
+// A real LEO run: every strategy gets a row, beta comes from the run's
+// resolved config (the plugin's default, or the file's), and the weights are
+// those of the trial files.
+TEST_F(Summarize, StrategiesOfARealLeoRunTakeBetaFromItsConfig) {
+  auto yaml = [&](const std::string& params, const std::string& out) {
+    return "name: leo\nenv: {name: two_rooms, params: {stochastic: false}}\n"
+           "agent: {model: {name: tabular_model, params: {nbins: [0]}}, planner: {name: uct_planner, params: "
+           "{max_depth: 10}}, explorer: {name: leo, params: {strategies: [greedy, vanir_unvisited_only]" + params +
+           "}}}\n"
+           "architecture: {type: sequential, deterministic: true, rollouts_per_step: 20}\n"
+           "experiment: {trials: 2, episodes: 3, max_steps: 30, output: " + (dir_ / out).string() + "}\n";
+  };
+  ASSERT_EQ(cli("run --quiet " + file("a.yaml", yaml("", "a"))).status, 0);
+  ASSERT_EQ(cli("run --quiet " + file("b.yaml", yaml(", beta: 5", "b"))).status, 0);
+  const CliRun r = cli("summarize " + (dir_ / "a").string() + " " + (dir_ / "b").string() + " --strategies");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const texplore::TrialResult t0 =
+      texplore::parse_trial_file(read(dir_ / "a" / "trials" / texplore::trial_file_name(0)), "t0").result;
+  const texplore::TrialResult t1 =
+      texplore::parse_trial_file(read(dir_ / "a" / "trials" / texplore::trial_file_name(1)), "t1").result;
+  ASSERT_FALSE(t0.strategy_names.empty());
+  ASSERT_EQ(t0.episodes.size(), 3u);
+  for (size_t i = 0; i < t0.strategy_names.size(); ++i) {
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%.3f",
+                  (t0.episodes[2].strategy_weights[i] + t1.episodes[2].strategy_weights[i]) / 2);
+    const std::string row = "| a/leo | 3 | 2 | " + t0.strategy_names[i] + " | " + mean + " | ";
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << "\n" << r.output;
+  }
+  EXPECT_NE(r.output.find("| a/leo | 3 | 2 | all max:/min: feature strategies |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" (100) | "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| b/leo | 3 | 2 | greedy | "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" (5) | "), std::string::npos) << r.output;
+}
+
+TEST_F(Summarize, StrategiesErrorsAreOneLine) {
+  write(dir_ / "r" / "episodes.csv", three_trials());
+  CliRun r = cli("summarize " + (dir_ / "r").string() + " --strategies");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(one_line(r.output)) << r.output;
+  EXPECT_NE(r.output.find("--strategies: no run has strategy weights"), std::string::npos) << r.output;
+  write_strategy_trials(dir_ / "s", {{{1, 1, 1, 1}}});
+  r = cli("summarize " + (dir_ / "s").string() + " --strategies --group task,foo");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(one_line(r.output)) << r.output;
+  EXPECT_NE(r.output.find("--group: no strategy is named task* or foo* (it has greedy, vanir_novelty_only"),
+            std::string::npos)
+      << r.output;
+  r = cli("summarize " + (dir_ / "s").string() + " --strategies --episodes 4");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no run has strategy weights after episode 4"), std::string::npos) << r.output;
+  for (const char* bad : {"--strategies --beta 0", "--strategies --beta x", "--strategies --beta inf",
+                          "--strategies --group ,", "--strategies --against s", "--beta 5", "--group vanir_"}) {
+    r = cli("summarize " + (dir_ / "s").string() + " " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_TRUE(one_line(r.output)) << r.output;
+  }
+}
+
 }  // namespace

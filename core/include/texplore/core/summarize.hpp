@@ -52,6 +52,43 @@ void compare_against(std::vector<RunSummary>& runs, const std::string& reference
 // to the reference and its p, after compare_against.
 std::string summary_table(const std::vector<RunSummary>& runs);
 
+// The strategy weights an explorer with the strategies extension (LEO,
+// Sec. 6.3) learnt, after one episode, with Eq. 23's chance of each strategy
+// being drawn: the numbers a sentence such as "the task strategy falls to
+// 0.38, so Eq. 23 draws it with a chance of 1e-27" needs, in one command.
+struct StrategyRow {
+  std::string strategy;
+  MeanCI weight;  // across trials
+  // Eq. 23's P(e) per trial: the mean and the range across trials; NaN when
+  // beta is unknown.
+  double chance = 0, chance_min = 0, chance_max = 0;
+  bool group = false;  // a sum over several strategies (no weight)
+};
+struct StrategySummary {
+  std::string name;     // the run
+  uint32_t episode = 0;  // the weights after this episode, from 1
+  size_t trials = 0;     // trials with weights after that episode
+  size_t skipped = 0;    // trials without (shorter, or failed before it)
+  double beta = 0;       // Eq. 23's beta; NaN: unknown (no chance column)
+  std::vector<StrategyRow> rows;
+};
+
+// The runs of `dirs` whose trials recorded strategy weights; the episode is
+// the last of `range_text` (as summarize_experiment resolves it per run).
+// beta: Eq. 23's beta for every run; NaN takes it from each run's resolved
+// config when its explorer is `leo` (agent.explorer.params.beta), else
+// leaves the chance out. group_prefixes (may be empty): one more row per run,
+// the chance of a strategy whose name starts with one of them. Throws tx::Error naming the folders when no run
+// has strategy weights, or a run's trials name different strategies.
+std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>& dirs,
+                                                  const std::string& range_text, double beta,
+                                                  const std::vector<std::string>& group_prefixes = {});
+
+// A Markdown table, one row per run and strategy, then a row for all the
+// max:/min: feature strategies together (when a run has them) and one for
+// the group.
+std::string strategies_table(const std::vector<StrategySummary>& runs);
+
 // experiment.model_accuracy's measurements of every run of the folder: one
 // row per run and step, the mean over trials with its 95% CI; "" when no run
 // has any.
