@@ -9,7 +9,7 @@
 # in deterministic mode (a fixed budget of 100 UCT rollouts per step instead of
 # 10 Hz real time), 10 trials x the book's 300 episodes: 31 minutes with --jobs 2
 # (about 19 trials would fit in an hour; the book's 50 would take 2.5 hours).
-# VARIANCE-BONUS (v = 10) costs about ten times as much per step and has a file
+# VARIANCE-BONUS (v = 10) costs three to six times as much per step and has a file
 # of its own, fig5_4b_fuel_world_variance_bonus.yaml, with the same seeds.
 # Full BOSS and Bayesian DP join with the baselines.
 name: fig5_4_fuel_world

@@ -1,8 +1,8 @@
 # Book Fig. 5.4 (Section 5.1.2), the VARIANCE-BONUS curve (Eq. 17, v = 10 times the
 # forest's disagreement D(s, a), planned into every simulated step) on Low Variation
-# Fuel World, in a file of its own because it costs about ten times the other methods
-# per step (D(s, a) is a KL divergence between every pair of trees for each feature,
-# at every simulated step). Same env, agent, seed and counts as fig5_4_fuel_world.yaml,
+# Fuel World, in a file of its own because it costs three to six times the other
+# methods per step (0.022-0.039 s against their 0.007 s, docs/results.md; D(s, a) is a
+# KL divergence between every pair of trees for each feature, at every simulated step). Same env, agent, seed and counts as fig5_4_fuel_world.yaml,
 # so its trials pair with that file's.
 # Cost: from its sixth episode on, each episode runs to the 1000-step cap at 22-39 s of
 # CPU (1 trial x 10 episodes measured, docs/results.md), so 10 x 300 is about a day of
