@@ -10,7 +10,7 @@
 # are what holds LEO back. 'book' is fig6_15's LEO run, the same seed.
 # 10 trials x 10 episodes (fig6_15's LEO was recorded at 10 x 10).
 # Run: texplore run experiments/texplore/leo_start_weight_sensor_goal.yaml --jobs 2
-#      texplore summarize results/leo_start_weight_sensor_goal --episodes 1-10 --against results/leo_start_weight_sensor_goal/book
+#      texplore summarize results/leo_start_weight_sensor_goal --episodes 1-10 --against book
 name: leo_start_weight_sensor_goal
 description: "LEO's start weight and feature strategies, Sensor Goal"
 env: sensor_goal

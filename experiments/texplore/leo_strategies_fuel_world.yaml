@@ -7,13 +7,16 @@
 # strategies almost uniformly: max:/min: of ROW, COL and FUEL about half the
 # time at the 30th episode (docs/results.md, Fig. 6.12). 'task-and-vanir'
 # keeps only the task, VARIANCE, NOVELTY and UNVISITED strategies
-# (feature_strategies: false).
+# (feature_strategies: false). Measured at 10 x 30 (docs/results.md): it does
+# no better (-2733.3 +- 874.3 over episodes 1-30 against -3048.1 +- 887.7,
+# p = 0.58) and its visits lie by the fuel stations as much (24% of them in a
+# station row, LEO 26%): the feature strategies are not the cause.
 # 'book' is fig6_12's LEO run, the same seed; 'greedy' is fig6_12's Greedy
 # run, for reference. Visits are recorded (they change no decision), so
 # texplore plot draws where each run's episodes go.
 # 10 trials x 30 episodes (fig6_12's runs were recorded at 10 x 30).
 # Run: texplore run experiments/texplore/leo_strategies_fuel_world.yaml --jobs 2
-#      texplore summarize results/leo_strategies_fuel_world --episodes 1-30 --against results/leo_strategies_fuel_world/book
+#      texplore summarize results/leo_strategies_fuel_world --episodes 1-30 --against book
 #      texplore plot results/leo_strategies_fuel_world
 name: leo_strategies_fuel_world
 description: "LEO with and without the feature strategies, Fuel World"
