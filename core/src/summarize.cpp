@@ -232,8 +232,8 @@ std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>
     return std::any_of(group_prefixes.begin(), group_prefixes.end(),
                        [&](const std::string& p) { return name.rfind(p, 0) == 0; });
   };
-  std::string group_name = "strategies named ";
-  for (size_t i = 0; i < group_prefixes.size(); ++i) group_name += (i ? " or " : "") + group_prefixes[i] + "*";
+  std::string patterns;  // "vanir_* or max:*"
+  for (size_t i = 0; i < group_prefixes.size(); ++i) patterns += (i ? " or " : "") + group_prefixes[i] + "*";
   const EpisodeRange range = parse_episode_range(range_text);
   std::vector<StrategySummary> out;
   std::string folders;
@@ -299,9 +299,9 @@ std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>
       }
       if (!group_prefixes.empty()) {
         if (!std::any_of(names->begin(), names->end(), in_group))
-          throw tx::Error(TX_ERR_NOT_FOUND, dir + ": run '" + run.name + "': --group: no strategy is " +
-                                                group_name.substr(11) + " (it has " + join(*names) + ")");
-        s.rows.push_back(row(group_name, {}, chances[n + 1]));
+          throw tx::Error(TX_ERR_NOT_FOUND, dir + ": run '" + run.name + "': --group: no strategy is named " +
+                                                patterns + " (it has " + join(*names) + ")");
+        s.rows.push_back(row("strategies named " + patterns, {}, chances[n + 1]));
         s.rows.back().group = true;
       }
       out.push_back(std::move(s));
