@@ -8,8 +8,8 @@
 # eta or tau). LEO plans 2n + 5 value functions per step, so it costs that many times
 # TEXPLORE.
 # Here: 10 trials x 100 episodes asked; recorded in docs/results.md: 10 trials x 5 episodes
-# for all seven, and x 30 (--run NAME --episodes 30) for Greedy, NOVELTY, UNVISITED, LEO
-# and VARIANCE; 28 ms of CPU per step for LEO, 52 for VARIANCE.
+# for all seven, and x 30 (--run NAME --episodes 30) for Greedy, NOVELTY, UNVISITED, LEO,
+# VARIANCE and LOW V-N; 28 ms of CPU per step for LEO, 43 for LOW V-N, 52 for VARIANCE.
 # Run: texplore reproduce 6.12 --jobs 2
 name: fig6_12_leo_fuel_world
 description: "Fig. 6.12: LEO and its strategies on Fuel World"
