@@ -34,6 +34,26 @@ std::string without_trailing_slashes(std::string dir) {
   return dir;
 }
 
+// A run's name in a table of several folders: FOLDER/RUN, unless the
+// folder is that one run.
+std::string run_label(const std::string& dir, const std::string& run, size_t folders) {
+  const std::string folder = fs::path(without_trailing_slashes(dir)).filename().string();
+  return folders > 1 && run != folder ? folder + "/" + run : run;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// The episode a range ends at for a run of `episodes` episodes (0: the range
+// starts after the run's end).
+uint32_t last_episode_of(const EpisodeRange& range, size_t episodes) {
+  if (range.first == 0 || range.last == 0) return static_cast<uint32_t>(episodes);  // last:N, A-
+  return range.first > episodes ? 0 : range.last;
+}
+
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -84,14 +104,12 @@ std::vector<RunSummary> summarize_experiment(const std::string& dir_in, const st
     longest = std::max(longest, episodes);
     RunSummary s;
     s.name = run.name;
-    if (range.first == 0) {  // last:N
-      s.last = static_cast<uint32_t>(episodes);
+    s.last = last_episode_of(range, episodes);
+    if (range.first == 0)  // last:N
       s.first = range.last >= episodes ? 1 : static_cast<uint32_t>(episodes - range.last + 1);
-    } else {
+    else
       s.first = range.first;
-      s.last = range.last == 0 ? static_cast<uint32_t>(episodes) : range.last;
-    }
-    if (s.first > episodes || s.first > s.last) continue;
+    if (s.last == 0 || s.first > s.last) continue;
     std::vector<double> ret, steps;
     for (const auto& t : run.trials) {
       const auto& e = t.result.episodes;
@@ -124,10 +142,7 @@ std::vector<RunSummary> summarize_experiments(const std::vector<std::string>& di
   std::vector<RunSummary> runs;
   for (const std::string& dir : dirs) {
     std::vector<RunSummary> of_folder = summarize_experiment(dir, range_text);
-    const std::string folder = fs::path(without_trailing_slashes(dir)).filename().string();
-    if (dirs.size() > 1)
-      for (RunSummary& s : of_folder)
-        if (s.name != folder) s.name = folder + "/" + s.name;
+    for (RunSummary& s : of_folder) s.name = run_label(dir, s.name, dirs.size());
     runs.insert(runs.end(), of_folder.begin(), of_folder.end());
   }
   return runs;
@@ -190,12 +205,6 @@ std::string summary_table(const std::vector<RunSummary>& runs) {
 
 namespace {
 
-// The episode a range ends at for a run of `episodes` episodes (0: none).
-uint32_t last_episode_of(const EpisodeRange& range, size_t episodes) {
-  if (range.first == 0 || range.last == 0) return static_cast<uint32_t>(episodes);  // last:N, A-
-  return range.first > episodes ? 0 : range.last;
-}
-
 // Eq. 23's beta for a run: LEO's own parameter from its resolved config.
 double leo_beta(const ResultRun& run) {
   if (!run.have_config || run.config.explorer.name != "leo" || !run.config.explorer.params) return std::nan("");
@@ -216,12 +225,6 @@ std::vector<double> eq23_chances(const std::vector<double>& w, double beta) {
   return p;
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 bool is_feature_strategy(const std::string& name) { return name.rfind("max:", 0) == 0 || name.rfind("min:", 0) == 0; }
 
 }  // namespace
@@ -236,13 +239,10 @@ std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>
   for (size_t i = 0; i < group_prefixes.size(); ++i) patterns += (i ? " or " : "") + group_prefixes[i] + "*";
   const EpisodeRange range = parse_episode_range(range_text);
   std::vector<StrategySummary> out;
-  std::string folders;
   for (const std::string& dir_in : dirs) {
     const std::string dir = without_trailing_slashes(dir_in);
-    folders += (folders.empty() ? "" : ", ") + dir;
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw tx::Error(TX_ERR_NOT_FOUND, dir + ": no such folder");
-    const std::string folder = fs::path(dir).filename().string();
     for (const ResultRun& run : load_result_runs(dir)) {
       const std::vector<std::string>* names = nullptr;
       size_t episodes = 0;
@@ -257,7 +257,7 @@ std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>
       }
       if (!names) continue;
       StrategySummary s;
-      s.name = dirs.size() > 1 && run.name != folder ? folder + "/" + run.name : run.name;
+      s.name = run_label(dir, run.name, dirs.size());
       s.episode = last_episode_of(range, episodes);
       s.beta = std::isnan(beta_given) ? leo_beta(run) : beta_given;
       if (s.episode == 0) continue;
@@ -308,7 +308,7 @@ std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>
     }
   }
   if (out.empty())
-    throw tx::Error(TX_ERR_NOT_FOUND, folders + ": --strategies: no run has strategy weights" +
+    throw tx::Error(TX_ERR_NOT_FOUND, join(dirs) + ": --strategies: no run has strategy weights" +
                                           (range.first == 0 || range.last == 0
                                                ? std::string()
                                                : " after episode " + std::to_string(range.last)) +

@@ -78,8 +78,9 @@ struct StrategySummary {
 // beta: Eq. 23's beta for every run; NaN takes it from each run's resolved
 // config when its explorer is `leo` (agent.explorer.params.beta), else
 // leaves the chance out. group_prefixes (may be empty): one more row per run,
-// the chance of a strategy whose name starts with one of them. Throws tx::Error naming the folders when no run
-// has strategy weights, or a run's trials name different strategies.
+// the chance of a strategy whose name starts with one of them. Throws
+// tx::Error naming the folders when no run has strategy weights, or a run's
+// trials name different strategies.
 std::vector<StrategySummary> summarize_strategies(const std::vector<std::string>& dirs,
                                                   const std::string& range_text, double beta,
                                                   const std::vector<std::string>& group_prefixes = {});
